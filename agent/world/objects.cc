@@ -1,0 +1,113 @@
+#include "agent/world/objects.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <map>
+#include <set>
+
+#include "agent/util/strings.h"
+#include "agent/world/csv_reader.h"
+
+namespace gda::world {
+namespace {
+
+const std::set<std::string> kSplits = {"test", "train1", "train2", "train3"};
+
+}  // namespace
+
+std::vector<int> FeatureContext::RowsOf(int oidx) const {
+  std::vector<int> rows;
+  for (size_t r = 0; r < row_oidx.size(); ++r)
+    if (row_oidx[r] == oidx) rows.push_back(static_cast<int>(r));
+  return rows;
+}
+
+Result<FeatureContext> LoadFeatureContext(const std::string& path, const std::vector<Object>& objects) {
+  auto table = ReadCsv(path, {"oidx", "trial"});
+  if (!table.ok()) return table.status();
+  FeatureContext ctx;
+  std::string stem = std::filesystem::path(path).stem().string();
+  size_t dash = stem.find('-');
+  if (dash == std::string::npos) return Status::InvalidArgument(path + ": file name must be <behavior>-<modality>.csv");
+  ctx.name = stem;
+  ctx.behavior = stem.substr(0, dash);
+  ctx.modality = stem.substr(dash + 1);
+  ctx.dim = static_cast<int>(table->header.size()) - 2;
+  if (ctx.dim <= 0) return Status::AtLine(path, 1, "no feature columns");
+  ctx.features.resize(static_cast<Eigen::Index>(table->rows.size()), ctx.dim);
+  std::set<std::pair<int, int>> seen;
+  std::map<int, int> trials_per_object;
+  for (size_t r = 0; r < table->rows.size(); ++r) {
+    const CsvRow& row = table->rows[r];
+    auto oidx = ParseInt(row.fields[0]);
+    auto trial = ParseInt(row.fields[1]);
+    if (!oidx || !trial) return Status::AtLine(path, row.line, "oidx and trial must be integers");
+    bool known = std::any_of(objects.begin(), objects.end(), [&](const Object& o) { return o.oidx == *oidx; });
+    if (!known) return Status::AtLine(path, row.line, "unknown object " + row.fields[0]);
+    if (!seen.insert({*oidx, *trial}).second)
+      return Status::AtLine(path, row.line, "duplicate trial " + row.fields[1] + " of object " + row.fields[0]);
+    for (int d = 0; d < ctx.dim; ++d) {
+      auto v = ParseDouble(row.fields[d + 2]);
+      if (!v) return Status::AtLine(path, row.line, "column " + table->header[d + 2] + " is not a finite number: '" +
+                                                        row.fields[d + 2] + "'");
+      ctx.features(static_cast<Eigen::Index>(r), d) = static_cast<float>(*v);
+    }
+    ctx.row_oidx.push_back(*oidx);
+    ctx.row_trial.push_back(*trial);
+    ++trials_per_object[*oidx];
+  }
+  for (const Object& o : objects) {
+    if (!trials_per_object.count(o.oidx)) return Status::Corruption(path + ": object " + std::to_string(o.oidx) + " has no trials");
+    if (trials_per_object[o.oidx] != trials_per_object.begin()->second)
+      return Status::Corruption(path + ": object " + std::to_string(o.oidx) + " has " +
+                                std::to_string(trials_per_object[o.oidx]) + " trials, others have " +
+                                std::to_string(trials_per_object.begin()->second));
+  }
+  return ctx;
+}
+
+Result<ObjectSet> ObjectSet::Load(const std::string& dir) {
+  namespace fs = std::filesystem;
+  ObjectSet set;
+  set.dir_ = dir;
+  auto table = ReadCsv(dir + "/objects.csv", {"oidx", "name", "split", "image"});
+  if (!table.ok()) return table.status();
+  for (const CsvRow& row : table->rows) {
+    auto oidx = ParseInt(row.fields[0]);
+    if (!oidx || *oidx < 0) return Status::AtLine(table->path, row.line, "oidx must be a non-negative integer");
+    if (set.Find(*oidx)) return Status::AtLine(table->path, row.line, "duplicate object " + row.fields[0]);
+    if (!kSplits.count(row.fields[2]))
+      return Status::AtLine(table->path, row.line, "split must be test, train1, train2 or train3, not '" + row.fields[2] + "'");
+    if (!fs::exists(dir + "/" + row.fields[3]))
+      return Status::AtLine(table->path, row.line, "image '" + row.fields[3] + "' does not exist");
+    set.objects_.push_back({*oidx, row.fields[1], row.fields[2], row.fields[3]});
+  }
+  std::vector<fs::path> files;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(dir + "/features", ec))
+    if (entry.path().extension() == ".csv") files.push_back(entry.path());
+  if (ec) return Status::IoError(dir + "/features: " + ec.message());
+  if (files.empty()) return Status::Corruption(dir + "/features: no feature files");
+  std::sort(files.begin(), files.end());
+  for (const fs::path& file : files) {
+    auto ctx = LoadFeatureContext(file.string(), set.objects_);
+    if (!ctx.ok()) return ctx.status();
+    set.contexts_.push_back(std::move(*ctx));
+  }
+  return set;
+}
+
+const Object* ObjectSet::Find(int oidx) const {
+  for (const Object& o : objects_)
+    if (o.oidx == oidx) return &o;
+  return nullptr;
+}
+
+std::vector<int> ObjectSet::InSplit(const std::string& split) const {
+  std::vector<int> out;
+  for (const Object& o : objects_)
+    if (o.split == split) out.push_back(o.oidx);
+  return out;
+}
+
+}  // namespace gda::world

@@ -1,0 +1,44 @@
+#include "agent/world/csv_reader.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace gda::world {
+namespace {
+
+std::string WriteTemp(const std::string& name, const std::string& text) {
+  std::string path = (std::filesystem::temp_directory_path() / ("gda_csv_" + name)).string();
+  std::ofstream(path) << text;
+  return path;
+}
+
+TEST(CsvReader, UnquotesDoubledQuotes) {
+  auto t = ReadCsv(WriteTemp("q.csv", "id,name\nb,\"Robert \"\"Bob\"\" Brown\"\n"));
+  ASSERT_TRUE(t.ok()) << t.status().message();
+  ASSERT_EQ(t->rows.size(), 1u);
+  EXPECT_EQ(t->rows[0].fields[1], "Robert \"Bob\" Brown");
+  EXPECT_EQ(t->rows[0].line, 2);
+}
+
+TEST(CsvReader, WrongFieldCountNamesLine) {
+  auto t = ReadCsv(WriteTemp("n.csv", "a,b\n1,2\n3\n"));
+  ASSERT_FALSE(t.ok());
+  EXPECT_NE(t.status().message().find("n.csv:3: expected 2 fields, found 1"), std::string::npos);
+}
+
+TEST(CsvReader, UnterminatedQuoteIsAnError) {
+  auto t = ReadCsv(WriteTemp("u.csv", "a\n\"open\n"));
+  ASSERT_FALSE(t.ok());
+  EXPECT_NE(t.status().message().find(":2: unterminated"), std::string::npos);
+}
+
+TEST(CsvReader, ChecksExpectedHeader) {
+  auto t = ReadCsv(WriteTemp("h.csv", "x,y\n"), {"oidx"});
+  ASSERT_FALSE(t.ok());
+  EXPECT_NE(t.status().message().find(":1: expected header column 1 to be 'oidx'"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace gda::world
