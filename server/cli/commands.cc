@@ -1,0 +1,18 @@
+#include "server/cli/commands.h"
+
+namespace gda::cli {
+
+// Declares the factory at block scope (it is defined in <name>_command.cc) and adds it.
+#define GDA_REGISTER(Type)            \
+  extern std::unique_ptr<Command> Make##Type(); \
+  all.push_back(Make##Type())
+
+std::vector<std::unique_ptr<Command>> AllCommands() {
+  std::vector<std::unique_ptr<Command>> all;
+  // One line per subcommand, in the order `gda --help` lists them.
+  GDA_REGISTER(ServeCommand);
+  GDA_REGISTER(WorldCommand);
+  return all;
+}
+
+}  // namespace gda::cli

@@ -1,0 +1,69 @@
+// A Database is one open SQLite file in WAL mode with foreign keys on. It owns
+// the sqlite3 handle; Statement owns one prepared statement. A Database is used
+// by one thread at a time (the store's single writer); readers open their own.
+#ifndef GDA_SERVER_STORE_DATABASE_H_
+#define GDA_SERVER_STORE_DATABASE_H_
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "agent/util/status.h"
+
+struct sqlite3;
+struct sqlite3_stmt;
+
+namespace gda::store {
+
+class Statement {
+ public:
+  Statement(Statement&&) noexcept;
+  Statement& operator=(Statement&&) noexcept;
+  ~Statement();
+
+  Statement& Bind(int index, int64_t value);
+  Statement& Bind(int index, double value);
+  Statement& Bind(int index, const std::string& value);
+  Statement& BindNull(int index);
+  // Advances to the next row: true with a row, false when done; errors land in status().
+  bool Step();
+  // Runs to completion, for statements without rows.
+  Status Run();
+  int64_t ColumnInt(int col) const;
+  double ColumnDouble(int col) const;
+  std::string ColumnText(int col) const;
+  bool ColumnIsNull(int col) const;
+  const Status& status() const { return status_; }
+
+ private:
+  friend class Database;
+  Statement(sqlite3* db, sqlite3_stmt* stmt) : db_(db), stmt_(stmt) {}
+  sqlite3* db_ = nullptr;
+  sqlite3_stmt* stmt_ = nullptr;
+  Status status_;
+};
+
+class Database {
+ public:
+  // Opens (creating if needed) the file at `path`, in WAL mode, busy timeout 5 s.
+  static Result<std::unique_ptr<Database>> Open(const std::string& path);
+  ~Database();
+  Database(const Database&) = delete;
+  Database& operator=(const Database&) = delete;
+
+  // Runs one or more statements without results.
+  Status Exec(const std::string& sql);
+  Result<Statement> Prepare(const std::string& sql);
+  int64_t LastInsertId() const;
+  const std::string& path() const { return path_; }
+
+ private:
+  Database(sqlite3* db, std::string path) : db_(db), path_(std::move(path)) {}
+  sqlite3* db_;
+  std::string path_;
+};
+
+}  // namespace gda::store
+
+#endif  // GDA_SERVER_STORE_DATABASE_H_
