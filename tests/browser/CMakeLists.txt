@@ -1,0 +1,11 @@
+# Browser tests: real headless Chromium (Debian's) driven by playwright-core
+# against a real `gda serve`. Screenshots land in the build tree.
+find_program(GDA_NODE node)
+if(GDA_NODE AND EXISTS /usr/bin/chromium AND EXISTS ${PROJECT_SOURCE_DIR}/node_modules/playwright-core)
+  add_test(NAME browser.page_loads
+           COMMAND ${GDA_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/page_loads_test.mjs $<TARGET_FILE:gda>
+                   ${CMAKE_CURRENT_BINARY_DIR}/screenshots)
+  set_tests_properties(browser.page_loads PROPERTIES LABELS browser TIMEOUT 120)
+else()
+  message(WARNING "browser tests skipped: run scripts/install-deps.sh (needs node, /usr/bin/chromium, playwright-core)")
+endif()

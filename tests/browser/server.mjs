@@ -1,0 +1,33 @@
+// Starts `gda serve` on a free loopback port with a fresh data dir and resolves
+// when it reports where it listens. The caller stops it with stop().
+import { spawn } from 'node:child_process';
+import { mkdtempSync, rmSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+
+export async function startServer(gda, extraArgs = []) {
+  const dataDir = mkdtempSync(join(tmpdir(), 'gda-browser-'));
+  const proc = spawn(gda, ['serve', '--port', '0', '--data-dir', dataDir, ...extraArgs], { stdio: ['ignore', 'pipe', 'pipe'] });
+  let log = '';
+  const url = await new Promise((resolve, reject) => {
+    const timer = setTimeout(() => reject(new Error('gda serve did not start:\n' + log)), 20000);
+    const onData = (chunk) => {
+      log += chunk;
+      const m = /listening on (http:\/\/[0-9.:]+\/)/.exec(log);
+      if (m) { clearTimeout(timer); resolve(m[1]); }
+    };
+    proc.stdout.on('data', onData);
+    proc.stderr.on('data', onData);
+    proc.on('exit', (code) => reject(new Error(`gda serve exited with ${code}:\n${log}`)));
+  });
+  return {
+    url, dataDir, proc,
+    async stop() {
+      proc.kill('SIGTERM');
+      await new Promise((r) => proc.once('exit', r));
+      rmSync(dataDir, { recursive: true, force: true });
+    },
+  };
+}
+
+export const chromiumArgs = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking'];
