@@ -1,0 +1,52 @@
+// The transport-free dialog API that the server, the terminal chat, the
+// simulator and the robot bridge all use. An Agent is one loaded snapshot
+// (immutable, shared by all threads); a Dialog is one conversation, used by one
+// thread at a time, whose whole state saves to JSON and restores exactly.
+#ifndef GDA_AGENT_DIALOG_DIALOG_H_
+#define GDA_AGENT_DIALOG_DIALOG_H_
+
+#include <cstdint>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "agent/dialog/dialog_io.h"
+#include "agent/util/status.h"
+
+namespace gda::dialog {
+
+// What a dialog is started for.
+struct DialogContext {
+  std::vector<int> nearby;  // objects shown to the worker for concept questions (e.g. fold0: 10,3,27,7,18,2,20,17)
+  uint64_t seed = 0;        // seeds the dialog's random source (part of its saved state)
+};
+
+class Dialog {
+ public:
+  virtual ~Dialog() = default;
+  // The agent's first output (e.g. "What should I do?"). Called once.
+  virtual DialogOutput Open() = 0;
+  // One worker input, one agent output. An input that does not fit what the agent
+  // expects (a choice when it asked yes/no) is InvalidArgument and changes nothing.
+  virtual Result<DialogOutput> Respond(const DialogInput& input) = 0;
+  virtual bool done() const = 0;
+  // Everything needed to continue identically (belief, history, learned labels, random state).
+  virtual nlohmann::json SaveState() const = 0;
+  // What the last Open()/Respond() recorded for later learning: the utterance, the
+  // question it answered, parses and groundings considered, belief after, labels, synonymy.
+  virtual nlohmann::json TurnRecord() const = 0;
+};
+
+class Agent {
+ public:
+  virtual ~Agent() = default;
+  virtual std::string snapshot_id() const = 0;
+  virtual Result<std::unique_ptr<Dialog>> StartDialog(const DialogContext& context) const = 0;
+  // Restores a dialog from SaveState(); its next output is the one the saved dialog would give.
+  virtual Result<std::unique_ptr<Dialog>> RestoreDialog(const nlohmann::json& state) const = 0;
+};
+
+}  // namespace gda::dialog
+
+#endif  // GDA_AGENT_DIALOG_DIALOG_H_
