@@ -1,0 +1,4 @@
+add_executable(gda_grounding_tests grounder_test.cc knowledge_base_test.cc)
+target_link_libraries(gda_grounding_tests PRIVATE gda_grounding GTest::gtest_main)
+target_compile_definitions(gda_grounding_tests PRIVATE GDA_TEST_DATA_DIR="${GDA_TEST_DATA_DIR}")
+gtest_discover_tests(gda_grounding_tests PROPERTIES LABELS unit)
