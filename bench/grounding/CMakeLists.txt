@@ -1,0 +1,2 @@
+add_executable(gda_bench_grounding grounding_bench.cc)
+target_link_libraries(gda_bench_grounding PRIVATE gda_grounding)
