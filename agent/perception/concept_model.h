@@ -1,0 +1,100 @@
+// A ConceptModel is what the agent knows of one perceptual predicate ("yellow",
+// "rattles"): the labels people gave for objects, and an ensemble over the
+// behavior-modality contexts, one classifier per context, each weighted by its
+// leave-one-object-out agreement with the labels (its kappa weight). It owns its
+// state; it reads a ContextCache only while training. Not thread-safe to mutate;
+// const methods may be called concurrently.
+#ifndef GDA_AGENT_PERCEPTION_CONCEPT_MODEL_H_
+#define GDA_AGENT_PERCEPTION_CONCEPT_MODEL_H_
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "agent/perception/context_cache.h"
+
+namespace gda::perception {
+
+enum class Classifier {
+  kKernelRidge,  // class-balanced kernel ridge per context, closed-form LOO (default)
+  kLinearSvm,    // the paper's method: cv::ml::SVM, linear, C = 1, every trial a sample
+};
+
+enum class ContextWeighting {
+  kKappa,  // Cohen's kappa of the LOO decisions, clipped at 0 (the paper)
+  kAuc,    // 2 * LOO ROC-AUC - 1, clipped at 0 (uses the ranking, not just the sign)
+  kUniform,  // every context the same weight
+  kCorrelation,  // Pearson correlation of the LOO scores with the classes, clipped at 0
+};
+
+enum class Combination {
+  kAverageScores,  // confidence from the kappa-weighted mean of the contexts' scores (the paper)
+  kSumKernels,     // one kernel ridge on the kappa-weighted sum of the contexts' kernels
+};
+
+struct ConceptModelOptions {
+  Combination combination = Combination::kAverageScores;
+  Classifier classifier = Classifier::kKernelRidge;
+  Kernel kernel = Kernel::kLinear;
+  ContextWeighting weighting = ContextWeighting::kCorrelation;
+  double weight_power = 1.0;  // weights are raised to this power before normalising
+  double ridge = 1.0;         // kernel ridge penalty, in units of the (unit-diagonal) kernel
+  bool class_balanced = true; // weigh each class as if both had the same number of objects
+  double score_scale = 3.0;   // confidence = logistic(score_scale * ensemble score in [-1, 1])
+};
+
+// Votes for one object: how many times people said the word applies / does not.
+struct LabelVotes {
+  int positive = 0;
+  int negative = 0;
+  int total() const { return positive + negative; }
+  // The object's class for training: +1, -1, or 0 on a tie.
+  int Majority() const { return positive > negative ? 1 : (negative > positive ? -1 : 0); }
+};
+
+class ConceptModel {
+ public:
+  ConceptModel() = default;
+
+  // Records one vote; takes effect in Confidence() at once, in the classifier
+  // after the next Train().
+  void AddLabel(int oidx, bool applies);
+  void SetVotes(int oidx, LabelVotes votes);
+  const std::map<int, LabelVotes>& labels() const { return labels_; }
+
+  // Retrains from the labels on the objects of `cache`. The model stays
+  // untrained (confidence 0.5) unless some object is a majority positive and
+  // some other a majority negative. Deterministic.
+  void Train(const ContextCache& cache, const ConceptModelOptions& options);
+
+  bool trained() const { return trained_; }
+  // Confidence in [0, 1] that the word applies to `oidx`: Laplace-smoothed
+  // votes (1 + pos) / (n + 2) when the object has labels, else the ensemble's
+  // confidence, else 0.5 (untrained or unknown object).
+  double Confidence(int oidx) const;
+  // The ensemble's confidence alone, ignoring direct labels (what evaluation on
+  // unseen objects scores); 0.5 when untrained.
+  double ClassifierConfidence(int oidx) const;
+  // The decision: the word applies when Confidence(oidx) > 0.5.
+  bool Decision(int oidx) const { return Confidence(oidx) > 0.5; }
+
+  // Normalised per-context weights after training (sum 1), in cache order.
+  const std::vector<double>& context_weights() const { return context_weights_; }
+  const std::vector<std::string>& context_names() const { return context_names_; }
+
+  // State for saving and loading (ConceptStore's file format).
+  const std::map<int, double>& classifier_confidence() const { return classifier_confidence_; }
+  void Restore(bool trained, std::vector<std::string> context_names, std::vector<double> weights,
+               std::map<int, double> classifier_confidence);
+
+ private:
+  std::map<int, LabelVotes> labels_;
+  bool trained_ = false;
+  std::vector<std::string> context_names_;
+  std::vector<double> context_weights_;
+  std::map<int, double> classifier_confidence_;  // oidx -> ensemble confidence
+};
+
+}  // namespace gda::perception
+
+#endif  // GDA_AGENT_PERCEPTION_CONCEPT_MODEL_H_

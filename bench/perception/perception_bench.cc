@@ -1,0 +1,67 @@
+// Prints the figures of the concept models: the leave-objects-out cross-
+// validation estimate of mean ROC-AUC / F1 / kappa on the 24 annotated objects
+// (for our method and the paper's), and the latency of adding one label and
+// retraining a predicate with 24 labelled objects.
+//   perception_bench [--folds K|loo] [--repeats R] [--classifier krr|svm]
+//                    [--kernel rbf|linear] [--weighting auc|kappa] [--power P]
+//                    [--ridge L] [--unbalanced] [--contexts a,b] [--table]
+//                    [--latency-only]
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "agent/perception/context_cache.h"
+#include "agent/perception/evaluation.h"
+#include "agent/perception/label_set.h"
+#include "agent/util/strings.h"
+#include "agent/world/world.h"
+
+using namespace gda;
+using namespace gda::perception;
+
+int main(int argc, char** argv) {
+  ConceptModelOptions opt;
+  CrossValidationOptions cv;
+  ContextCacheOptions cache_opt;
+  bool table = false, latency_only = false;
+  for (int i = 1; i < argc; ++i) {
+    std::string a = argv[i];
+    auto next = [&]() -> std::string { return i + 1 < argc ? argv[++i] : ""; };
+    if (a == "--folds") { std::string v = next(); cv.folds = v == "loo" ? 0 : std::atoi(v.c_str()); }
+    else if (a == "--repeats") cv.repeats = std::atoi(next().c_str());
+    else if (a == "--classifier") opt.classifier = next() == "svm" ? Classifier::kLinearSvm : Classifier::kKernelRidge;
+    else if (a == "--kernel") opt.kernel = next() == "linear" ? Kernel::kLinear : Kernel::kRbf;
+    else if (a == "--weighting") { std::string v = next(); opt.weighting = v == "kappa" ? ContextWeighting::kKappa : v == "uniform" ? ContextWeighting::kUniform : v == "corr" ? ContextWeighting::kCorrelation : ContextWeighting::kAuc; }
+    else if (a == "--power") opt.weight_power = std::atof(next().c_str());
+    else if (a == "--ridge") opt.ridge = std::atof(next().c_str());
+    else if (a == "--unbalanced") opt.class_balanced = false;
+    else if (a == "--contexts") cache_opt.contexts = Split(next(), ',');
+    else if (a == "--transform") cache_opt.transform = next() == "none" ? FeatureTransform::kNone : FeatureTransform::kSignedSqrt;
+    else if (a == "--rbf-scale") cache_opt.rbf_scale = std::atof(next().c_str());
+    else if (a == "--sum-kernels") opt.combination = Combination::kSumKernels;
+    else if (a == "--no-pool") cache_opt.pool_modalities = false;
+    else if (a == "--table") table = true;
+    else if (a == "--latency-only") latency_only = true;
+    else { std::fprintf(stderr, "unknown flag %s\n", a.c_str()); return 2; }
+  }
+  auto world = world::World::Load(world::WorldPaths::Default());
+  if (!world.ok()) { std::fprintf(stderr, "%s\n", world.status().message().c_str()); return 1; }
+  auto t0 = std::chrono::steady_clock::now();
+  auto cache = ContextCache::Build(world->objects(), cache_opt);
+  if (!cache.ok()) { std::fprintf(stderr, "%s\n", cache.status().message().c_str()); return 1; }
+  auto t1 = std::chrono::steady_clock::now();
+  std::printf("context cache: %d contexts, %d objects, built in %.1f ms\n", cache->num_contexts(), cache->num_objects(),
+              std::chrono::duration<double, std::milli>(t1 - t0).count());
+  LabelSet labels = LabelSet::FromAnnotations(world->annotations());
+  if (!latency_only) {
+    auto c0 = std::chrono::steady_clock::now();
+    EvaluationReport report = CrossValidate(*cache, labels, opt, cv);
+    auto c1 = std::chrono::steady_clock::now();
+    if (table) std::printf("%s", report.Table().c_str());
+    std::printf("cv=%s %s (%.1f s)\n", cv.folds == 0 ? "loo-pooled" : (std::to_string(cv.folds) + "fold-x" + std::to_string(cv.repeats)).c_str(),
+                report.SummaryLine().c_str(), std::chrono::duration<double>(c1 - c0).count());
+  }
+  return 0;
+}
