@@ -1,0 +1,396 @@
+#include "agent/parser/cky_parser.h"
+
+#include <algorithm>
+#include <chrono>
+#include <unordered_map>
+
+#include "agent/parser/similarity_index.h"
+#include "agent/parser/tokenizer.h"
+
+namespace gda::parser {
+
+using semantics::ConstId;
+using semantics::TermId;
+using semantics::TermKind;
+using semantics::TermPool;
+using semantics::kNoTerm;
+
+namespace {
+
+bool HasDigit(const std::string& s) {
+  return std::any_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+
+// Fills one ParseResult's chart. Lives for one parse.
+class ChartBuilder {
+ public:
+  ChartBuilder(Lexicon* lex, const Weights& w, const SimilarityIndex* sim, const ParseOptions& opt,
+               ParseResult* out, Chart* chart, TermPool* pool)
+      : lex_(lex), cats_(lex->categories()), w_(w), sim_(sim), opt_(opt), out_(out), chart_(*chart),
+        pool_(*pool), tokens_(out->tokens()), n_(static_cast<int>(tokens_.size())) {
+    start_ = std::chrono::steady_clock::now();
+    n_cat_ = cats_.Atomic("N");
+    np_cat_ = cats_.Atomic("NP");
+    compose_var_ = pool_.InternVar("c");
+  }
+
+  bool truncated() const { return exhausted_; }
+  int64_t work() const { return work_; }
+
+  void Build() {
+    chart_.Reset(n_);
+    leaves_.assign(static_cast<size_t>(n_) * (n_ + 1), {});
+    for (int i = 0; i < n_; ++i) AddLeaves(i);
+    std::vector<ChartItem> cands;
+    for (int len = 1; len <= n_; ++len) {
+      for (int b = 0; b + len <= n_; ++b) {
+        int e = b + len;
+        cands = leaves_[Index(b, e)];
+        if (len >= 2) {
+          if (!exhausted_) {
+            for (int m = b + 1; m < e && !exhausted_; ++m) Combine(b, m, e, &cands);
+          }
+          SkipExtend(b + 1, e, b, Rule::kSkipLeft, b, &cands);
+          SkipExtend(b, e - 1, b, Rule::kSkipRight, e - 1, &cands);
+        }
+        TypeRaise(&cands);
+        Prune(&cands);
+        chart_.Commit(b, e, cands);
+      }
+    }
+  }
+
+ private:
+  size_t Index(int b, int e) const { return static_cast<size_t>(b) * (n_ + 1) + e; }
+
+  bool Allowed(TermId canonical) {
+    if (opt_.allowed_constants == nullptr) return true;
+    auto it = allowed_memo_.find(canonical);
+    if (it != allowed_memo_.end()) return it->second;
+    bool ok = AllowedAt(canonical);
+    allowed_memo_.emplace(canonical, ok);
+    return ok;
+  }
+  bool AllowedAt(TermId t) {
+    if (pool_.kind(t) == TermKind::kConstant) {
+      return std::binary_search(opt_.allowed_constants->begin(), opt_.allowed_constants->end(),
+                                pool_.node(t).sym);
+    }
+    for (uint32_t k = 0; k < pool_.child_count(t); ++k) {
+      if (!AllowedAt(pool_.child(t, k))) return false;
+    }
+    return true;
+  }
+
+  void AddLeaf(int b, int e, const LexicalEntry& entry, int32_t index, Rule rule, float similarity) {
+    TermId canonical = pool_.Canonical(entry.term);
+    if (canonical == kNoTerm || !Allowed(canonical)) return;
+    ChartItem it;
+    it.category = entry.category;
+    it.term = entry.term;
+    it.canonical = canonical;
+    it.entry = index;
+    it.entry_key = entry.key;
+    it.similarity = similarity;
+    it.begin = static_cast<int16_t>(b);
+    it.end = static_cast<int16_t>(e);
+    it.rule = rule;
+    feats_.clear();
+    LeafFeatures(rule, entry.key, tokens_[b], similarity, &feats_);
+    it.score = w_.Dot(feats_);
+    leaves_[Index(b, e)].push_back(it);
+  }
+
+  bool Matches(const LexicalEntry& e, int b) const {
+    if (b + static_cast<int>(e.tokens.size()) > n_) return false;
+    for (size_t k = 0; k < e.tokens.size(); ++k) {
+      if (e.tokens[k] != tokens_[b + k]) return false;
+    }
+    return true;
+  }
+
+  void AddLeaves(int i) {
+    const std::string& tok = tokens_[i];
+    bool known = false;
+    if (const std::vector<size_t>* ids = lex_->EntriesStartingWith(tok)) {
+      for (size_t id : *ids) {
+        const LexicalEntry& e = lex_->entry(id);
+        if (!Matches(e, i)) continue;
+        known |= e.tokens.size() == 1;
+        AddLeaf(i, i + static_cast<int>(e.tokens.size()), e, static_cast<int32_t>(id), Rule::kLexical, 1.0f);
+      }
+    }
+    if (opt_.extra_entries != nullptr) {
+      for (size_t k = 0; k < opt_.extra_entries->size(); ++k) {
+        const LexicalEntry& e = (*opt_.extra_entries)[k];
+        if (!Matches(e, i)) continue;
+        known |= e.tokens.size() == 1;
+        AddLeaf(i, i + static_cast<int>(e.tokens.size()), e, -2 - static_cast<int32_t>(k), Rule::kLexical, 1.0f);
+      }
+    }
+    // Room numbers and object ids name ontology entities directly.
+    if (HasDigit(tok)) {
+      if (auto c = lex_->ontology().Find(tok); c && !pool_.types().IsFunction(lex_->ontology().constant(*c).type)) {
+        LexicalEntry e;
+        e.tokens = {tok};
+        e.category = np_cat_;
+        e.term = pool_.Const(*c);
+        AddLeaf(i, i + 1, e, -1, Rule::kConstantName, 1.0f);
+        known = true;
+      }
+    }
+    if (known || sim_ == nullptr || opt_.max_neighbours <= 0) return;
+    for (const Neighbour& nb : sim_->Nearest(tok, opt_.max_neighbours)) {
+      if (nb.similarity < opt_.min_similarity) continue;
+      const std::vector<size_t>* ids = lex_->EntriesStartingWith(nb.word);
+      if (ids == nullptr) continue;
+      for (size_t id : *ids) {
+        const LexicalEntry& e = lex_->entry(id);
+        if (e.tokens.size() != 1) continue;
+        AddLeaf(i, i + 1, e, static_cast<int32_t>(id), Rule::kBorrowed, nb.similarity);
+      }
+    }
+  }
+
+  bool Spend() {
+    ++work_;
+    if ((work_ & 255) == 0) {
+      double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start_).count();
+      if (ms > opt_.max_millis) exhausted_ = true;
+    }
+    if (work_ > opt_.max_work) exhausted_ = true;
+    return !exhausted_;
+  }
+
+  double RuleScore(Rule r, CategoryId l, CategoryId rc) {
+    feats_.clear();
+    RuleFeatures(cats_, r, l, rc, &feats_);
+    return w_.Dot(feats_);
+  }
+
+  TermId Compose(TermId f, TermId g) {
+    // lambda c. f(g(c)); chart terms are closed, so one variable serves all.
+    semantics::TypeId gt = pool_.type(g);
+    if (!pool_.types().IsFunction(gt)) return kNoTerm;
+    semantics::TypeId zt = pool_.types().Arg(gt);
+    TermId inner = pool_.Apply(g, pool_.Var(compose_var_, zt));
+    if (inner == kNoTerm) return kNoTerm;
+    TermId outer = pool_.Apply(f, inner);
+    if (outer == kNoTerm) return kNoTerm;
+    return pool_.Lambda(compose_var_, zt, outer);
+  }
+
+  void Pairs(const Chart::Group& gl, const Chart::Group& gr, Rule rule, CategoryId result,
+             std::vector<ChartItem>* cands) {
+    double rule_score = RuleScore(rule, gl.category, gr.category);
+    for (int32_t a = gl.first; a < gl.first + gl.count; ++a) {
+      const ChartItem& l = chart_.item(chart_.item_at(a));
+      for (int32_t b = gr.first; b < gr.first + gr.count; ++b) {
+        if (!Spend()) return;
+        const ChartItem& r = chart_.item(chart_.item_at(b));
+        TermId t = kNoTerm;
+        switch (rule) {
+          case Rule::kForwardApply: t = pool_.Apply(l.term, r.term); break;
+          case Rule::kBackwardApply: t = pool_.Apply(r.term, l.term); break;
+          case Rule::kForwardCompose: t = Compose(l.term, r.term); break;
+          case Rule::kBackwardCompose: t = Compose(r.term, l.term); break;
+          case Rule::kMerge:
+            if (pool_.type(l.term) == pool_.type(r.term) && l.canonical != r.canonical) {
+              t = pool_.And({l.term, r.term});
+            }
+            break;
+          default: break;
+        }
+        if (t == kNoTerm) continue;
+        TermId canonical = pool_.Canonical(t);
+        if (canonical == kNoTerm || !Allowed(canonical)) continue;
+        ChartItem it;
+        it.category = result;
+        it.term = t;
+        it.canonical = canonical;
+        it.score = l.score + r.score + rule_score;
+        it.left = chart_.item_at(a);
+        it.right = chart_.item_at(b);
+        it.begin = l.begin;
+        it.end = r.end;
+        it.rule = rule;
+        cands->push_back(it);
+      }
+    }
+  }
+
+  void Combine(int b, int m, int e, std::vector<ChartItem>* cands) {
+    const Chart::Cell& lc = chart_.cell(b, m);
+    const Chart::Cell& rc = chart_.cell(m, e);
+    for (int32_t gi = lc.group_first; gi < lc.group_first + lc.group_count; ++gi) {
+      const Chart::Group gl = chart_.group(gi);
+      CategoryId cl = gl.category;
+      for (int32_t gj = rc.group_first; gj < rc.group_first + rc.group_count; ++gj) {
+        const Chart::Group gr = chart_.group(gj);
+        CategoryId cr = gr.category;
+        if (cats_.slash(cl) == Slash::kForward) {
+          if (cats_.arg(cl) == cr) Pairs(gl, gr, Rule::kForwardApply, cats_.result(cl), cands);
+          if (cats_.slash(cr) == Slash::kForward && cats_.result(cr) == cats_.arg(cl)) {
+            Pairs(gl, gr, Rule::kForwardCompose, cats_.Complex(cats_.result(cl), Slash::kForward, cats_.arg(cr)),
+                  cands);
+          }
+        }
+        if (cats_.slash(cr) == Slash::kBackward) {
+          if (cats_.arg(cr) == cl) Pairs(gl, gr, Rule::kBackwardApply, cats_.result(cr), cands);
+          if (cats_.slash(cl) == Slash::kBackward && cats_.arg(cr) == cats_.result(cl)) {
+            Pairs(gl, gr, Rule::kBackwardCompose,
+                  cats_.Complex(cats_.result(cr), Slash::kBackward, cats_.arg(cl)), cands);
+          }
+        }
+        if (cl == cr) Pairs(gl, gr, Rule::kMerge, cl, cands);
+        if (exhausted_) return;
+      }
+    }
+  }
+
+  void SkipExtend(int from_b, int from_e, int b, Rule rule, int skipped, std::vector<ChartItem>* cands) {
+    feats_.clear();
+    SkipFeatures(tokens_[skipped], &feats_);
+    double skip_score = w_.Dot(feats_);
+    chart_.ForEachItem(from_b, from_e, [&](int32_t id) {
+      ChartItem it = chart_.item(id);
+      it.score += skip_score;
+      it.left = id;
+      it.right = -1;
+      it.entry = -1;
+      it.begin = static_cast<int16_t>(b);
+      it.end = static_cast<int16_t>(b + (from_e - from_b) + 1);
+      it.rule = rule;
+      cands->push_back(it);
+    });
+  }
+
+  void TypeRaise(std::vector<ChartItem>* cands) {
+    size_t n = cands->size();
+    for (size_t k = 0; k < n; ++k) {
+      const ChartItem& c = (*cands)[k];
+      if (c.category != n_cat_) continue;
+      semantics::TypeId t = pool_.type(c.term);
+      semantics::TypeTable& types = pool_.types();
+      if (!types.IsFunction(t) || types.Ret(t) != types.truth() || types.IsFunction(types.Arg(t))) continue;
+      semantics::TypeId entity = types.Arg(t);
+      auto cached = choice_.find(entity);
+      if (cached == choice_.end()) {
+        auto c_id = lex_->ontology().ChoiceFor(entity);
+        cached = choice_.emplace(entity, c_id ? pool_.Const(*c_id) : kNoTerm).first;
+      }
+      if (cached->second == kNoTerm) continue;
+      // N : P  =>  NP : a_X(lambda x.P(x)), the bare noun as a definite description.
+      semantics::VarId x = pool_.InternVar("x");
+      TermId lam = pool_.Lambda(x, entity, pool_.Apply(c.term, pool_.Var(x, entity)));
+      TermId raised = pool_.Apply(cached->second, lam);
+      if (raised == kNoTerm) continue;
+      TermId canonical = pool_.Canonical(raised);
+      if (!Allowed(canonical)) continue;
+      ChartItem it = c;
+      it.category = np_cat_;
+      it.term = raised;
+      it.canonical = canonical;
+      it.score = c.score + RuleScore(Rule::kTypeRaise, n_cat_, kNoCategory);
+      // The N item may be pruned from its cell, so the raised item keeps its
+      // own copy of it outside any cell.
+      it.left = chart_.AddHidden(c);
+      it.right = -1;
+      it.entry = -1;
+      it.rule = Rule::kTypeRaise;
+      cands->push_back(it);
+    }
+  }
+
+  void Prune(std::vector<ChartItem>* cands) {
+    std::vector<ChartItem>& c = *cands;
+    // Best derivation per (category, meaning): spurious ambiguity collapses.
+    std::unordered_map<uint64_t, size_t> best;
+    best.reserve(c.size() * 2);
+    for (size_t k = 0; k < c.size(); ++k) {
+      uint64_t key = (static_cast<uint64_t>(static_cast<uint32_t>(c[k].category)) << 32) |
+                     static_cast<uint32_t>(c[k].canonical);
+      auto [it, inserted] = best.emplace(key, k);
+      if (!inserted && c[k].score > c[it->second].score) it->second = k;
+    }
+    std::vector<size_t> order;
+    order.reserve(best.size());
+    for (const auto& [key, k] : best) order.push_back(k);
+    auto by_score = [&](size_t a, size_t b) { return c[a].score != c[b].score ? c[a].score > c[b].score : a < b; };
+    if (order.size() > static_cast<size_t>(opt_.cell_beam)) {
+      std::nth_element(order.begin(), order.begin() + opt_.cell_beam, order.end(), by_score);
+      order.resize(static_cast<size_t>(opt_.cell_beam));
+    }
+    // Commit groups by category; within a group, best first.
+    std::sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+      return c[a].category != c[b].category ? c[a].category < c[b].category : by_score(a, b);
+    });
+    std::vector<ChartItem> kept;
+    kept.reserve(order.size());
+    for (size_t k : order) kept.push_back(c[k]);
+    cands->swap(kept);
+  }
+
+  Lexicon* lex_;
+  CategoryTable& cats_;
+  const Weights& w_;
+  const SimilarityIndex* sim_;
+  const ParseOptions& opt_;
+  ParseResult* out_;
+  Chart& chart_;
+  TermPool& pool_;
+  const std::vector<std::string>& tokens_;
+  int n_;
+  CategoryId n_cat_, np_cat_;
+  semantics::VarId compose_var_;
+  std::vector<std::vector<ChartItem>> leaves_;
+  std::unordered_map<semantics::TypeId, TermId> choice_;
+  std::unordered_map<TermId, bool> allowed_memo_;
+  FeatureVector feats_;
+  std::chrono::steady_clock::time_point start_;
+  int64_t work_ = 0;
+  bool exhausted_ = false;
+};
+
+}  // namespace
+
+CkyParser::CkyParser(Lexicon* lexicon, const Weights* weights, const SimilarityIndex* similarity)
+    : lexicon_(lexicon), weights_(weights), similarity_(similarity) {}
+
+Result<std::unique_ptr<ParseResult>> CkyParser::Parse(std::string_view utterance, const ParseOptions& options) const {
+  return ParseTokens(Tokenize(utterance), options);
+}
+
+Result<std::unique_ptr<ParseResult>> CkyParser::ParseTokens(std::vector<std::string> tokens,
+                                                            const ParseOptions& options) const {
+  if (static_cast<int>(tokens.size()) > options.max_tokens) {
+    return Status::InvalidArgument("utterance has " + std::to_string(tokens.size()) + " tokens; at most " +
+                                   std::to_string(options.max_tokens) + " are parsed");
+  }
+  auto result = std::make_unique<ParseResult>(lexicon_, std::move(tokens));
+  if (options.extra_entries != nullptr) {
+    for (const LexicalEntry& e : *options.extra_entries) result->extra_lines_.push_back(lexicon_->EntryLine(e));
+  }
+  int n = static_cast<int>(result->tokens().size());
+  if (n == 0) return result;
+  ChartBuilder builder(lexicon_, *weights_, similarity_, options, result.get(), &result->chart_, result->pool_.get());
+  builder.Build();
+  result->truncated_ = builder.truncated();
+  result->work_ = builder.work();
+
+  const Chart& chart = result->chart_;
+  FeatureVector feats;
+  chart.ForEachItem(0, n, [&](int32_t id) {
+    const ChartItem& it = chart.item(id);
+    feats.clear();
+    RootFeatures(lexicon_->categories(), it.category, *result->pool_, it.canonical, &feats);
+    result->ranked_.push_back(parser::Parse{it.category, it.term, it.canonical, it.score + weights_->Dot(feats), id});
+  });
+  std::stable_sort(result->ranked_.begin(), result->ranked_.end(),
+                   [](const parser::Parse& a, const parser::Parse& b) { return a.score > b.score; });
+  size_t k = std::min(result->ranked_.size(), static_cast<size_t>(std::max(0, options.k)));
+  result->parses_.assign(result->ranked_.begin(), result->ranked_.begin() + static_cast<long>(k));
+  return result;
+}
+
+}  // namespace gda::parser

@@ -1,0 +1,86 @@
+// A Lexicon pairs surface words with CCG categories and typed meanings, read
+// from and written to lines `surface :- Category : semantics` (multi-word
+// surfaces allowed). It owns its Ontology, the TermPool of entry meanings and
+// the CategoryTable. Not thread-safe: parses intern categories and read the
+// pool, so give each thread its own Lexicon (Clone) or serialise access.
+#ifndef GDA_AGENT_PARSER_LEXICON_H_
+#define GDA_AGENT_PARSER_LEXICON_H_
+
+#include <memory>
+#include <string>
+#include <string_view>
+#include <unordered_map>
+#include <vector>
+
+#include "agent/parser/category.h"
+#include "agent/semantics/ontology.h"
+#include "agent/semantics/term_pool.h"
+#include "agent/util/status.h"
+
+namespace gda::parser {
+
+enum class EntrySource : uint8_t { kSeed, kInduced };
+
+struct LexicalEntry {
+  std::vector<std::string> tokens;  // lowercase surface words
+  CategoryId category = kNoCategory;
+  semantics::TermId term = semantics::kNoTerm;
+  uint64_t key = 0;  // StableStringHash of the entry's line: names it in features
+  EntrySource source = EntrySource::kSeed;
+};
+
+class Lexicon {
+ public:
+  explicit Lexicon(semantics::Ontology ontology);
+  // The seed resources: ont.lex plus a lexicon file such as lex_bare_nouns.txt.
+  static Result<Lexicon> LoadSeed(const std::string& ontology_path, const std::string& lexicon_path);
+  Lexicon(Lexicon&&) = default;
+  Lexicon& operator=(Lexicon&&) = default;
+  // A deep copy (through the text notation).
+  Result<Lexicon> Clone() const;
+
+  // Adds every entry line of a lexicon file ('#' comments and blank lines are
+  // skipped); errors read "path:line: what is wrong".
+  Status LoadFile(const std::string& path, EntrySource source = EntrySource::kSeed);
+  Status LoadText(std::string_view text, const std::string& source_name, EntrySource source);
+  // Parses one entry line into its parts without adding it.
+  Result<LexicalEntry> ParseLine(std::string_view line);
+  // Adds an entry unless an identical one (same words, category and meaning)
+  // exists; returns its index either way.
+  size_t Add(LexicalEntry entry);
+
+  // The entry's line in file notation; for seed lines, exactly the input line.
+  std::string EntryLine(size_t index) const;
+  std::string EntryLine(const LexicalEntry& e) const;
+  // All entries' lines; induced ones after a "# induced" marker.
+  std::string ToText() const;
+  Status Save(const std::string& path) const;
+
+  const std::vector<LexicalEntry>& entries() const { return entries_; }
+  const LexicalEntry& entry(size_t i) const { return entries_[i]; }
+  // Indices of entries whose first word is `token` (nullptr if none).
+  const std::vector<size_t>* EntriesStartingWith(const std::string& token) const;
+  bool HasWord(const std::string& token) const { return EntriesStartingWith(token) != nullptr; }
+  // Distinct single-word surfaces, in first-seen order.
+  std::vector<std::string> Words() const;
+  size_t CountSource(EntrySource s) const;
+
+  semantics::Ontology& ontology() { return *ontology_; }
+  const semantics::Ontology& ontology() const { return *ontology_; }
+  semantics::TermPool& pool() { return *pool_; }
+  const semantics::TermPool& pool() const { return *pool_; }
+  CategoryTable& categories() { return *categories_; }
+  const CategoryTable& categories() const { return *categories_; }
+
+ private:
+  std::unique_ptr<semantics::Ontology> ontology_;  // pointer-stable for pool_
+  std::unique_ptr<semantics::TermPool> pool_;
+  std::unique_ptr<CategoryTable> categories_;
+  std::vector<LexicalEntry> entries_;
+  std::unordered_map<std::string, std::vector<size_t>> by_first_word_;
+  std::unordered_map<uint64_t, size_t> by_key_;
+};
+
+}  // namespace gda::parser
+
+#endif  // GDA_AGENT_PARSER_LEXICON_H_
