@@ -1,3 +1,3 @@
-add_executable(gda_dialog_tests dialog_io_test.cc)
+add_executable(gda_dialog_tests belief_state_test.cc dialog_io_test.cc)
 target_link_libraries(gda_dialog_tests PRIVATE gda_dialog GTest::gtest_main)
 gtest_discover_tests(gda_dialog_tests PROPERTIES LABELS unit)

@@ -1,0 +1,109 @@
+#include "agent/dialog/belief_state.h"
+
+#include <algorithm>
+
+namespace gda::dialog {
+
+BeliefState::BeliefState(const RoleCandidates& candidates, const BeliefConfig& config) {
+  for (Role role : kAllRoles) {
+    const auto& values = candidates.For(role);
+    double unknown = role == Role::kAction ? config.action_unknown_prior : config.unknown_prior;
+    RoleDistribution& d = roles_[role];
+    d[kUnknownValue] = values.empty() ? 1.0 : unknown;
+    for (const std::string& v : values) d[v] = (1.0 - unknown) / static_cast<double>(values.size());
+  }
+}
+
+void BeliefState::Update(const RoleDistributions& bx, double rho) {
+  for (const auto& [role, dist] : bx) {
+    if (confirmed(role) || dist.empty()) continue;
+    RoleDistribution& d = roles_[role];
+    for (auto& [value, mass] : d) mass *= (1.0 - rho);
+    for (const auto& [value, mass] : dist) d[value] += rho * mass;
+    Renormalise(role);
+  }
+}
+
+void BeliefState::Confirm(Role role, const std::string& value) {
+  RoleDistribution& d = roles_[role];
+  for (auto& [v, mass] : d) mass = 0;
+  d[value] = 1.0;
+  confirmed_.insert(role);
+}
+
+void BeliefState::Deny(Role role, const std::string& value) {
+  denied_[role].insert(value);
+  confirmed_.erase(role);
+  Renormalise(role);
+}
+
+bool BeliefState::denied(Role role, const std::string& value) const {
+  auto it = denied_.find(role);
+  return it != denied_.end() && it->second.count(value);
+}
+
+void BeliefState::Renormalise(Role role) {
+  RoleDistribution& d = roles_[role];
+  for (auto& [v, mass] : d)
+    if (denied(role, v)) mass = 0;
+  double total = 0;
+  for (const auto& [v, mass] : d) total += mass;
+  if (total <= 0) {
+    // Everything was denied: all belief goes back to "unknown".
+    d[kUnknownValue] = 1.0;
+    return;
+  }
+  for (auto& [v, mass] : d) mass /= total;
+}
+
+std::pair<std::string, double> BeliefState::Top(Role role) const {
+  std::pair<std::string, double> best{kUnknownValue, 0.0};
+  for (const auto& [v, mass] : roles_.at(role))
+    if (v != kUnknownValue && mass > best.second) best = {v, mass};
+  return best;
+}
+
+double BeliefState::Mass(Role role, const std::string& value) const {
+  const RoleDistribution& d = roles_.at(role);
+  auto it = d.find(value);
+  return it == d.end() ? 0.0 : it->second;
+}
+
+std::vector<std::pair<std::string, double>> BeliefState::Ranked(Role role) const {
+  std::vector<std::pair<std::string, double>> out;
+  for (const auto& [v, mass] : roles_.at(role))
+    if (v != kUnknownValue && !denied(role, v)) out.push_back({v, mass});
+  std::stable_sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
+  return out;
+}
+
+nlohmann::json BeliefState::ToJson() const {
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& [role, dist] : roles_) {
+    nlohmann::json r = {{"mass", dist}, {"confirmed", confirmed(role)}};
+    auto den = denied_.find(role);
+    r["denied"] = den == denied_.end() ? std::vector<std::string>{} : std::vector<std::string>(den->second.begin(), den->second.end());
+    j[RoleName(role)] = r;
+  }
+  return j;
+}
+
+Result<BeliefState> BeliefState::FromJson(const nlohmann::json& j) {
+  BeliefState b;
+  try {
+    for (auto it = j.begin(); it != j.end(); ++it) {
+      auto role = RoleFromName(it.key());
+      if (!role) return Status::InvalidArgument("belief: unknown role '" + it.key() + "'");
+      b.roles_[*role] = it->at("mass").get<RoleDistribution>();
+      if (it->at("confirmed").get<bool>()) b.confirmed_.insert(*role);
+      for (const auto& v : it->at("denied")) b.denied_[*role].insert(v.get<std::string>());
+    }
+  } catch (const nlohmann::json::exception& e) {
+    return Status::InvalidArgument(std::string("belief: ") + e.what());
+  }
+  for (Role r : kAllRoles)
+    if (!b.roles_.count(r)) return Status::InvalidArgument(std::string("belief: missing role ") + RoleName(r));
+  return b;
+}
+
+}  // namespace gda::dialog

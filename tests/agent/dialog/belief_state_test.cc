@@ -1,0 +1,73 @@
+#include "agent/dialog/belief_state.h"
+
+#include <gtest/gtest.h>
+
+namespace gda::dialog {
+namespace {
+
+RoleCandidates Small() {
+  RoleCandidates c;
+  c.items = {"oidx_6", "oidx_11"};
+  c.people = {"b", "m"};
+  c.rooms = {"3402", "3510", "3520"};
+  return c;
+}
+
+TEST(BeliefState, StartsWithHalfTheMassOnUnknown) {
+  BeliefState b(Small(), BeliefConfig{});
+  EXPECT_DOUBLE_EQ(b.UnknownMass(Role::kPatient), 0.5);
+  EXPECT_DOUBLE_EQ(b.Mass(Role::kPatient, "oidx_6"), 0.25);
+  EXPECT_DOUBLE_EQ(b.Mass(Role::kGoal, "3510"), 0.5 / 3);
+  EXPECT_DOUBLE_EQ(b.Mass(Role::kAction, "walk"), 0.5 / 3);
+}
+
+TEST(BeliefState, UpdateInterpolatesWithRho) {
+  BeliefState b(Small(), BeliefConfig{});
+  b.Update({{Role::kPatient, {{"oidx_6", 0.8}, {"oidx_11", 0.2}}}}, 0.5);
+  // (1 - 0.5) * 0.25 + 0.5 * 0.8 = 0.525; (0.5)(0.25) + 0.5(0.2) = 0.225; unknown 0.25.
+  EXPECT_DOUBLE_EQ(b.Mass(Role::kPatient, "oidx_6"), 0.525);
+  EXPECT_DOUBLE_EQ(b.Mass(Role::kPatient, "oidx_11"), 0.225);
+  EXPECT_DOUBLE_EQ(b.UnknownMass(Role::kPatient), 0.25);
+  // Roles that the utterance did not mention stay where they were.
+  EXPECT_DOUBLE_EQ(b.Mass(Role::kRecipient, "b"), 0.25);
+  EXPECT_EQ(b.Top(Role::kPatient).first, "oidx_6");
+}
+
+TEST(BeliefState, DenialZeroesAndRenormalises) {
+  BeliefState b(Small(), BeliefConfig{});
+  b.Update({{Role::kRecipient, {{"b", 1.0}}}}, 0.5);  // b 0.625, m 0.125, unknown 0.25
+  b.Deny(Role::kRecipient, "b");
+  EXPECT_DOUBLE_EQ(b.Mass(Role::kRecipient, "b"), 0.0);
+  EXPECT_DOUBLE_EQ(b.Mass(Role::kRecipient, "m"), 0.125 / 0.375);
+  EXPECT_DOUBLE_EQ(b.UnknownMass(Role::kRecipient), 0.25 / 0.375);
+  // A later utterance naming b again cannot bring a denied value back.
+  b.Update({{Role::kRecipient, {{"b", 1.0}}}}, 0.5);
+  EXPECT_DOUBLE_EQ(b.Mass(Role::kRecipient, "b"), 0.0);
+  EXPECT_EQ(b.Ranked(Role::kRecipient).size(), 1u);
+}
+
+TEST(BeliefState, ConfirmationTakesAllTheMassAndHolds) {
+  BeliefState b(Small(), BeliefConfig{});
+  b.Confirm(Role::kGoal, "3520");
+  EXPECT_DOUBLE_EQ(b.Mass(Role::kGoal, "3520"), 1.0);
+  EXPECT_DOUBLE_EQ(b.UnknownMass(Role::kGoal), 0.0);
+  EXPECT_TRUE(b.confirmed(Role::kGoal));
+  b.Update({{Role::kGoal, {{"3402", 1.0}}}}, 0.5);
+  EXPECT_DOUBLE_EQ(b.Mass(Role::kGoal, "3520"), 1.0);
+}
+
+TEST(BeliefState, RoundTripsThroughJsonExactly) {
+  BeliefState b(Small(), BeliefConfig{0.4, 0.3, 0.5, 0.7});
+  b.Update({{Role::kPatient, {{"oidx_6", 1.0 / 3}, {"oidx_11", 2.0 / 3}}}}, 0.7);
+  b.Deny(Role::kGoal, "3402");
+  b.Confirm(Role::kAction, "move");
+  auto back = BeliefState::FromJson(nlohmann::json::parse(b.ToJson().dump()));
+  ASSERT_TRUE(back.ok()) << back.status().message();
+  EXPECT_EQ(back->ToJson(), b.ToJson());
+  EXPECT_EQ(back->Mass(Role::kPatient, "oidx_11"), b.Mass(Role::kPatient, "oidx_11"));
+  EXPECT_TRUE(back->denied(Role::kGoal, "3402"));
+  EXPECT_TRUE(back->confirmed(Role::kAction));
+}
+
+}  // namespace
+}  // namespace gda::dialog
