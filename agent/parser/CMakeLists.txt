@@ -3,9 +3,12 @@ add_library(gda_parser STATIC
   cky_parser.cc
   features.cc
   lexicon.cc
+  lexicon_inducer.cc
   parse_result.cc
+  perceptron_trainer.cc
   similarity_index.cc
   tokenizer.cc
+  training_pairs.cc
   weights.cc
   word_vectors.cc)
 target_link_libraries(gda_parser PUBLIC gda_semantics gda_util)

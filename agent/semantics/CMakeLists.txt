@@ -4,5 +4,6 @@ add_library(gda_semantics STATIC
   term_pool.cc
   term_pool_reduce.cc
   term_reader.cc
-  term_writer.cc)
+  term_writer.cc
+  term_matcher.cc)
 target_link_libraries(gda_semantics PUBLIC gda_util)

@@ -1,0 +1,50 @@
+// LexiconInducer proposes new lexical entries for an utterance whose gold
+// meaning the lexicon cannot derive. It parses with the chart restricted to
+// the gold form's constants, then works top-down by reverse application: where
+// a span's known item is a functor, the sibling must be the argument that
+// makes the functor yield the goal (SolveArgument); where it is an argument,
+// the sibling must be the abstraction of the goal over it (AbstractArgument).
+// Goals that reach a short uncovered span become candidate entries; unknown
+// tokens also get the gold form's entities as NP candidates (GENLEX-style).
+// Candidates are tried together; those the gold derivation uses are returned.
+// Refers to the lexicon (categories and terms are interned there); not thread-safe.
+#ifndef GDA_AGENT_PARSER_LEXICON_INDUCER_H_
+#define GDA_AGENT_PARSER_LEXICON_INDUCER_H_
+
+#include <string>
+#include <vector>
+
+#include "agent/parser/cky_parser.h"
+#include "agent/parser/lexicon.h"
+
+namespace gda::parser {
+
+struct InductionOptions {
+  int max_entry_tokens = 2;   // longest surface of a new entry
+  int max_depth = 10;         // nesting of reverse-application steps
+  int max_candidates = 16;    // candidates tried per round
+  int max_rounds = 3;         // rounds of propose-and-reparse (new senses per utterance)
+  int64_t max_steps = 20000;  // bound on search steps per round
+};
+
+class LexiconInducer {
+ public:
+  LexiconInducer(const CkyParser* parser, InductionOptions options, ParseOptions parse_options);
+
+  // Entries, not yet in the lexicon, with which `tokens` derives category :
+  // form; empty when none were found. Errors only for a malformed gold form.
+  Result<std::vector<LexicalEntry>> Induce(const std::vector<std::string>& tokens, const std::string& category,
+                                           const std::string& form);
+
+ private:
+  struct Search;
+  void Solve(Search* s, int b, int e, CategoryId c, semantics::TermId goal, int depth);
+
+  const CkyParser* parser_;
+  InductionOptions options_;
+  ParseOptions parse_options_;
+};
+
+}  // namespace gda::parser
+
+#endif  // GDA_AGENT_PARSER_LEXICON_INDUCER_H_
