@@ -73,6 +73,23 @@ EvaluationReport Finish(std::map<std::string, Accumulator>& acc) {
 
 }  // namespace
 
+Method Method::Paper() {
+  Method m;
+  m.model.classifier = Classifier::kLinearSvm;
+  m.model.weighting = ContextWeighting::kKappa;
+  m.model.weight_power = 1.0;
+  m.model.class_balanced = false;
+  m.cache.transform = FeatureTransform::kNone;
+  m.cache.pool_modalities = false;
+  return m;
+}
+
+Result<Method> Method::Named(const std::string& name) {
+  if (name == "ours") return Ours();
+  if (name == "paper") return Paper();
+  return Status::InvalidArgument("unknown method '" + name + "' (ours, paper)");
+}
+
 std::string EvaluationReport::SummaryLine() const {
   char buf[160];
   std::snprintf(buf, sizeof buf, "mean_auc=%.4f mean_f1=%.4f mean_kappa=%.4f predicates=%d", mean_auc, mean_f1,

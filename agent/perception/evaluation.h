@@ -16,6 +16,19 @@
 
 namespace gda::perception {
 
+// A way of building concept models: the classifier and the features it sees.
+struct Method {
+  ConceptModelOptions model;
+  ContextCacheOptions cache;
+  // Ours: kernel ridge on standardised, square-rooted features, modalities pooled.
+  static Method Ours() { return {}; }
+  // The paper's: a linear SVM per context on every trial, Cohen's-kappa weights,
+  // no class balancing, all 17 contexts; standardised features (as in the re-run).
+  static Method Paper();
+  // "ours" or "paper"; nullopt-like failure as an InvalidArgument.
+  static Result<Method> Named(const std::string& name);
+};
+
 struct PredicateScore {
   std::string predicate;
   int train_pos = 0, train_neg = 0, test_pos = 0, test_neg = 0;

@@ -12,6 +12,7 @@ std::vector<std::unique_ptr<Command>> AllCommands() {
   // One line per subcommand, in the order `gda --help` lists them.
   GDA_REGISTER(ServeCommand);
   GDA_REGISTER(WorldCommand);
+  GDA_REGISTER(EvalPerceptionCommand);
   return all;
 }
 

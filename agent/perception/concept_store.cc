@@ -1,0 +1,127 @@
+#include "agent/perception/concept_store.h"
+
+#include <algorithm>
+#include <cctype>
+#include <set>
+
+namespace gda::perception {
+namespace {
+
+bool ValidWord(const std::string& word) {
+  return !word.empty() && std::all_of(word.begin(), word.end(), [](char c) {
+    return std::islower(static_cast<unsigned char>(c)) || c == '_' || c == '-';
+  });
+}
+
+}  // namespace
+
+ConceptStore::ConceptStore(std::shared_ptr<const ContextCache> cache, ConceptModelOptions options)
+    : cache_(std::move(cache)), options_(options) {}
+
+Result<ConceptStore> ConceptStore::Create(const world::ObjectSet& objects, const ConceptModelOptions& options,
+                                          const ContextCacheOptions& cache_options) {
+  auto cache = ContextCache::Build(objects, cache_options);
+  if (!cache.ok()) return cache.status();
+  return ConceptStore(std::make_shared<const ContextCache>(std::move(*cache)), options);
+}
+
+bool ConceptStore::Has(const std::string& word) const { return models_.count(word) || synonyms_.count(word); }
+
+std::string ConceptStore::Canonical(const std::string& word) const {
+  if (models_.count(word)) return word;
+  auto it = synonyms_.find(word);
+  return it == synonyms_.end() ? "" : it->second;
+}
+
+Status ConceptStore::AddPredicate(const std::string& word) {
+  if (!ValidWord(word)) return Status::InvalidArgument("predicate '" + word + "' must be lower-case letters, '_' or '-'");
+  if (Has(word)) return Status::InvalidArgument("predicate '" + word + "' already exists");
+  models_[word] = ConceptModel();
+  return Status::Ok();
+}
+
+Status ConceptStore::AddSynonym(const std::string& word, const std::string& of) {
+  if (!ValidWord(word)) return Status::InvalidArgument("word '" + word + "' must be lower-case letters, '_' or '-'");
+  std::string target = Canonical(of);
+  if (target.empty()) return Status::NotFound("unknown predicate '" + of + "'");
+  if (target == word) return Status::InvalidArgument("'" + word + "' cannot be a synonym of itself");
+  auto own = models_.find(word);
+  if (own != models_.end()) {
+    // The word had its own model: its labels now count for the shared one, and
+    // any synonyms of the word follow it.
+    ConceptModel& shared = models_[target];
+    for (const auto& [oidx, v] : own->second.labels()) {
+      LabelVotes sum = v;
+      auto it = shared.labels().find(oidx);
+      if (it != shared.labels().end()) sum.positive += it->second.positive, sum.negative += it->second.negative;
+      shared.SetVotes(oidx, sum);
+    }
+    models_.erase(own);
+    for (auto& [alias, canonical] : synonyms_)
+      if (canonical == word) canonical = target;
+    shared.Train(*cache_, options_);
+  }
+  synonyms_[word] = target;
+  return Status::Ok();
+}
+
+std::vector<std::string> ConceptStore::Predicates() const {
+  std::vector<std::string> out;
+  for (const auto& [word, model] : models_) out.push_back(word);
+  return out;
+}
+
+ConceptModel* ConceptStore::MutableFind(const std::string& word) {
+  auto it = models_.find(Canonical(word));
+  return it == models_.end() ? nullptr : &it->second;
+}
+
+const ConceptModel* ConceptStore::Find(const std::string& word) const {
+  auto it = models_.find(Canonical(word));
+  return it == models_.end() ? nullptr : &it->second;
+}
+
+Status ConceptStore::AddLabel(const std::string& word, int oidx, bool applies, bool retrain) {
+  ConceptModel* model = MutableFind(word);
+  if (!model) return Status::NotFound("unknown predicate '" + word + "'");
+  if (cache_->Index(oidx) < 0) return Status::InvalidArgument("unknown object " + std::to_string(oidx));
+  model->AddLabel(oidx, applies);
+  if (retrain) model->Train(*cache_, options_);
+  return Status::Ok();
+}
+
+Status ConceptStore::AddLabels(const LabelSet& labels) {
+  std::set<std::string> touched;
+  for (const auto& [word, objects] : labels.votes) {
+    if (!Has(word)) GDA_RETURN_IF_ERROR(AddPredicate(word));
+    ConceptModel* model = MutableFind(word);
+    for (const auto& [oidx, v] : objects) {
+      if (cache_->Index(oidx) < 0) return Status::InvalidArgument("unknown object " + std::to_string(oidx));
+      LabelVotes sum = v;
+      auto it = model->labels().find(oidx);
+      if (it != model->labels().end()) sum.positive += it->second.positive, sum.negative += it->second.negative;
+      model->SetVotes(oidx, sum);
+    }
+    touched.insert(Canonical(word));
+  }
+  for (const std::string& word : touched) models_[word].Train(*cache_, options_);
+  return Status::Ok();
+}
+
+Status ConceptStore::Train(const std::string& word) {
+  ConceptModel* model = MutableFind(word);
+  if (!model) return Status::NotFound("unknown predicate '" + word + "'");
+  model->Train(*cache_, options_);
+  return Status::Ok();
+}
+
+void ConceptStore::TrainAll() {
+  for (auto& [word, model] : models_) model.Train(*cache_, options_);
+}
+
+double ConceptStore::Confidence(const std::string& word, int oidx) const {
+  const ConceptModel* model = Find(word);
+  return model ? model->Confidence(oidx) : 0.5;
+}
+
+}  // namespace gda::perception

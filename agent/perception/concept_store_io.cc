@@ -1,0 +1,151 @@
+// ConceptStore's model file: JSON, so a snapshot can be read and diffed.
+// {"magic": "gda-concepts", "version": 1, "options": {...}, "contexts": [...],
+//  "predicates": {"yellow": {"labels": [[oidx, pos, neg], ...], "trained": true,
+//                 "weights": [...], "confidence": [[oidx, c], ...]}, ...},
+//  "synonyms": {"word": "predicate", ...}}
+// One line, compact. Doubles round-trip exactly through nlohmann's shortest representation.
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "agent/perception/concept_store.h"
+
+namespace gda::perception {
+namespace {
+
+using nlohmann::json;
+
+template <typename E>
+Result<E> ParseEnum(const json& j, const char* key, std::initializer_list<E> values) {
+  if (!j.contains(key)) return values.begin()[0];
+  std::string s = j.at(key).get<std::string>();
+  for (E v : values)
+    if (ToString(v) == s) return v;
+  return Status::InvalidArgument(std::string("unknown value '") + s + "' for option " + key);
+}
+
+json OptionsToJson(const ConceptModelOptions& o) {
+  return {{"classifier", ToString(o.classifier)}, {"kernel", ToString(o.kernel)},
+          {"weighting", ToString(o.weighting)},   {"combination", ToString(o.combination)},
+          {"weight_power", o.weight_power},       {"ridge", o.ridge},
+          {"class_balanced", o.class_balanced},   {"score_scale", o.score_scale}};
+}
+
+Result<ConceptModelOptions> OptionsFromJson(const json& j) {
+  ConceptModelOptions o;
+  auto classifier = ParseEnum(j, "classifier", {Classifier::kKernelRidge, Classifier::kLinearSvm});
+  auto kernel = ParseEnum(j, "kernel", {Kernel::kLinear, Kernel::kRbf});
+  auto weighting = ParseEnum(j, "weighting", {ContextWeighting::kCorrelation, ContextWeighting::kKappa,
+                                              ContextWeighting::kAuc, ContextWeighting::kUniform});
+  auto combination = ParseEnum(j, "combination", {Combination::kAverageScores, Combination::kSumKernels});
+  if (!classifier.ok()) return classifier.status();
+  if (!kernel.ok()) return kernel.status();
+  if (!weighting.ok()) return weighting.status();
+  if (!combination.ok()) return combination.status();
+  o.classifier = *classifier;
+  o.kernel = *kernel;
+  o.weighting = *weighting;
+  o.combination = *combination;
+  o.weight_power = j.value("weight_power", o.weight_power);
+  o.ridge = j.value("ridge", o.ridge);
+  o.class_balanced = j.value("class_balanced", o.class_balanced);
+  o.score_scale = j.value("score_scale", o.score_scale);
+  return o;
+}
+
+}  // namespace
+
+std::string ToString(Kernel k) { return k == Kernel::kLinear ? "linear" : "rbf"; }
+std::string ToString(Classifier c) { return c == Classifier::kKernelRidge ? "kernel_ridge" : "linear_svm"; }
+std::string ToString(ContextWeighting w) {
+  switch (w) {
+    case ContextWeighting::kKappa: return "kappa";
+    case ContextWeighting::kAuc: return "auc";
+    case ContextWeighting::kUniform: return "uniform";
+    case ContextWeighting::kCorrelation: return "correlation";
+  }
+  return "correlation";
+}
+std::string ToString(Combination c) { return c == Combination::kAverageScores ? "average_scores" : "sum_kernels"; }
+
+Status ConceptStore::Save(const std::string& path) const {
+  json contexts = json::array();
+  for (const ContextFeatures& c : cache_->contexts()) contexts.push_back(c.name);
+  json predicates = json::object();
+  for (const auto& [word, model] : models_) {
+    json labels = json::array();
+    for (const auto& [oidx, v] : model.labels()) labels.push_back({oidx, v.positive, v.negative});
+    json confidence = json::array();
+    for (const auto& [oidx, c] : model.classifier_confidence()) confidence.push_back({oidx, c});
+    predicates[word] = {{"labels", labels},
+                        {"trained", model.trained()},
+                        {"weights", model.context_weights()},
+                        {"confidence", confidence}};
+  }
+  json doc = {{"magic", kMagic},        {"version", kVersion},     {"options", OptionsToJson(options_)},
+              {"contexts", contexts},   {"predicates", predicates}, {"synonyms", synonyms_}};
+  // Written beside the target and renamed, so a crash never leaves half a model.
+  std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::trunc);
+    if (!out) return Status::IoError(tmp + ": cannot open for writing");
+    out << doc.dump() << "\n";
+    if (!out) return Status::IoError(tmp + ": write failed");
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) return Status::IoError(path + ": cannot rename " + tmp);
+  return Status::Ok();
+}
+
+Result<ConceptStore> ConceptStore::Load(const std::string& path, std::shared_ptr<const ContextCache> cache) {
+  std::ifstream in(path);
+  if (!in) return Status::IoError(path + ": cannot open file");
+  json doc = json::parse(in, nullptr, /*allow_exceptions=*/false);
+  if (doc.is_discarded() || !doc.is_object()) return Status::Corruption(path + ": not a JSON concept-model file");
+  if (doc.value("magic", "") != kMagic) return Status::Corruption(path + ": not a concept-model file (bad magic)");
+  if (!doc.contains("version") || !doc["version"].is_number_integer())
+    return Status::Corruption(path + ": missing version");
+  int version = doc["version"].get<int>();
+  if (version > kVersion)
+    return Status::Unsupported(path + ": concept-model file version " + std::to_string(version) +
+                               " is newer than this build reads (up to " + std::to_string(kVersion) + ")");
+  try {
+    auto options = OptionsFromJson(doc.value("options", json::object()));
+    if (!options.ok()) return Status::Corruption(path + ": " + options.status().message());
+    ConceptStore store(std::move(cache), *options);
+    std::vector<std::string> contexts = doc.at("contexts").get<std::vector<std::string>>();
+    std::vector<std::string> ours;
+    for (const ContextFeatures& c : store.cache_->contexts()) ours.push_back(c.name);
+    const bool same_contexts = contexts == ours;
+    for (const auto& [word, p] : doc.at("predicates").items()) {
+      ConceptModel model;
+      for (const json& l : p.at("labels")) {
+        int oidx = l.at(0).get<int>();
+        if (store.cache_->Index(oidx) < 0)
+          return Status::Corruption(path + ": predicate '" + word + "' has a label for unknown object " + std::to_string(oidx));
+        model.SetVotes(oidx, {l.at(1).get<int>(), l.at(2).get<int>()});
+      }
+      if (same_contexts) {
+        std::map<int, double> confidence;
+        for (const json& c : p.at("confidence")) confidence[c.at(0).get<int>()] = c.at(1).get<double>();
+        model.Restore(p.at("trained").get<bool>(), ours, p.at("weights").get<std::vector<double>>(),
+                      std::move(confidence));
+      } else {
+        model.Train(*store.cache_, store.options_);  // features changed: relearn from the labels
+      }
+      store.models_[word] = std::move(model);
+    }
+    const json synonyms = doc.value("synonyms", json::object());
+    for (const auto& [word, of] : synonyms.items()) {
+      std::string target = of.get<std::string>();
+      if (!store.models_.count(target))
+        return Status::Corruption(path + ": synonym '" + word + "' of unknown predicate '" + target + "'");
+      store.synonyms_[word] = target;
+    }
+    return store;
+  } catch (const json::exception& e) {
+    // Wrong JSON types inside a well-formed file: a corrupt model, reported as a value.
+    return Status::Corruption(path + ": malformed concept-model file: " + e.what());
+  }
+}
+
+}  // namespace gda::perception
