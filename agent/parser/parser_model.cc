@@ -1,0 +1,64 @@
+#include "agent/parser/parser_model.h"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "agent/util/strings.h"
+
+namespace gda::parser {
+
+Result<ParserModel> ParserModel::LoadSeed(const std::string& data_dir) {
+  Result<Lexicon> lex =
+      Lexicon::LoadSeed(data_dir + "/parsing/ont.lex", data_dir + "/parsing/lex_bare_nouns.txt");
+  if (!lex.ok()) return lex.status();
+  ParserModel m;
+  m.lexicon = std::make_unique<Lexicon>(std::move(*lex));
+  m.weights = Weights::WithPriors();
+  return m;
+}
+
+Result<ParserModel> ParserModel::Load(const std::string& dir) {
+  std::ifstream manifest(dir + "/MODEL");
+  if (!manifest) return Status::IoError("cannot open " + dir + "/MODEL (not a parser model directory?)");
+  std::string magic;
+  int version = 0;
+  manifest >> magic >> version;
+  if (magic != kMagic) return Status::Corruption(dir + "/MODEL: not a gda parser model (bad magic)");
+  if (version > kVersion) {
+    return Status::Unsupported(dir + "/MODEL: model version " + std::to_string(version) +
+                               " is newer than this gda (reads up to " + std::to_string(kVersion) + ")");
+  }
+  if (version < 1) return Status::Corruption(dir + "/MODEL: bad version");
+  Result<semantics::Ontology> ont = semantics::Ontology::Load(dir + "/ontology.lex");
+  if (!ont.ok()) return ont.status();
+  ParserModel m;
+  m.lexicon = std::make_unique<Lexicon>(std::move(*ont));
+  GDA_RETURN_IF_ERROR(m.lexicon->LoadFile(dir + "/lexicon.lex"));
+  Result<Weights> w = Weights::Load(dir + "/weights.bin");
+  if (!w.ok()) return w.status();
+  m.weights = std::move(*w);
+  return m;
+}
+
+Status ParserModel::Save(const std::string& dir) const {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) return Status::IoError("cannot create " + dir + ": " + ec.message());
+  {
+    std::ofstream out(dir + "/MODEL", std::ios::trunc);
+    out << kMagic << " " << kVersion << "\n";
+    out << "entries " << lexicon->entries().size() << " induced " << lexicon->CountSource(EntrySource::kInduced)
+        << " weights " << weights.size() << "\n";
+    if (!out) return Status::IoError("cannot write " + dir + "/MODEL");
+  }
+  {
+    std::ofstream out(dir + "/ontology.lex", std::ios::trunc);
+    out << lexicon->ontology().ToString();
+    if (!out) return Status::IoError("cannot write " + dir + "/ontology.lex");
+  }
+  GDA_RETURN_IF_ERROR(lexicon->Save(dir + "/lexicon.lex"));
+  return weights.Save(dir + "/weights.bin");
+}
+
+}  // namespace gda::parser
