@@ -57,8 +57,9 @@ void ConceptModel::Train(const ContextCache& cache, const ConceptModelOptions& o
   std::vector<double> weights(n_ctx, 0.0);
   for (int c = 0; c < n_ctx; ++c) {
     const ContextFeatures& ctx = cache.contexts()[c];
-    ContextFit fit = options.classifier == Classifier::kLinearSvm ? FitLinearSvm(ctx, train, y, options)
-                                                                  : FitKernelRidge(ctx, train, y, options);
+    ContextFit fit = options.classifier == Classifier::kLinearSvm    ? FitLinearSvm(ctx, train, y, options)
+                     : options.classifier == Classifier::kTrialRidge ? FitTrialRidge(ctx, train, y, options)
+                                                                     : FitKernelRidge(ctx, train, y, options);
     double agreement = 0;
     if (options.weighting == ContextWeighting::kKappa) {
       std::vector<bool> decisions(fit.loo_scores.size());

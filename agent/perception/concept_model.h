@@ -17,6 +17,7 @@ namespace gda::perception {
 
 enum class Classifier {
   kKernelRidge,  // class-balanced kernel ridge per context, closed-form LOO (default)
+  kTrialRidge,   // linear kernel ridge with every trial a sample; an object's score is its trials' mean
   kLinearSvm,    // the paper's method: cv::ml::SVM, linear, C = 1, every trial a sample
 };
 

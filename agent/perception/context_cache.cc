@@ -44,6 +44,7 @@ ContextFeatures BuildContext(const world::FeatureContext& src, const std::vector
     ctx.object_means.row(j) = sum / ctx.trials;
   }
   ctx.linear_kernel = ctx.object_means * ctx.object_means.transpose() / ctx.dim;
+  ctx.trial_linear_kernel = ctx.trial_features * ctx.trial_features.transpose() / ctx.dim;
   // RBF bandwidth fixed a priori from the data alone: the median distance between
   // distinct objects, so every context's kernel has the same scale.
   Eigen::MatrixXd d2 = SquaredDistances(ctx.object_means);
@@ -70,6 +71,7 @@ ContextFeatures Pool(const std::string& name, const std::vector<ContextFeatures>
   pooled.object_means.resize(n, pooled.dim);
   pooled.linear_kernel = Eigen::MatrixXd::Zero(n, n);
   pooled.rbf_kernel = Eigen::MatrixXd::Zero(n, n);
+  pooled.trial_linear_kernel = Eigen::MatrixXd::Zero(members[0].trial_linear_kernel.rows(), members[0].trial_linear_kernel.cols());
   int col = 0;
   for (const ContextFeatures& m : members) {
     // Scaled so that every member adds the same amount to the pooled features' norm.
@@ -79,6 +81,7 @@ ContextFeatures Pool(const std::string& name, const std::vector<ContextFeatures>
     col += m.dim;
     pooled.linear_kernel += m.linear_kernel / members.size();
     pooled.rbf_kernel += m.rbf_kernel / members.size();
+    pooled.trial_linear_kernel += m.trial_linear_kernel / members.size();
   }
   return pooled;
 }

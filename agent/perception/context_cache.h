@@ -45,6 +45,8 @@ struct ContextFeatures {
   Eigen::MatrixXd linear_kernel;   // objects x objects: <m_i, m_j> / dim
   Eigen::MatrixXd rbf_kernel;      // objects x objects: exp(-|m_i - m_j|^2 / median distance^2)
 
+  Eigen::MatrixXd trial_linear_kernel;  // (objects*trials)^2: <x_r, x_s> / dim between single trials
+
   const Eigen::MatrixXd& KernelOf(Kernel k) const { return k == Kernel::kLinear ? linear_kernel : rbf_kernel; }
 };
 

@@ -77,6 +77,57 @@ ContextFit FitKernelRidgeOn(const Eigen::MatrixXd& k, const std::vector<int>& tr
 
 namespace {
 
+// Dual coefficients over the trials of `train`, class-balanced per object.
+Eigen::VectorXd SolveTrialRidge(const ContextFeatures& ctx, const std::vector<int>& train, const std::vector<int>& y,
+                                const ConceptModelOptions& options) {
+  const int t = ctx.trials;
+  const int n = static_cast<int>(train.size()) * t;
+  std::vector<double> w = ClassWeights(y, options.class_balanced);
+  Eigen::MatrixXd c(n, n);
+  Eigen::VectorXd target(n);
+  for (int i = 0; i < n; ++i) {
+    target(i) = y[i / t];
+    int ri = train[i / t] * t + i % t;
+    for (int j = 0; j < n; ++j) c(i, j) = ctx.trial_linear_kernel(ri, train[j / t] * t + j % t) + 1.0;
+    c(i, i) += options.ridge * t / w[i / t];  // each object's trials together weigh as one object
+  }
+  return c.llt().solve(target);
+}
+
+double PredictTrials(const ContextFeatures& ctx, const std::vector<int>& train, const Eigen::VectorXd& alpha, int object) {
+  const int t = ctx.trials;
+  double f = 0;
+  for (int r = 0; r < t; ++r)
+    for (Eigen::Index i = 0; i < alpha.size(); ++i)
+      f += alpha(i) * (ctx.trial_linear_kernel(object * t + r, train[i / t] * t + i % t) + 1.0);
+  return f / t;
+}
+
+}  // namespace
+
+ContextFit FitTrialRidge(const ContextFeatures& ctx, const std::vector<int>& train, const std::vector<int>& y,
+                         const ConceptModelOptions& options) {
+  const int n = static_cast<int>(train.size());
+  ContextFit fit;
+  fit.loo_scores.resize(n);
+  std::vector<int> rest_objects(n - 1), rest_y(n - 1);
+  for (int held = 0; held < n; ++held) {
+    for (int i = 0, r = 0; i < n; ++i) {
+      if (i == held) continue;
+      rest_objects[r] = train[i];
+      rest_y[r++] = y[i];
+    }
+    fit.loo_scores[held] = PredictTrials(ctx, rest_objects, SolveTrialRidge(ctx, rest_objects, rest_y, options), train[held]);
+  }
+  Eigen::VectorXd alpha = SolveTrialRidge(ctx, train, y, options);
+  const int all = static_cast<int>(ctx.object_means.rows());
+  fit.scores.resize(all);
+  for (int j = 0; j < all; ++j) fit.scores(j) = PredictTrials(ctx, train, alpha, j);
+  return fit;
+}
+
+namespace {
+
 // Trains a linear SVM on the trials of `objects` (dense indices) with classes `y`.
 cv::Ptr<cv::ml::SVM> TrainSvm(const ContextFeatures& ctx, const std::vector<int>& objects, const std::vector<int>& y,
                               bool balanced) {

@@ -28,6 +28,10 @@ ContextFit FitKernelRidge(const ContextFeatures& ctx, const std::vector<int>& tr
 // The same on any object-by-object kernel (e.g. a weighted sum of contexts').
 ContextFit FitKernelRidgeOn(const Eigen::MatrixXd& kernel, const std::vector<int>& train, const std::vector<int>& y,
                             const ConceptModelOptions& options);
+// Linear kernel ridge on single trials (5 per object): within-object variation
+// counts as noise, which shrinks the directions in which trials of one object differ.
+ContextFit FitTrialRidge(const ContextFeatures& ctx, const std::vector<int>& train, const std::vector<int>& y,
+                         const ConceptModelOptions& options);
 // The paper's classifier: OpenCV's linear C-SVM with every trial a sample; an
 // object's score is 2 * (fraction of its trials predicted positive) - 1; LOO by
 // retraining once per held-out object.

@@ -12,6 +12,9 @@
 #include <string>
 #include <vector>
 
+#include <algorithm>
+
+#include "agent/perception/concept_store.h"
 #include "agent/perception/context_cache.h"
 #include "agent/perception/evaluation.h"
 #include "agent/perception/label_set.h"
@@ -31,7 +34,7 @@ int main(int argc, char** argv) {
     auto next = [&]() -> std::string { return i + 1 < argc ? argv[++i] : ""; };
     if (a == "--folds") { std::string v = next(); cv.folds = v == "loo" ? 0 : std::atoi(v.c_str()); }
     else if (a == "--repeats") cv.repeats = std::atoi(next().c_str());
-    else if (a == "--classifier") opt.classifier = next() == "svm" ? Classifier::kLinearSvm : Classifier::kKernelRidge;
+    else if (a == "--classifier") { std::string v = next(); opt.classifier = v == "svm" ? Classifier::kLinearSvm : v == "trial" ? Classifier::kTrialRidge : Classifier::kKernelRidge; }
     else if (a == "--kernel") opt.kernel = next() == "linear" ? Kernel::kLinear : Kernel::kRbf;
     else if (a == "--weighting") { std::string v = next(); opt.weighting = v == "kappa" ? ContextWeighting::kKappa : v == "uniform" ? ContextWeighting::kUniform : v == "corr" ? ContextWeighting::kCorrelation : ContextWeighting::kAuc; }
     else if (a == "--power") opt.weight_power = std::atof(next().c_str());
@@ -63,5 +66,24 @@ int main(int argc, char** argv) {
     std::printf("cv=%s %s (%.1f s)\n", cv.folds == 0 ? "loo-pooled" : (std::to_string(cv.folds) + "fold-x" + std::to_string(cv.repeats)).c_str(),
                 report.SummaryLine().c_str(), std::chrono::duration<double>(c1 - c0).count());
   }
+  // Online learning: a store trained on all 81 predicates of the 24 annotated
+  // objects; each step adds one label for one predicate (cycling over the
+  // predicates and the 8 test objects) and retrains that predicate.
+  auto shared = std::make_shared<const ContextCache>(std::move(*cache));
+  ConceptStore store(shared, opt);
+  if (Status s = store.AddLabels(labels); !s.ok()) { std::fprintf(stderr, "%s\n", s.message().c_str()); return 1; }
+  std::vector<std::string> preds = store.Predicates();
+  std::vector<int> test = world->objects().InSplit("test");
+  std::vector<double> ms;
+  for (int step = 0; step < 200; ++step) {
+    const std::string& p = preds[step % preds.size()];
+    auto s0 = std::chrono::steady_clock::now();
+    Status s = store.AddLabel(p, test[step % test.size()], step % 3 == 0);
+    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - s0).count());
+    if (!s.ok()) { std::fprintf(stderr, "%s\n", s.message().c_str()); return 1; }
+  }
+  std::sort(ms.begin(), ms.end());
+  std::printf("online add-one-label+retrain (24-25 labelled objects, %d contexts, %zu samples): p50=%.3f ms p99=%.3f ms max=%.3f ms\n",
+              shared->num_contexts(), ms.size(), ms[ms.size() / 2], ms[ms.size() * 99 / 100], ms.back());
   return 0;
 }
