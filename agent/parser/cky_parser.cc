@@ -168,6 +168,12 @@ class ChartBuilder {
     return w_.Dot(feats_);
   }
 
+  bool IsEntityPredicate(semantics::TypeId t) const {
+    const semantics::TypeTable& types = pool_.types();
+    if (t == types.truth()) return true;
+    return types.IsFunction(t) && !types.IsFunction(types.Arg(t)) && types.Ret(t) == types.truth();
+  }
+
   TermId Compose(TermId f, TermId g) {
     // lambda c. f(g(c)); chart terms are closed, so one variable serves all.
     semantics::TypeId gt = pool_.type(g);
@@ -195,7 +201,9 @@ class ChartBuilder {
           case Rule::kForwardCompose: t = Compose(l.term, r.term); break;
           case Rule::kBackwardCompose: t = Compose(r.term, l.term); break;
           case Rule::kMerge:
-            if (pool_.type(l.term) == pool_.type(r.term) && l.canonical != r.canonical) {
+            // Only truth values and predicates over entities conjoin.
+            if (pool_.type(l.term) == pool_.type(r.term) && l.canonical != r.canonical &&
+                IsEntityPredicate(pool_.type(l.term))) {
               t = pool_.And({l.term, r.term});
             }
             break;

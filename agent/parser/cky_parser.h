@@ -24,14 +24,14 @@ class SimilarityIndex;
 
 struct ParseOptions {
   int k = 10;                 // analyses returned in parses()
-  int cell_beam = 16;         // items kept per span
+  int cell_beam = 12;         // items kept per span
   int64_t max_work = 200000;  // combination attempts per utterance
   double max_millis = 500;    // wall-clock bound per utterance
   int max_tokens = 40;        // longer input is refused with InvalidArgument
   // Unknown tokens borrow the entries of up to this many similar lexicon words
   // whose similarity is at least min_similarity.
   int max_neighbours = 3;
-  float min_similarity = 0.6f;
+  float min_similarity = 0.75f;
   // When set (sorted), items whose meaning mentions another constant are
   // dropped: training uses the gold form's constants to find its derivation.
   const std::vector<semantics::ConstId>* allowed_constants = nullptr;

@@ -92,8 +92,10 @@ void SemanticPairs(const TermPool& pool, TermId t, FeatureVector* out, int depth
   const semantics::TermNode& n = pool.node(t);
   if (n.kind == TermKind::kApply && pool.kind(pool.child(t, 0)) == TermKind::kConstant) {
     uint64_t pred = HeadHash(pool, pool.child(t, 0));
+    // Arguments of a commutative predicate have no position.
+    bool commutative = pool.ontology().constant(pool.node(pool.child(t, 0)).sym).commutative;
     for (uint32_t k = 1; k < n.count; ++k) {
-      out->push_back({feature::SemanticKey(pred, k, HeadHash(pool, pool.child(t, k))), 1.0f});
+      out->push_back({feature::SemanticKey(pred, commutative ? 0 : k, HeadHash(pool, pool.child(t, k))), 1.0f});
     }
   }
   for (uint32_t k = 0; k < n.count; ++k) SemanticPairs(pool, pool.child(t, k), out, depth + 1);

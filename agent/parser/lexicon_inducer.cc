@@ -110,6 +110,7 @@ Result<std::vector<LexicalEntry>> LexiconInducer::Induce(const std::vector<std::
 
   std::vector<LexicalEntry> extra;
   std::unordered_set<std::string> extra_lines;
+  std::unordered_set<std::string> tried;
   ParseOptions popt = parse_options_;
   popt.allowed_constants = &allowed;
   popt.k = 1 << 20;
@@ -150,14 +151,22 @@ Result<std::vector<LexicalEntry>> LexiconInducer::Induce(const std::vector<std::
                          if (ua != ub) return ua > ub;
                          return a.find(" :- ") < b.find(" :- ");
                        });
-      for (const std::string& line : search.candidates) {
-        if (static_cast<int>(new_lines.size()) >= options_.max_candidates) break;
-        new_lines.push_back(line);
+      // Single-word entries first; longer surfaces only when those are spent,
+      // so "mal :- NP : m" wins over "give mal :- M/NP : ...".
+      for (int pass = 0; pass < 2 && new_lines.empty(); ++pass) {
+        for (const std::string& line : search.candidates) {
+          if (static_cast<int>(new_lines.size()) >= options_.max_candidates) break;
+          bool single = line.find(' ') == line.find(" :- ");
+          if (single != (pass == 0)) continue;
+          if (tried.count(line)) continue;
+          tried.insert(line);
+          new_lines.push_back(line);
+        }
       }
       if (round == 0) {
         for (const std::string& tok : tokens) {
           if (lex.HasWord(tok)) continue;
-          for (const std::string& ent : entities) new_lines.push_back(tok + " :- NP : " + ent);
+          for (const std::string& ent : entities) new_lines.insert(new_lines.begin(), tok + " :- NP : " + ent);
         }
       }
     }  // the parse's overlay is gone; the lexicon's pool may grow again

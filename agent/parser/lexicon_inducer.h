@@ -23,7 +23,7 @@ struct InductionOptions {
   int max_entry_tokens = 2;   // longest surface of a new entry
   int max_depth = 10;         // nesting of reverse-application steps
   int max_candidates = 16;    // candidates tried per round
-  int max_rounds = 3;         // rounds of propose-and-reparse (new senses per utterance)
+  int max_rounds = 4;         // rounds of propose-and-reparse (new senses per utterance)
   int64_t max_steps = 20000;  // bound on search steps per round
 };
 

@@ -14,6 +14,12 @@ uint64_t Mix(uint64_t h, uint64_t v) {
   return z ^ (z >> 31);
 }
 
+uint64_t NameHash(const std::string& s) {
+  uint64_t h = 1469598103934665603ULL;
+  for (unsigned char c : s) h = (h ^ c) * 1099511628211ULL;
+  return h;
+}
+
 }  // namespace
 
 TermPool::TermPool(Ontology* ontology) : ontology_(ontology) {}
@@ -61,6 +67,7 @@ VarId TermPool::InternVar(std::string_view name) {
   }
   VarId id = base_vars_ + static_cast<VarId>(var_names_.size());
   var_names_.push_back(key);
+  var_hashes_.push_back(NameHash(key));
   var_index_.emplace(key, id);
   return id;
 }
@@ -68,7 +75,13 @@ VarId TermPool::InternVar(std::string_view name) {
 VarId TermPool::FreshVar(std::string_view hint) {
   VarId id = base_vars_ + static_cast<VarId>(var_names_.size());
   var_names_.push_back(std::string(hint) + "_" + std::to_string(++fresh_counter_));
+  var_hashes_.push_back(NameHash(var_names_.back()));
   return id;
+}
+
+uint64_t TermPool::VarHash(VarId v) const {
+  if (v < base_vars_) return base_->VarHash(v);
+  return var_hashes_[v - base_vars_];
 }
 
 const std::string& TermPool::VarName(VarId v) const {
@@ -98,7 +111,8 @@ TermId TermPool::FindLocal(uint64_t hash, TermKind kind, TypeId type, int32_t sy
 
 TermId TermPool::Intern(TermKind kind, TypeId type, int32_t sym, TypeId aux, const TermId* kids, uint32_t n) {
   uint64_t h = Mix(static_cast<uint64_t>(kind) + 1, static_cast<uint64_t>(type));
-  h = Mix(h, static_cast<uint64_t>(static_cast<uint32_t>(sym)));
+  bool named = kind == TermKind::kVariable || kind == TermKind::kLambda;
+  h = Mix(h, named ? VarHash(sym) : static_cast<uint64_t>(static_cast<uint32_t>(sym)));
   h = Mix(h, static_cast<uint64_t>(static_cast<uint32_t>(aux)));
   for (uint32_t k = 0; k < n; ++k) h = Mix(h, node(kids[k]).hash);
   for (const TermPool* p = this; p != nullptr; p = p->base_) {

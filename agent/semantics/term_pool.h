@@ -68,6 +68,10 @@ class TermPool {
   // A variable distinct from every variable seen so far; `hint` seeds its name.
   VarId FreshVar(std::string_view hint);
   const std::string& VarName(VarId v) const;
+  // A hash of the variable's name: the same in every pool, so node hashes
+  // (and the canonical order of commutative arguments) do not depend on which
+  // pool interned a variable first.
+  uint64_t VarHash(VarId v) const;
 
   // ---- construction; each returns kNoTerm when the types do not fit.
   TermId Const(semantics::ConstId c);
@@ -124,6 +128,7 @@ class TermPool {
   std::vector<uint32_t> fvs_;
   std::unordered_map<uint64_t, TermId> index_;  // hash -> first node, chained by `next`
   std::vector<std::string> var_names_;
+  std::vector<uint64_t> var_hashes_;
   std::unordered_map<std::string, VarId> var_index_;
   uint64_t fresh_counter_ = 0;
   std::unordered_map<uint64_t, TermId> apply_memo_;

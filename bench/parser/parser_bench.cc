@@ -127,6 +127,7 @@ void Latency() {
   }
   std::vector<std::string> commands = SyntheticCommands(300, 12, 99);
   std::vector<double> ms;
+  std::vector<std::pair<double, std::string>> slow;
   int parsed = 0;
   for (int rep = 0; rep < 2; ++rep) {  // first pass warms caches
     ms.clear();
@@ -135,9 +136,12 @@ void Latency() {
       auto r = t.parser->Parse(c);
       ms.push_back(Seconds(start) * 1000);
       if (rep == 1 && r.ok() && !(*r)->parses().empty()) ++parsed;
+      if (rep == 1 && r.ok()) slow.emplace_back(ms.back(), c + " [work " + std::to_string((*r)->work()) + "]");
     }
   }
   std::sort(ms.begin(), ms.end());
+  std::sort(slow.rbegin(), slow.rend());
+  for (size_t i = 0; i < 3 && i < slow.size(); ++i) std::printf("  slowest: %.3f ms  %s\n", slow[i].first, slow[i].second.c_str());
   auto pct = [&](double q) { return ms[std::min(ms.size() - 1, static_cast<size_t>(q * ms.size()))]; };
   std::printf("parse latency, %zu commands of 12 tokens, lexicon %zu entries (%zu induced)%s: p50 %.3f ms, p90 %.3f ms, "
               "p99 %.3f ms, max %.3f ms; %d/%zu with a parse\n",

@@ -1,0 +1,82 @@
+#include "agent/parser/lexicon.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "agent/util/strings.h"
+
+namespace gda::parser {
+namespace {
+
+const std::string kData = GDA_TEST_DATA_DIR "/parsing/";
+
+Lexicon EmptyLexicon() {
+  return Lexicon(std::move(*semantics::Ontology::Load(kData + "ont.lex")));
+}
+
+class SeedLexiconRoundTrip : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(SeedLexiconRoundTrip, EveryEntryLineIsWrittenBackExactly) {
+  Lexicon lex = EmptyLexicon();
+  std::ifstream in(kData + GetParam());
+  std::string raw;
+  int n = 0;
+  while (std::getline(in, raw)) {
+    std::string line(Trim(raw));
+    if (line.empty() || line[0] == '#') continue;
+    Result<LexicalEntry> e = lex.ParseLine(line);
+    ASSERT_TRUE(e.ok()) << line << ": " << e.status().message();
+    EXPECT_EQ(lex.EntryLine(*e), line);
+    ++n;
+  }
+  EXPECT_GT(n, 100);
+}
+
+INSTANTIATE_TEST_SUITE_P(Seed, SeedLexiconRoundTrip, ::testing::Values("lex_bare_nouns.txt", "lex_nouns_adjs.txt"));
+
+TEST(Lexicon, LoadsTheOriginalsQuirks) {
+  Result<Lexicon> lex = Lexicon::LoadSeed(kData + "ont.lex", kData + "lex_bare_nouns.txt");
+  ASSERT_TRUE(lex.ok()) << lex.status().message();
+  bool bottom_m = false;
+  for (size_t id : *lex->EntriesStartingWith("bottom")) {
+    bottom_m |= lex->EntryLine(id) == "bottom :- M : south";  // the original's mistake
+  }
+  EXPECT_TRUE(bottom_m);
+  EXPECT_TRUE(lex->HasWord("'s"));
+  EXPECT_FALSE(lex->HasWord("mal"));
+}
+
+TEST(Lexicon, ErrorsNameFileAndLine) {
+  Lexicon lex = EmptyLexicon();
+  Status s = lex.LoadText("# c\nyes :- C : yes\nfoo :- N/ : foo\n", "x.lex", EntrySource::kSeed);
+  EXPECT_NE(s.message().find("x.lex:3: category 'N/'"), std::string::npos) << s.message();
+  s = lex.LoadText("can :- N : tin\n", "y.lex", EntrySource::kSeed);
+  EXPECT_NE(s.message().find("y.lex:1: term 'tin': unknown constant"), std::string::npos) << s.message();
+  s = lex.LoadText("can N : can\n", "z.lex", EntrySource::kSeed);
+  EXPECT_NE(s.message().find("z.lex:1: expected 'surface :- Category : semantics'"), std::string::npos);
+  s = lex.LoadText(" :- N : can\n", "w.lex", EntrySource::kSeed);
+  EXPECT_FALSE(s.ok());
+  s = lex.LoadText("x :- N : \n", "w.lex", EntrySource::kSeed);
+  EXPECT_FALSE(s.ok());
+}
+
+TEST(Lexicon, MultiWordSurfacesAndInducedSectionRoundTrip) {
+  Lexicon lex = EmptyLexicon();
+  ASSERT_TRUE(lex.LoadText("next to :- PP/NP : lambda x:l.(x)\n", "a", EntrySource::kSeed).ok());
+  ASSERT_TRUE(lex.LoadText("mal :- NP : m\n", "b", EntrySource::kInduced).ok());
+  EXPECT_EQ(lex.entry(0).tokens, (std::vector<std::string>{"next", "to"}));
+  std::string text = lex.ToText();
+  EXPECT_EQ(text, "next to :- PP/NP : lambda x:l.(x)\n\n# induced\nmal :- NP : m\n");
+  Lexicon again = EmptyLexicon();
+  ASSERT_TRUE(again.LoadText(text, "c", EntrySource::kSeed).ok());
+  EXPECT_EQ(again.CountSource(EntrySource::kInduced), 1u);
+  EXPECT_EQ(again.ToText(), text);
+  // Adding an identical entry is a no-op.
+  EXPECT_EQ(lex.Add(*lex.ParseLine("mal :- NP : m")), 1u);
+  EXPECT_EQ(lex.entries().size(), 2u);
+}
+
+}  // namespace
+}  // namespace gda::parser
