@@ -12,7 +12,13 @@ std::vector<std::unique_ptr<Command>> AllCommands() {
   // One line per subcommand, in the order `gda --help` lists them.
   GDA_REGISTER(ServeCommand);
   GDA_REGISTER(WorldCommand);
+  GDA_REGISTER(GroundCommand);
+  GDA_REGISTER(PhaseCommand);
+  GDA_REGISTER(ExportCommand);
   GDA_REGISTER(EvalPerceptionCommand);
+  GDA_REGISTER(ParseCommand);
+  GDA_REGISTER(SimilarCommand);
+  GDA_REGISTER(TrainParserCommand);
   return all;
 }
 

@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include <csignal>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -10,8 +11,8 @@
 #include "server/cli/command.h"
 #include "server/cli/commands.h"
 #include "server/cli/world_flags.h"
-#include "server/http/http_server.h"
-#include "server/store/database.h"
+#include "agent/dialog/dialog.h"
+#include "server/hit/hit_app.h"
 #include "server/store/migrations.h"
 
 namespace gda::cli {
@@ -22,34 +23,33 @@ class ServeCommand : public Command {
   std::string Synopsis() const override { return "gda serve [--port N] [--host ADDR] [--data-dir DIR]"; }
   std::string Summary() const override { return "run the HIT service (HTTP and WebSocket) on the built-in world"; }
   void DefineFlags(FlagSet& flags) override {
-    flags.Add("host", &http_.host, "address to listen on (loopback by default; put a TLS proxy in front)");
-    flags.Add("port", &http_.port, "TCP port; 0 picks a free one and prints it");
-    flags.Add("threads", &http_.threads, "I/O threads");
-    flags.Add("data-dir", &data_dir_, "where the SQLite database (gda.sqlite3) and agent snapshots live");
-    flags.Add("web-dir", &web_dir_, "the HIT page (HTML, CSS, JavaScript)");
-    flags.Add("migrations-dir", &migrations_dir_, "schema migrations NNNN_name.sql (env GDA_MIGRATIONS_DIR)");
+    flags.Add("host", &options_.http.host, "address to listen on (loopback by default; put a TLS proxy in front)");
+    flags.Add("port", &options_.http.port, "TCP port; 0 picks a free one and prints it");
+    flags.Add("threads", &options_.http.threads, "I/O threads");
+    flags.Add("agent-threads", &options_.hit.pool_threads, "threads that run agent turns, off the I/O threads");
+    flags.Add("data-dir", &options_.data_dir, "where gda.sqlite3, the completion-code secret and snapshots live");
+    flags.Add("web-dir", &options_.web_dir, "the HIT page (HTML, CSS, JavaScript)");
+    flags.Add("migrations-dir", &options_.migrations_dir, "schema migrations NNNN_name.sql (env GDA_MIGRATIONS_DIR)");
+    flags.Add("admin-token", &options_.admin_token, "bearer token of the admin API /admin/api/ (env GDA_ADMIN_TOKEN); empty: off");
+    flags.Add("pilot", &pilot_, "allow the standalone pilot mode (no MTurk parameters; shows a completion code)");
+    flags.Add("ws-idle-timeout", &options_.websocket.idle_timeout_s, "seconds without traffic before a WebSocket closes (pings at half)");
+    flags.Add("ws-rate", &options_.websocket.messages_per_second, "messages per second per connection (burst: 3 s worth)");
     world_.Define(flags);
   }
 
   int Run() override {
     auto world = world_.Load();
     if (!world.ok()) return 1;
-    std::error_code ec;
-    std::filesystem::create_directories(data_dir_, ec);
-    if (ec) {
-      spdlog::error("cannot create --data-dir {}: {}", data_dir_, ec.message());
-      return 1;
-    }
-    const std::string db_path = std::filesystem::absolute(data_dir_ + "/gda.sqlite3").lexically_normal().string();
-    auto db = store::Database::Open(db_path);
-    if (!db.ok()) return Fail(db.status());
-    auto migrations = store::ReadMigrations(migrations_dir_);
-    if (!migrations.ok()) return Fail(migrations.status());
-    int applied = 0, version = 0;
-    if (Status s = store::ApplyMigrations(**db, *migrations, &applied, &version); !s.ok()) return Fail(s);
-    auto start = (*db)->Prepare("INSERT INTO server_starts(version, world_dir) VALUES (?, ?)");
-    if (!start.ok()) return Fail(start.status());
-    if (Status s = start->Bind(1, std::string("0.1.0")).Bind(2, world_.paths.data_dir).Run(); !s.ok()) return Fail(s);
+    if (options_.admin_token.empty())
+      if (const char* t = std::getenv("GDA_ADMIN_TOKEN")) options_.admin_token = t;
+    options_.hit.allow_pilot = pilot_;
+
+    // THE AGENT PLUGS IN HERE: return the loaded dialog::Agent for a snapshot id
+    // (owned by this function, alive until the server has stopped; nullptr for an
+    // unknown id). Until the agent lands (issue 5) there is none: dialog phases
+    // show "agent not ready", init phases run without an agent.
+    hit::AgentProvider agents = [](const std::string& snapshot_id) -> const dialog::Agent* { return nullptr; };
+    options_.agent_ready = false;
 
     // Block the stop signals before any thread starts so that only sigwait sees them.
     sigset_t stop_signals;
@@ -58,27 +58,17 @@ class ServeCommand : public Command {
     sigaddset(&stop_signals, SIGTERM);
     pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
 
-    http::HttpServer server(http_);
-    nlohmann::json summary = world->Summary();
-    server.Route("GET", "/healthz", [summary](const http::HttpRequest&) {
-      nlohmann::json j = {{"status", "ok"}, {"agent_ready", false}, {"rooms", summary["rooms"]},
-                          {"objects", summary["objects"]}};
-      return http::HttpResponse::Json(j.dump() + "\n");
-    });
-    server.ServeFolder("/maps/", world_.paths.data_dir + "/office/maps");
-    server.ServeFolder("/people/", world_.paths.data_dir + "/office/people");
-    server.ServeFolder("/", web_dir_);
-    if (Status s = server.Start(); !s.ok()) return Fail(s);
-
-    spdlog::info("database {} (schema version {}, {} migration(s) applied)", db_path, version, applied);
-    std::cout << "gda serve: listening on http://" << http_.host << ":" << server.port() << "/ ; data dir "
-              << std::filesystem::absolute(data_dir_).lexically_normal().string() << " ; database " << db_path
-              << std::endl;
+    auto app = hit::HitApp::Start(options_, *world, agents);
+    if (!app.ok()) return Fail(app.status());
+    spdlog::info("database {} (schema version {}, {} migration(s) applied)", (*app)->db_path(),
+                 (*app)->schema_version(), (*app)->migrations_applied());
+    std::cout << "gda serve: listening on http://" << options_.http.host << ":" << (*app)->port() << "/ ; data dir "
+              << std::filesystem::absolute(options_.data_dir).lexically_normal().string() << " ; database "
+              << (*app)->db_path() << std::endl;
     int sig = 0;
     sigwait(&stop_signals, &sig);
     spdlog::info("signal {}: stopping", sig);
-    server.Stop();
-    server.Wait();
+    app->reset();
     return 0;
   }
 
@@ -88,10 +78,13 @@ class ServeCommand : public Command {
     return 1;
   }
 
-  http::HttpServerOptions http_;
-  std::string data_dir_ = "var";
-  std::string web_dir_ = std::string(GDA_SOURCE_DIR) + "/web";
-  std::string migrations_dir_ = store::DefaultMigrationsDir();
+  hit::HitAppOptions options_ = [] {
+    hit::HitAppOptions o;
+    o.web_dir = std::string(GDA_SOURCE_DIR) + "/web";
+    o.migrations_dir = store::DefaultMigrationsDir();
+    return o;
+  }();
+  bool pilot_ = true;
   WorldFlags world_;
 };
 

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "agent/util/strings.h"
+#include "server/http/websocket_session.h"
 
 namespace gda::http {
 
@@ -26,9 +27,17 @@ struct Route {
   HttpHandler handler;
 };
 
+struct WebSocketRoute {
+  std::string path;
+  std::shared_ptr<WebSocketHandler> handler;
+  WebSocketOptions options;
+};
+
 struct HttpServerImpl {
   HttpServerOptions options;
   std::vector<Route> routes;
+  std::vector<Route> prefix_routes;
+  std::vector<WebSocketRoute> websockets;
   std::vector<StaticFiles> folders;
   asio::io_context ioc;
   tcp::acceptor acceptor{ioc};
@@ -36,6 +45,7 @@ struct HttpServerImpl {
   int bound_port = 0;
 
   HttpResponse Dispatch(const HttpRequest& req) const;
+  const WebSocketRoute* FindWebSocket(const HttpRequest& req) const;
   void DoAccept();
 };
 
@@ -95,6 +105,12 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
     if (q != std::string::npos) req.query = ParseQuery(target.substr(q + 1));
     for (const auto& field : msg) req.headers[ToLower(std::string(field.name_string()))] = std::string(field.value());
     req.body = msg.body();
+    if (const WebSocketRoute* ws = server_.FindWebSocket(req)) {
+      beast::error_code ec2;
+      auto ep = stream_.socket().remote_endpoint(ec2);
+      if (!ec2) req.headers["x-gda-remote"] = ep.address().to_string();
+      return StartWebSocketSession(std::move(stream_), parser_->release(), std::move(req), ws->handler, ws->options);
+    }
     HttpResponse res;
     try {
       res = server_.Dispatch(req);
@@ -134,11 +150,23 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
 
 }  // namespace
 
+const WebSocketRoute* HttpServerImpl::FindWebSocket(const HttpRequest& req) const {
+  if (req.method != "GET") return nullptr;
+  auto upgrade = req.headers.find("upgrade");
+  if (upgrade == req.headers.end() || ToLower(upgrade->second) != "websocket") return nullptr;
+  for (const WebSocketRoute& w : websockets)
+    if (w.path == req.path) return &w;
+  return nullptr;
+}
+
 HttpResponse HttpServerImpl::Dispatch(const HttpRequest& req) const {
   for (const Route& r : routes)
     if (r.path == req.path && r.method == req.method) return r.handler(req);
   for (const Route& r : routes)
     if (r.path == req.path) return HttpResponse::Text("method not allowed\n", 405);
+  for (const Route& r : prefix_routes)
+    if (req.path.compare(0, r.path.size(), r.path) == 0 && (r.method == req.method || req.method == "HEAD"))
+      return r.handler(req);
   if (req.method == "GET" || req.method == "HEAD") {
     auto inm = req.headers.find("if-none-match");
     for (const StaticFiles& folder : folders)
@@ -164,6 +192,12 @@ HttpServer::~HttpServer() {
 
 void HttpServer::Route(const std::string& method, const std::string& path, HttpHandler handler) {
   impl_->routes.push_back({method, path, std::move(handler)});
+}
+void HttpServer::RoutePrefix(const std::string& method, const std::string& prefix, HttpHandler handler) {
+  impl_->prefix_routes.push_back({method, prefix, std::move(handler)});
+}
+void HttpServer::WebSocket(const std::string& path, std::shared_ptr<WebSocketHandler> handler, WebSocketOptions options) {
+  impl_->websockets.push_back({path, std::move(handler), options});
 }
 void HttpServer::ServeFolder(const std::string& prefix, const std::string& root) { impl_->folders.emplace_back(prefix, root); }
 

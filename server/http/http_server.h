@@ -12,6 +12,7 @@
 #include "agent/util/status.h"
 #include "server/http/http_types.h"
 #include "server/http/static_files.h"
+#include "server/http/websocket.h"
 
 namespace gda::http {
 
@@ -31,7 +32,11 @@ class HttpServer {
 
   // Exact match on method and path, e.g. ("GET", "/healthz").
   void Route(const std::string& method, const std::string& path, HttpHandler handler);
+  // Any path starting with `prefix`, e.g. ("GET", "/objects/"); tried after exact routes.
+  void RoutePrefix(const std::string& method, const std::string& prefix, HttpHandler handler);
   void ServeFolder(const std::string& prefix, const std::string& root);
+  // WebSocket upgrades of GET `path` go to `handler` (shared by all connections).
+  void WebSocket(const std::string& path, std::shared_ptr<WebSocketHandler> handler, WebSocketOptions options);
 
   // Binds and starts the I/O threads. Returns an error if the port is taken.
   Status Start();

@@ -1,2 +1,3 @@
-add_library(gda_store STATIC database.cc migrations.cc)
-target_link_libraries(gda_store PUBLIC gda_util SQLite::SQLite3)
+# The SQLite store: connection, migrations, the single writer, typed tables.
+add_library(gda_store STATIC database.cc migrations.cc store_writer.cc hit_tables.cc phase_tables.cc)
+target_link_libraries(gda_store PUBLIC gda_util SQLite::SQLite3 nlohmann_json::nlohmann_json Threads::Threads)

@@ -58,6 +58,13 @@ std::string Statement::ColumnText(int c) const {
   return t ? std::string(reinterpret_cast<const char*>(t), sqlite3_column_bytes(stmt_, c)) : std::string();
 }
 bool Statement::ColumnIsNull(int c) const { return sqlite3_column_type(stmt_, c) == SQLITE_NULL; }
+bool Statement::ColumnIsInteger(int c) const { return sqlite3_column_type(stmt_, c) == SQLITE_INTEGER; }
+bool Statement::ColumnIsReal(int c) const { return sqlite3_column_type(stmt_, c) == SQLITE_FLOAT; }
+int Statement::ColumnCount() const { return sqlite3_column_count(stmt_); }
+std::string Statement::ColumnName(int c) const {
+  const char* n = sqlite3_column_name(stmt_, c);
+  return n ? n : "";
+}
 
 Result<std::unique_ptr<Database>> Database::Open(const std::string& path) {
   sqlite3* db = nullptr;

@@ -34,6 +34,10 @@ class Statement {
   double ColumnDouble(int col) const;
   std::string ColumnText(int col) const;
   bool ColumnIsNull(int col) const;
+  bool ColumnIsInteger(int col) const;
+  bool ColumnIsReal(int col) const;
+  int ColumnCount() const;
+  std::string ColumnName(int col) const;
   const Status& status() const { return status_; }
 
  private:

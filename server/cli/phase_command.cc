@@ -1,0 +1,105 @@
+// `gda phase create|open|close|list`: the researchers' phases. A phase binds
+// the agent snapshot(s) it serves (one per condition; a worker is assigned one
+// at random), the task split, the nearby objects and the HIT shape.
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "agent/util/strings.h"
+#include "server/cli/command.h"
+#include "server/cli/commands.h"
+#include "server/cli/store_flags.h"
+#include "server/store/phase_tables.h"
+
+namespace gda::cli {
+
+class PhaseCommand : public Command {
+ public:
+  std::string Name() const override { return "phase"; }
+  std::string Synopsis() const override {
+    return "gda phase create|open|close|list [NAME] [--shape paper|random|init] [--split S] [--snapshot ID | "
+           "--condition NAME=SNAPSHOT ...] [--nearby 10,3,...]";
+  }
+  std::string Summary() const override { return "create, open, close and list the study's phases"; }
+  void DefineFlags(FlagSet& flags) override {
+    flags.AddPositional("action", &action_, "create, open, close or list");
+    flags.AddPositional("name", &name_, "the phase (not for list)", /*required=*/false);
+    flags.Add("shape", &phase_.shape, "paper: walk, deliver, relocate in order; random: one task; init: command + rephrasing, no dialog");
+    flags.Add("split", &phase_.split, "task split drawn from: init, train or test");
+    flags.Add("snapshot", &snapshot_, "the agent snapshot of a one-condition phase");
+    flags.Add("condition", &conditions_, "NAME=SNAPSHOT, repeatable: agent conditions a worker is drawn into (test phases)");
+    flags.Add("nearby", &nearby_, "comma-separated objects shown for concept questions (fold0 by default)");
+    flags.Add("max-turns", &phase_.max_turns, "worker turns before 'end task' is offered");
+    flags.Add("allow-repeat-workers", &allow_repeat_, "do not turn away workers of earlier assignments");
+    flags.Add("json", &json_, "list: print JSON");
+    store_.Define(flags);
+  }
+
+  int Run() override {
+    auto db = store_.Open();
+    if (!db.ok()) return Fail(db.status());
+    store::Database& d = **db;
+    if (action_ == "list") return List(d);
+    if (name_.empty()) return Fail(Status::InvalidArgument("phase " + action_ + " needs a NAME"));
+    if (action_ == "open" || action_ == "close") {
+      Status s = store::SetPhaseStatus(d, name_, action_ == "open" ? "open" : "closed");
+      if (!s.ok()) return Fail(s);
+      std::cout << "phase " << name_ << ": " << (action_ == "open" ? "open" : "closed") << "\n";
+      return 0;
+    }
+    if (action_ != "create") return Fail(Status::InvalidArgument("unknown action '" + action_ + "'; see --help"));
+    phase_.name = name_;
+    phase_.turn_away_repeat = !allow_repeat_;
+    for (const std::string& n : Split(nearby_, ',')) {
+      if (n.empty()) continue;
+      try {
+        phase_.nearby.push_back(std::stoi(n));
+      } catch (const std::exception&) {
+        return Fail(Status::InvalidArgument("--nearby: '" + n + "' is not an object index"));
+      }
+    }
+    for (const std::string& c : conditions_) {
+      size_t eq = c.find('=');
+      if (eq == std::string::npos) return Fail(Status::InvalidArgument("--condition wants NAME=SNAPSHOT, not '" + c + "'"));
+      phase_.conditions.push_back({c.substr(0, eq), c.substr(eq + 1)});
+    }
+    if (phase_.conditions.empty()) phase_.conditions.push_back({"default", snapshot_});
+    Status s = store::InsertPhase(d, phase_);
+    if (!s.ok()) return Fail(s);
+    std::cout << "phase " << name_ << ": created (" << phase_.shape << ", split " << phase_.split << ", "
+              << phase_.conditions.size() << " condition(s)); open it with `gda phase open " << name_ << "`\n";
+    return 0;
+  }
+
+ private:
+  int List(store::Database& d) {
+    auto phases = store::ListPhases(d);
+    if (!phases.ok()) return Fail(phases.status());
+    nlohmann::json all = nlohmann::json::array();
+    for (const store::PhaseRow& p : *phases) {
+      auto progress = store::PhaseProgress(d, p.name);
+      if (!progress.ok()) return Fail(progress.status());
+      nlohmann::json j = p.ToJson();
+      j["progress"] = *progress;
+      all.push_back(j);
+      if (!json_)
+        std::cout << p.name << "\t" << p.status << "\t" << p.shape << "\t" << p.split << "\t"
+                  << (*progress)["assignments"] << " started, " << (*progress)["submitted"] << " submitted\n";
+    }
+    if (json_) std::cout << all.dump(2) << "\n";
+    return 0;
+  }
+  static int Fail(const Status& s) {
+    std::cerr << "gda phase: " << s.message() << "\n";
+    return 1;
+  }
+
+  std::string action_, name_, snapshot_ = "seed", nearby_ = "10,3,27,7,18,2,20,17";
+  std::vector<std::string> conditions_;
+  bool allow_repeat_ = false, json_ = false;
+  store::PhaseRow phase_;
+  StoreFlags store_;
+};
+
+GDA_DEFINE_COMMAND_FACTORY(PhaseCommand)
+
+}  // namespace gda::cli

@@ -1,0 +1,36 @@
+// The researchers' HTTP API under /admin/api/, behind a bearer token
+// (Authorization: Bearer <token>): list phases with their progress, create,
+// open and close phases, verify a completion code. With no token configured
+// every call is refused. Handlers run on I/O threads and wait for the store
+// (admin calls are rare). Thread-safe.
+#ifndef GDA_SERVER_HIT_ADMIN_API_H_
+#define GDA_SERVER_HIT_ADMIN_API_H_
+
+#include <string>
+
+#include "server/http/http_server.h"
+#include "server/store/store_writer.h"
+
+namespace gda::hit {
+
+class AdminApi {
+ public:
+  AdminApi(store::StoreWriter& store, std::string token, std::string secret);
+  // Registers GET/POST /admin/api/phases, POST /admin/api/phases/open|close, GET /admin/api/verify.
+  void Register(http::HttpServer& server);
+
+ private:
+  // nullopt when authorized; otherwise the 401/403 to send.
+  std::optional<http::HttpResponse> Refuse(const http::HttpRequest& req) const;
+  http::HttpResponse ListPhases() const;
+  http::HttpResponse CreatePhase(const http::HttpRequest& req) const;
+  http::HttpResponse SetStatus(const http::HttpRequest& req, const std::string& status) const;
+  http::HttpResponse Verify(const http::HttpRequest& req) const;
+
+  store::StoreWriter& store_;
+  std::string token_, secret_;
+};
+
+}  // namespace gda::hit
+
+#endif  // GDA_SERVER_HIT_ADMIN_API_H_

@@ -1,0 +1,25 @@
+// The completion code a worker pastes back: "GDA-" and 20 hex digits of
+// HMAC-SHA256(secret, "gda-completion-v1|" assignmentId "|" workerId "|" hitId).
+// Researchers verify it later with the same secret; a worker cannot forge one
+// for another assignment. Also loads (or creates) the secret file.
+#ifndef GDA_SERVER_HIT_COMPLETION_CODE_H_
+#define GDA_SERVER_HIT_COMPLETION_CODE_H_
+
+#include <string>
+
+#include "agent/util/status.h"
+
+namespace gda::hit {
+
+std::string CompletionCode(const std::string& secret, const std::string& assignment_id, const std::string& worker_id,
+                           const std::string& hit_id);
+bool VerifyCompletionCode(const std::string& secret, const std::string& assignment_id, const std::string& worker_id,
+                          const std::string& hit_id, const std::string& code);
+
+// Reads the secret at `path`; creates it (32 random bytes from /dev/urandom,
+// hex, mode 0600) when missing. IoError when it can be neither read nor made.
+Result<std::string> LoadOrCreateSecret(const std::string& path);
+
+}  // namespace gda::hit
+
+#endif  // GDA_SERVER_HIT_COMPLETION_CODE_H_

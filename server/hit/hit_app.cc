@@ -1,0 +1,89 @@
+#include "server/hit/hit_app.h"
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "server/hit/completion_code.h"
+#include "server/hit/hit_plan.h"
+#include "server/store/migrations.h"
+
+namespace gda::hit {
+
+Result<std::unique_ptr<HitApp>> HitApp::Start(HitAppOptions options, const world::World& world, AgentProvider agents) {
+  std::unique_ptr<HitApp> app(new HitApp());
+  std::error_code ec;
+  std::filesystem::create_directories(options.data_dir, ec);
+  if (ec) return Status::IoError("cannot create --data-dir " + options.data_dir + ": " + ec.message());
+  app->db_path_ = std::filesystem::absolute(options.data_dir + "/gda.sqlite3").lexically_normal().string();
+  auto db = store::Database::Open(app->db_path_);
+  if (!db.ok()) return db.status();
+  auto migrations = store::ReadMigrations(options.migrations_dir);
+  if (!migrations.ok()) return migrations.status();
+  GDA_RETURN_IF_ERROR(store::ApplyMigrations(**db, *migrations, &app->migrations_applied_, &app->schema_version_));
+  auto start = (*db)->Prepare("INSERT INTO server_starts(version, world_dir) VALUES (?, ?)");
+  if (!start.ok()) return start.status();
+  GDA_RETURN_IF_ERROR(start->Bind(1, std::string("0.1.0")).Bind(2, world.paths().data_dir).Run());
+  if (options.hit.secret.empty()) {
+    auto secret = LoadOrCreateSecret(options.data_dir + "/secret");
+    if (!secret.ok()) return secret.status();
+    options.hit.secret = *secret;
+  }
+  app->store_ = std::make_unique<store::StoreWriter>(std::move(*db));
+  app->service_ = std::make_shared<HitService>(world, *app->store_, app->metrics_, std::move(agents), options.hit);
+  app->admin_ = std::make_unique<AdminApi>(*app->store_, options.admin_token, options.hit.secret);
+  app->thumbnails_ = std::make_unique<http::Thumbnails>("/objects/", world.paths().data_dir + "/ispy32/images");
+  app->server_ = std::make_unique<http::HttpServer>(options.http);
+  http::HttpServer& server = *app->server_;
+
+  nlohmann::json summary = world.Summary();
+  const bool agent_ready = options.agent_ready;
+  server.Route("GET", "/healthz", [summary, agent_ready](const http::HttpRequest&) {
+    nlohmann::json j = {{"status", "ok"}, {"agent_ready", agent_ready}, {"rooms", summary["rooms"]},
+                        {"objects", summary["objects"]}};
+    return http::HttpResponse::Json(j.dump() + "\n");
+  });
+  const std::string directory = Directory(world).dump();
+  server.Route("GET", "/api/world", [directory](const http::HttpRequest&) {
+    http::HttpResponse res = http::HttpResponse::Json(directory);
+    res.headers["Cache-Control"] = "public, max-age=300";
+    return res;
+  });
+  HitApp* self = app.get();
+  server.Route("GET", "/metrics", [self](const http::HttpRequest&) {
+    std::string text = self->metrics_.Render();
+    text += "# HELP gda_store_committed_total store jobs committed\n# TYPE gda_store_committed_total counter\n";
+    text += "gda_store_committed_total " + std::to_string(self->store_->committed()) + "\n";
+    text += "# HELP gda_store_transactions_total SQLite transactions (group commits)\n";
+    text += "# TYPE gda_store_transactions_total counter\ngda_store_transactions_total " +
+            std::to_string(self->store_->transactions()) + "\n";
+    return http::HttpResponse{200, "text/plain; version=0.0.4; charset=utf-8", text, {}};
+  });
+  server.RoutePrefix("GET", "/objects/", [self](const http::HttpRequest& req) { return self->thumbnails_->Serve(req); });
+  app->admin_->Register(server);
+  server.WebSocket("/ws", app->service_, options.websocket);
+  server.ServeFolder("/maps/", world.paths().data_dir + "/office/maps");
+  server.ServeFolder("/people/", world.paths().data_dir + "/office/people");
+  server.ServeFolder("/", options.web_dir);
+  GDA_RETURN_IF_ERROR(server.Start());
+  return app;
+}
+
+HitApp::~HitApp() {
+  Stop();
+  // Order matters: the I/O threads are stopped; the pool finishes (its sends
+  // queue on the stopped io_context harmlessly) while the store still runs;
+  // only then do the server (and its sessions) and the store go.
+  if (service_) service_->Shutdown();
+  server_.reset();
+  service_.reset();
+  store_.reset();
+}
+
+void HitApp::Stop() {
+  if (server_) {
+    server_->Stop();
+    server_->Wait();
+  }
+}
+
+}  // namespace gda::hit

@@ -1,0 +1,60 @@
+// HitApp is the whole HIT service assembled: the store (migrations applied,
+// one writer), the HTTP server with the page, pictures, thumbnails, /healthz,
+// /metrics, /api/world, the admin API and the WebSocket at /ws. `gda serve`
+// and the test server both build one; the agent comes in as an AgentProvider.
+// Start() is called once; Stop() is thread-safe.
+#ifndef GDA_SERVER_HIT_HIT_APP_H_
+#define GDA_SERVER_HIT_HIT_APP_H_
+
+#include <memory>
+#include <string>
+
+#include "agent/util/status.h"
+#include "agent/world/world.h"
+#include "server/hit/admin_api.h"
+#include "server/hit/hit_service.h"
+#include "server/http/http_server.h"
+#include "server/http/metrics.h"
+#include "server/http/thumbnails.h"
+#include "server/store/store_writer.h"
+
+namespace gda::hit {
+
+struct HitAppOptions {
+  http::HttpServerOptions http;
+  http::WebSocketOptions websocket;
+  HitOptions hit;                 // hit.secret empty: read or create <data_dir>/secret
+  std::string data_dir = "var";   // holds gda.sqlite3 and secret
+  std::string web_dir;            // the page
+  std::string migrations_dir;
+  std::string admin_token;        // empty: admin API off
+  bool agent_ready = false;       // what /healthz reports
+};
+
+class HitApp {
+ public:
+  // Opens the store, applies migrations, starts listening. The world must outlive the app.
+  static Result<std::unique_ptr<HitApp>> Start(HitAppOptions options, const world::World& world, AgentProvider agents);
+  ~HitApp();
+
+  int port() const { return server_->port(); }
+  const std::string& db_path() const { return db_path_; }
+  int schema_version() const { return schema_version_; }
+  int migrations_applied() const { return migrations_applied_; }
+  void Stop();
+
+ private:
+  HitApp() = default;
+  std::string db_path_;
+  int schema_version_ = 0, migrations_applied_ = 0;
+  http::Metrics metrics_;
+  std::unique_ptr<store::StoreWriter> store_;
+  std::shared_ptr<HitService> service_;
+  std::unique_ptr<AdminApi> admin_;
+  std::unique_ptr<http::Thumbnails> thumbnails_;
+  std::unique_ptr<http::HttpServer> server_;
+};
+
+}  // namespace gda::hit
+
+#endif  // GDA_SERVER_HIT_HIT_APP_H_

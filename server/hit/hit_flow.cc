@@ -1,0 +1,262 @@
+// HitService: the HIT after hello. Each handler runs on the worker pool and
+// takes the assignment's lock; a dialog turn releases it while the agent works
+// (the busy flag keeps the Dialog to one thread) and replies only from the
+// store's commit callback, so no reply is ever ahead of the database.
+#include <chrono>
+
+#include "server/hit/completion_code.h"
+#include "server/hit/hit_plan.h"
+#include "server/hit/hit_service.h"
+#include "server/hit/live_assignment.h"
+
+namespace gda::hit {
+
+namespace {
+
+double MsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+nlohmann::json ActionJson(const std::optional<world::Task>& action) {
+  if (!action) return nullptr;
+  nlohmann::json j = {{"action", action->action}};
+  for (const auto& [role, value] : action->roles) j[role] = value;
+  return j;
+}
+
+}  // namespace
+
+Status HitService::EnsureDialog(Live& live) {
+  store::DialogRow* d = live.current();
+  if (!d || live.phase.shape == "init" || live.dialog || d->status == "done" || d->status == "exited")
+    return Status::Ok();
+  if (!live.agent) return Status::Unsupported("agent not ready");
+  if (d->turns == 0) {
+    const auto t0 = std::chrono::steady_clock::now();
+    dialog::DialogContext context{live.phase.nearby, static_cast<uint64_t>(live.row.seed) * 31 + d->position};
+    auto started = live.agent->StartDialog(context);
+    if (!started.ok()) return started.status();
+    std::unique_ptr<dialog::Dialog> dlg = std::move(*started);
+    dialog::DialogOutput out = dlg->Open();
+    store::TurnWrite w;
+    w.dialog = d->id;
+    w.turn = 0;
+    w.session = live.session_id;
+    w.output = dialog::ToJson(out);
+    w.record = dlg->TurnRecord();
+    w.state = dlg->SaveState();
+    w.received_at = store::NowIso();
+    w.agent_ms = MsSince(t0);
+    w.dialog_status = out.done ? "done" : "open";
+    GDA_RETURN_IF_ERROR(store_.Run([&w](store::Database& db) { return store::InsertTurn(db, w); }));
+    d->turns = 1;
+    d->status = w.dialog_status;
+    live.transcript = nlohmann::json::array({{{"turn", 0}, {"input", nullptr}, {"output", w.output}}});
+    live.dialog = std::move(dlg);
+    return Status::Ok();
+  }
+  auto restored = live.agent->RestoreDialog(d->state);
+  if (!restored.ok()) return restored.status();
+  live.dialog = std::move(*restored);
+  return Status::Ok();
+}
+
+nlohmann::json HitService::StateMessage(const Live& live) const {
+  auto& l = const_cast<Live&>(live);
+  Json tasks = Json::array();
+  for (const store::DialogRow& d : live.dialogs) tasks.push_back(TaskView(world_, d));
+  const store::DialogRow* d = l.current();
+  const bool init = live.phase.shape == "init";
+  Json j = {{"type", "state"},
+            {"mode", live.row.mode},
+            {"assignment_id", live.row.mode == "pilot" ? live.row.assignment_id.substr(6) : live.row.assignment_id},
+            {"stage", live.row.stage},
+            {"shape", live.phase.shape},
+            {"task_index", live.row.task_index},
+            {"tasks", tasks},
+            {"transcript", d ? live.transcript : Json::array()},
+            {"agent_ready", init || live.agent != nullptr},
+            {"max_turns", live.phase.max_turns},
+            {"user_turns", l.user_turns()},
+            {"task_status", d ? d->status : ""},
+            {"busy", live.busy},
+            {"nearby", live.phase.nearby},
+            {"survey_items", store::kSurveyItems}};
+  if (live.row.stage == "submitted") {
+    j["completion_code"] = live.row.completion_code;
+    if (live.row.mode == "mturk") j["submit_url"] = live.row.turk_submit_to + "/mturk/externalSubmit";
+  }
+  return j;
+}
+
+void HitService::HandleBegin(const ConnPtr& conn, const std::shared_ptr<Live>& live) {
+  std::lock_guard<std::mutex> lock(live->mu);
+  if (live->conn != conn) return Error(conn, "taken_over", "this HIT continues in another tab", true);
+  if (live->row.stage != "instructions")
+    return Error(conn, "out_of_order", "begin is only valid on the instructions; the HIT is at " + live->row.stage);
+  const int64_t id = live->row.id;
+  Status s = store_.Run([id](store::Database& db) { return store::SetStage(db, id, "tasks", 0); });
+  if (!s.ok()) return Error(conn, "store_failed", s.message());
+  live->row.stage = "tasks";
+  live->row.task_index = 0;
+  live->transcript = Json::array();
+  if (Status e = EnsureDialog(*live); !e.ok() && e.code() != StatusCode::kUnsupported)
+    Error(conn, "agent_failed", e.message());
+  conn->Send(StateMessage(*live).dump(-1, ' ', false, Json::error_handler_t::replace));
+}
+
+void HitService::HandleSay(const ConnPtr& conn, const std::shared_ptr<Live>& live, const Json& msg) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::string received_at = store::NowIso();
+  std::unique_lock<std::mutex> lock(live->mu);
+  if (live->conn != conn) return Error(conn, "taken_over", "this HIT continues in another tab", true);
+  store::DialogRow* d = live->current();
+  if (!d || live->phase.shape == "init") return Error(conn, "out_of_order", "there is no dialog to talk to right now");
+  if (!live->agent) return Error(conn, "agent_not_ready", "the agent is not ready yet; please come back later");
+  if (live->busy) return Error(conn, "out_of_order", "the agent is still answering your last message; wait for it");
+  if (d->status != "open") return Error(conn, "out_of_order", "this task's dialog is over; send next");
+  if (!msg.contains("turn") || !msg["turn"].is_number_integer())
+    return Error(conn, "bad_message", "say needs an integer \"turn\" (the turn this input makes)");
+  const int turn = msg["turn"];
+  if (turn != d->turns)
+    return Error(conn, "out_of_order",
+                 "this input would be turn " + std::to_string(turn) + " but the dialog is at turn " +
+                     std::to_string(d->turns) + "; the state message has the conversation so far");
+  auto input = dialog::InputFromJson(msg.value("input", Json()));
+  if (!input.ok()) return Error(conn, "bad_input", input.status().message());
+  if (input->kind == dialog::InputKind::kText && (input->text.empty() || input->text.size() > 2000))
+    return Error(conn, "bad_input", "text must be 1 to 2000 bytes");
+  if (Status e = EnsureDialog(*live); !e.ok()) return Error(conn, "agent_failed", e.message());
+  live->busy = true;
+  dialog::Dialog* dlg = live->dialog.get();
+  const int64_t dialog_id = d->id, session = live->session_id;
+  lock.unlock();
+
+  auto out = dlg->Respond(*input);
+  if (!out.ok()) {
+    std::lock_guard<std::mutex> relock(live->mu);
+    live->busy = false;
+    return Error(conn, "bad_input", out.status().message());
+  }
+  auto w = std::make_shared<store::TurnWrite>();
+  w->dialog = dialog_id;
+  w->turn = turn;
+  w->session = session;
+  w->input = dialog::ToJson(*input);
+  w->output = dialog::ToJson(*out);
+  w->record = dlg->TurnRecord();
+  w->state = dlg->SaveState();
+  w->received_at = received_at;
+  w->agent_ms = MsSince(t0);
+  w->dialog_status = out->done ? "done" : "open";
+  w->chosen = ActionJson(out->action);
+  store_.Submit([w](store::Database& db) { return store::InsertTurn(db, *w); },
+                [this, live, w, t0](const Status& s) {
+                  // On the writer thread: hand over to the pool, never block the writer.
+                  pool_.Post([this, live, w, t0, s] {
+                    std::lock_guard<std::mutex> relock(live->mu);
+                    live->busy = false;
+                    store::DialogRow* cur = live->current();
+                    if (!s.ok() || !cur || cur->id != w->dialog) {
+                      live->dialog.reset();  // the next turn restores from the last stored state
+                      metrics_.Increment("gda_errors_total", "code=\"store_failed\"");
+                      SendToLive(*live, http::ErrorMessage("store_failed", "your last message could not be saved (" +
+                                                                                s.message() + "); please send it again"));
+                      return;
+                    }
+                    cur->turns = w->turn + 1;
+                    cur->status = w->dialog_status;
+                    live->transcript.push_back({{"turn", w->turn}, {"input", w->input}, {"output", w->output}});
+                    Json reply = {{"type", "agent"},         {"turn", w->turn},
+                                  {"output", w->output},     {"user_turns", live->user_turns()},
+                                  {"max_turns", live->phase.max_turns}, {"task_status", cur->status}};
+                    SendToLive(*live, reply.dump(-1, ' ', false, Json::error_handler_t::replace));
+                    metrics_.Increment("gda_turns_total");
+                    metrics_.Observe("gda_turn_latency_seconds", MsSince(t0) / 1000.0);
+                  });
+                });
+}
+
+void HitService::HandleInitAnswer(const ConnPtr& conn, const std::shared_ptr<Live>& live, const Json& msg) {
+  std::lock_guard<std::mutex> lock(live->mu);
+  if (live->conn != conn) return Error(conn, "taken_over", "this HIT continues in another tab", true);
+  store::DialogRow* d = live->current();
+  if (!d || live->phase.shape != "init")
+    return Error(conn, "out_of_order", "init_answer is only valid in an initialization phase's task");
+  std::string command = msg.value("command", ""), rephrasing = msg.value("rephrasing", "");
+  if (!msg.value("command", Json()).is_string() || !msg.value("rephrasing", Json()).is_string() || command.empty() ||
+      rephrasing.empty() || command.size() > 2000 || rephrasing.size() > 2000)
+    return Error(conn, "bad_input", "init_answer needs \"command\" and \"rephrasing\", each 1 to 2000 bytes");
+  const int64_t id = d->id;
+  Status s = store_.Run([&](store::Database& db) { return store::SaveInitAnswer(db, id, command, rephrasing); });
+  if (!s.ok()) return Error(conn, "store_failed", s.message());
+  d->status = "answered";
+  if (Status a = Advance(*live, "answered"); !a.ok()) return Error(conn, "store_failed", a.message());
+  conn->Send(StateMessage(*live).dump(-1, ' ', false, Json::error_handler_t::replace));
+}
+
+Status HitService::Advance(Live& live, const std::string& finished_status) {
+  store::DialogRow* d = live.current();
+  const int64_t assignment = live.row.id, dialog_id = d->id;
+  const bool mark = d->status != finished_status;
+  const int next = live.row.task_index + 1;
+  const std::string stage = next >= static_cast<int>(live.dialogs.size()) ? "survey" : "tasks";
+  GDA_RETURN_IF_ERROR(store_.Run([&](store::Database& db) {
+    if (mark) GDA_RETURN_IF_ERROR(store::SetDialogStatus(db, dialog_id, finished_status));
+    return store::SetStage(db, assignment, stage, stage == "survey" ? live.row.task_index : next);
+  }));
+  d->status = finished_status;
+  live.row.stage = stage;
+  if (stage == "tasks") live.row.task_index = next;
+  live.dialog.reset();
+  live.transcript = Json::array();
+  Status e = EnsureDialog(live);
+  return e.code() == StatusCode::kUnsupported ? Status::Ok() : e;
+}
+
+void HitService::HandleNext(const ConnPtr& conn, const std::shared_ptr<Live>& live) {
+  std::lock_guard<std::mutex> lock(live->mu);
+  if (live->conn != conn) return Error(conn, "taken_over", "this HIT continues in another tab", true);
+  store::DialogRow* d = live->current();
+  if (!d) return Error(conn, "out_of_order", "next is only valid during the tasks; the HIT is at " + live->row.stage);
+  if (live->busy) return Error(conn, "out_of_order", "the agent is still answering your last message; wait for it");
+  std::string status;
+  if (d->status == "done" || d->status == "answered") status = d->status;
+  else if (live->phase.shape != "init" && d->status == "open" && live->user_turns() >= live->phase.max_turns)
+    status = "exited";  // the original's "End task and take survey" after 30 turns
+  else
+    return Error(conn, "out_of_order", "this task is not finished; next comes after the dialog ends or after " +
+                                           std::to_string(live->phase.max_turns) + " turns");
+  if (Status a = Advance(*live, status); !a.ok()) return Error(conn, "store_failed", a.message());
+  conn->Send(StateMessage(*live).dump(-1, ' ', false, Json::error_handler_t::replace));
+}
+
+void HitService::HandleSurvey(const ConnPtr& conn, const std::shared_ptr<Live>& live, const Json& msg) {
+  std::lock_guard<std::mutex> lock(live->mu);
+  if (live->conn != conn) return Error(conn, "taken_over", "this HIT continues in another tab", true);
+  if (live->row.stage != "survey")
+    return Error(conn, "out_of_order", "the survey comes after the tasks; the HIT is at " + live->row.stage);
+  const Json answers = msg.value("answers", Json());
+  if (!answers.is_object()) return Error(conn, "bad_survey", "survey needs an \"answers\" object");
+  store::SurveyRow survey;
+  for (size_t i = 0; i < store::kSurveyItems.size(); ++i) {
+    auto it = answers.find(store::kSurveyItems[i]);
+    if (it == answers.end() || !it->is_number_integer() || *it < 1 || *it > 7)
+      return Error(conn, "bad_survey", std::string("answer \"") + store::kSurveyItems[i] + "\" must be 1 to 7");
+    survey.answers[i] = it->get<int>() - 1;  // stored 0..6 as in the original
+  }
+  const Json comment = msg.value("comment", Json(""));
+  if (!comment.is_string() || comment.get<std::string>().size() > 2048)
+    return Error(conn, "bad_survey", "comment must be a string of at most 512 characters");
+  survey.comment = comment.get<std::string>();
+  const std::string code = CompletionCode(options_.secret, live->row.assignment_id, live->row.worker_id, live->row.hit_id);
+  const int64_t id = live->row.id;
+  Status s = store_.Run([&](store::Database& db) { return store::SaveSurvey(db, id, survey, code); });
+  if (!s.ok()) return Error(conn, "store_failed", s.message());
+  live->row.stage = "submitted";
+  live->row.completion_code = code;
+  metrics_.Increment("gda_assignments_submitted_total");
+  conn->Send(StateMessage(*live).dump(-1, ' ', false, Json::error_handler_t::replace));
+}
+
+}  // namespace gda::hit

@@ -1,0 +1,90 @@
+// HitService runs the HIT over the WebSocket protocol (server/http/PROTOCOL.md):
+// it identifies the assignment, walks it through instructions, tasks, survey
+// and submission, and runs each dialog turn on the worker pool, sending the
+// reply only after the store has committed the turn. One live connection per
+// assignment (a second one takes over). Thread-safe: called on I/O threads,
+// works on the pool, replies from the store's writer thread.
+#ifndef GDA_SERVER_HIT_HIT_SERVICE_H_
+#define GDA_SERVER_HIT_HIT_SERVICE_H_
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include "agent/dialog/dialog.h"
+#include "agent/world/world.h"
+#include "server/hit/worker_pool.h"
+#include "server/http/metrics.h"
+#include "server/http/websocket.h"
+#include "server/store/store_writer.h"
+
+namespace gda::hit {
+
+// The agent for a snapshot id, or nullptr while none is loaded ("agent not
+// ready"); the agent must outlive the service. Called on pool threads.
+using AgentProvider = std::function<const dialog::Agent*(const std::string& snapshot_id)>;
+
+struct HitOptions {
+  std::string secret;                 // HMAC key for completion codes
+  int pool_threads = 2;               // agent-turn threads
+  bool allow_pilot = true;            // standalone mode without MTurk parameters
+  bool allow_any_submit_host = false; // tests only: accept a turkSubmitTo other than MTurk's two hosts
+};
+
+class HitService : public http::WebSocketHandler {
+ public:
+  HitService(const world::World& world, store::StoreWriter& store, http::Metrics& metrics, AgentProvider agents,
+             HitOptions options);
+  ~HitService() override;
+
+  void OnOpen(const std::shared_ptr<http::WebSocketConnection>& conn) override;
+  void OnMessage(const std::shared_ptr<http::WebSocketConnection>& conn, std::string text) override;
+  void OnClose(const std::shared_ptr<http::WebSocketConnection>& conn, const std::string& reason) override;
+  void OnRejected(const std::string& code) override;
+
+  size_t live_connections() const;
+  // Finishes the pool's queued work; call after the I/O threads have stopped.
+  void Shutdown() { pool_.Shutdown(); }
+
+  struct Live;  // one assignment in memory (hit_service.cc)
+
+ private:
+  struct Conn;
+  using ConnPtr = std::shared_ptr<http::WebSocketConnection>;
+  using Json = nlohmann::json;
+
+  void Error(const ConnPtr& conn, const std::string& code, const std::string& message, bool fatal = false);
+  void HandleHello(const ConnPtr& conn, const Json& msg);
+  void HandleBegin(const ConnPtr& conn, const std::shared_ptr<Live>& live);
+  void HandleSay(const ConnPtr& conn, const std::shared_ptr<Live>& live, const Json& msg);
+  void HandleInitAnswer(const ConnPtr& conn, const std::shared_ptr<Live>& live, const Json& msg);
+  void HandleNext(const ConnPtr& conn, const std::shared_ptr<Live>& live);
+  void HandleSurvey(const ConnPtr& conn, const std::shared_ptr<Live>& live, const Json& msg);
+
+  // With live->mu held: loads (or creates) the assignment; errors are sent.
+  bool LoadLive(const ConnPtr& conn, Live& live, const Json& hello);
+  // With live->mu held: makes sure the current task's dialog is live,
+  // starting it (and storing its opening) or restoring it from its state.
+  Status EnsureDialog(Live& live);
+  // With live->mu held: moves to the next task (or the survey) and stores it.
+  Status Advance(Live& live, const std::string& finished_status);
+  // With live->mu held: the whole state the page renders (the "state" message).
+  Json StateMessage(const Live& live) const;
+  void SendToLive(Live& live, const std::string& text);
+
+  const world::World& world_;
+  store::StoreWriter& store_;
+  http::Metrics& metrics_;
+  AgentProvider agents_;
+  HitOptions options_;
+  mutable std::mutex mu_;
+  std::map<uint64_t, std::shared_ptr<Conn>> conns_;        // by connection id
+  std::map<std::string, std::shared_ptr<Live>> lives_;     // by assignment id
+  WorkerPool pool_;  // last: its threads stop before the maps go
+};
+
+}  // namespace gda::hit
+
+#endif  // GDA_SERVER_HIT_HIT_SERVICE_H_

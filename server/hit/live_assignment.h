@@ -1,0 +1,47 @@
+// Private to server/hit: one assignment held in memory while a worker is on
+// it. Every field is guarded by `mu`; `busy` marks a dialog turn in flight so
+// that the agent's Dialog is used by one thread at a time without holding the
+// lock through the agent's work.
+#ifndef GDA_SERVER_HIT_LIVE_ASSIGNMENT_H_
+#define GDA_SERVER_HIT_LIVE_ASSIGNMENT_H_
+
+#include <memory>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <vector>
+
+#include "agent/dialog/dialog.h"
+#include "server/hit/hit_service.h"
+#include "server/http/websocket.h"
+#include "server/store/hit_tables.h"
+#include "server/store/phase_tables.h"
+
+namespace gda::hit {
+
+struct HitService::Live {
+  std::mutex mu;
+  bool loaded = false;   // row, phase and dialogs read from the store
+  bool evicted = false;  // dropped from the service's map; look it up again
+  store::AssignmentRow row;
+  store::PhaseRow phase;
+  std::vector<store::DialogRow> dialogs;
+  const dialog::Agent* agent = nullptr;    // null: agent not ready
+  std::unique_ptr<dialog::Dialog> dialog;  // the current task's, once started or restored
+  nlohmann::json transcript = nlohmann::json::array();  // current task: [{turn, input, output}]
+  bool busy = false;
+  std::shared_ptr<http::WebSocketConnection> conn;  // the live connection, if any
+  int64_t session_id = 0;
+
+  store::DialogRow* current() {
+    return row.stage == "tasks" && row.task_index < static_cast<int>(dialogs.size()) ? &dialogs[row.task_index]
+                                                                                     : nullptr;
+  }
+  int user_turns() {
+    store::DialogRow* d = current();
+    return d && d->turns > 0 ? d->turns - 1 : 0;
+  }
+};
+
+}  // namespace gda::hit
+
+#endif  // GDA_SERVER_HIT_LIVE_ASSIGNMENT_H_

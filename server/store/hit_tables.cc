@@ -1,0 +1,235 @@
+#include "server/store/hit_tables.h"
+
+#include <chrono>
+#include <ctime>
+
+namespace gda::store {
+
+const std::array<const char*, 7> kSurveyItems = {"tasks_easy",     "understood",   "frustrated",    "object_qs",
+                                                 "use_navigation", "use_delivery", "use_relocation"};
+
+std::string NowIso() {
+  auto now = std::chrono::system_clock::now();
+  auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(now.time_since_epoch()).count() % 1000;
+  std::time_t t = std::chrono::system_clock::to_time_t(now);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[40];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%S", &tm);
+  char out[48];
+  std::snprintf(out, sizeof out, "%s.%03dZ", buf, static_cast<int>(ms));
+  return out;
+}
+
+namespace {
+
+nlohmann::json ParseOrNull(const std::string& text) {
+  if (text.empty()) return nullptr;
+  return nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
+}
+
+// Binds text, or NULL for a null JSON value.
+void BindJson(Statement& st, int i, const nlohmann::json& j) {
+  if (j.is_null()) st.BindNull(i);
+  else st.Bind(i, j.dump());
+}
+
+}  // namespace
+
+Result<std::optional<AssignmentRow>> FindAssignment(Database& db, const std::string& assignment_id) {
+  auto st = db.Prepare(
+      "SELECT id, assignment_id, hit_id, worker_id, phase, mode, condition, snapshot_id, turk_submit_to, seed, stage, "
+      "task_index, COALESCE(completion_code, '') FROM assignments WHERE assignment_id = ?");
+  if (!st.ok()) return st.status();
+  st->Bind(1, assignment_id);
+  if (!st->Step()) {
+    if (!st->status().ok()) return st->status();
+    return std::optional<AssignmentRow>();
+  }
+  AssignmentRow r;
+  r.id = st->ColumnInt(0);
+  r.assignment_id = st->ColumnText(1);
+  r.hit_id = st->ColumnText(2);
+  r.worker_id = st->ColumnText(3);
+  r.phase = st->ColumnText(4);
+  r.mode = st->ColumnText(5);
+  r.condition = st->ColumnText(6);
+  r.snapshot_id = st->ColumnText(7);
+  r.turk_submit_to = st->ColumnText(8);
+  r.seed = st->ColumnInt(9);
+  r.stage = st->ColumnText(10);
+  r.task_index = static_cast<int>(st->ColumnInt(11));
+  r.completion_code = st->ColumnText(12);
+  return std::optional<AssignmentRow>(std::move(r));
+}
+
+Result<bool> WorkerHasOtherAssignment(Database& db, const std::string& worker_id, const std::string& assignment_id) {
+  auto st = db.Prepare("SELECT COUNT(*) FROM assignments WHERE worker_id = ? AND assignment_id <> ?");
+  if (!st.ok()) return st.status();
+  st->Bind(1, worker_id).Bind(2, assignment_id);
+  if (!st->Step()) return st->status().ok() ? Status::IoError("count returned no row") : st->status();
+  return st->ColumnInt(0) > 0;
+}
+
+Status InsertAssignment(Database& db, AssignmentRow& row, std::vector<DialogRow>& dialogs) {
+  auto w = db.Prepare("INSERT OR IGNORE INTO workers(id) VALUES (?)");
+  if (!w.ok()) return w.status();
+  GDA_RETURN_IF_ERROR(w->Bind(1, row.worker_id).Run());
+  auto a = db.Prepare(
+      "INSERT INTO assignments(assignment_id, hit_id, worker_id, phase, mode, condition, snapshot_id, turk_submit_to, "
+      "seed, stage, task_index) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+  if (!a.ok()) return a.status();
+  a->Bind(1, row.assignment_id).Bind(2, row.hit_id).Bind(3, row.worker_id).Bind(4, row.phase).Bind(5, row.mode);
+  a->Bind(6, row.condition).Bind(7, row.snapshot_id).Bind(8, row.turk_submit_to).Bind(9, row.seed);
+  a->Bind(10, row.stage).Bind(11, static_cast<int64_t>(row.task_index));
+  GDA_RETURN_IF_ERROR(a->Run());
+  row.id = db.LastInsertId();
+  for (DialogRow& d : dialogs) {
+    auto st = db.Prepare("INSERT INTO dialogs(assignment, position, task_type, task, status) VALUES (?, ?, ?, ?, ?)");
+    if (!st.ok()) return st.status();
+    st->Bind(1, row.id).Bind(2, static_cast<int64_t>(d.position)).Bind(3, d.task_type).Bind(4, d.task.dump());
+    GDA_RETURN_IF_ERROR(st->Bind(5, d.status).Run());
+    d.id = db.LastInsertId();
+  }
+  return Status::Ok();
+}
+
+Status SetStage(Database& db, int64_t assignment, const std::string& stage, int task_index) {
+  auto st = db.Prepare("UPDATE assignments SET stage = ?, task_index = ? WHERE id = ?");
+  if (!st.ok()) return st.status();
+  return st->Bind(1, stage).Bind(2, static_cast<int64_t>(task_index)).Bind(3, assignment).Run();
+}
+
+Result<std::vector<DialogRow>> LoadDialogs(Database& db, int64_t assignment) {
+  auto st = db.Prepare(
+      "SELECT id, position, task_type, task, status, turns, COALESCE(state, '') FROM dialogs WHERE assignment = ? "
+      "ORDER BY position");
+  if (!st.ok()) return st.status();
+  st->Bind(1, assignment);
+  std::vector<DialogRow> out;
+  while (st->Step()) {
+    DialogRow d;
+    d.id = st->ColumnInt(0);
+    d.position = static_cast<int>(st->ColumnInt(1));
+    d.task_type = st->ColumnText(2);
+    d.task = ParseOrNull(st->ColumnText(3));
+    d.status = st->ColumnText(4);
+    d.turns = static_cast<int>(st->ColumnInt(5));
+    d.state = ParseOrNull(st->ColumnText(6));
+    out.push_back(std::move(d));
+  }
+  if (!st->status().ok()) return st->status();
+  return out;
+}
+
+Result<std::vector<TurnRow>> LoadTurns(Database& db, int64_t dialog) {
+  auto st = db.Prepare(
+      "SELECT turn, COALESCE(input, ''), output, received_at, replied_at FROM turns WHERE dialog = ? ORDER BY turn");
+  if (!st.ok()) return st.status();
+  st->Bind(1, dialog);
+  std::vector<TurnRow> out;
+  while (st->Step()) {
+    TurnRow t;
+    t.turn = static_cast<int>(st->ColumnInt(0));
+    t.input = ParseOrNull(st->ColumnText(1));
+    t.output = ParseOrNull(st->ColumnText(2));
+    t.received_at = st->ColumnText(3);
+    t.replied_at = st->ColumnText(4);
+    out.push_back(std::move(t));
+  }
+  if (!st->status().ok()) return st->status();
+  return out;
+}
+
+Status SetDialogStatus(Database& db, int64_t dialog, const std::string& status) {
+  auto st = db.Prepare(
+      "UPDATE dialogs SET status = ?, started_at = COALESCE(started_at, strftime('%Y-%m-%dT%H:%M:%fZ','now')), "
+      "ended_at = CASE WHEN ? IN ('done', 'exited', 'answered') THEN strftime('%Y-%m-%dT%H:%M:%fZ','now') END "
+      "WHERE id = ?");
+  if (!st.ok()) return st.status();
+  return st->Bind(1, status).Bind(2, status).Bind(3, dialog).Run();
+}
+
+Status InsertTurn(Database& db, const TurnWrite& t) {
+  auto st = db.Prepare(
+      "INSERT INTO turns(dialog, turn, session, input, output, record, received_at, agent_ms) "
+      "VALUES (?, ?, ?, ?, ?, ?, ?, ?)");
+  if (!st.ok()) return st.status();
+  st->Bind(1, t.dialog).Bind(2, static_cast<int64_t>(t.turn));
+  if (t.session > 0) st->Bind(3, t.session);
+  else st->BindNull(3);
+  BindJson(*st, 4, t.input);
+  st->Bind(5, t.output.dump()).Bind(6, t.record.dump()).Bind(7, t.received_at).Bind(8, t.agent_ms);
+  GDA_RETURN_IF_ERROR(st->Run());
+  const int64_t turn_id = db.LastInsertId();
+  auto d = db.Prepare(
+      "UPDATE dialogs SET turns = ?, state = ?, status = ?, chosen = ?, "
+      "started_at = COALESCE(started_at, strftime('%Y-%m-%dT%H:%M:%fZ','now')), "
+      "ended_at = CASE WHEN ? = 'done' THEN strftime('%Y-%m-%dT%H:%M:%fZ','now') END WHERE id = ?");
+  if (!d.ok()) return d.status();
+  d->Bind(1, static_cast<int64_t>(t.turn + 1)).Bind(2, t.state.dump()).Bind(3, t.dialog_status);
+  BindJson(*d, 4, t.chosen);
+  GDA_RETURN_IF_ERROR(d->Bind(5, t.dialog_status).Bind(6, t.dialog).Run());
+  if (!t.record.is_object()) return Status::Ok();
+  if (auto labels = t.record.find("labels"); labels != t.record.end() && labels->is_array()) {
+    for (const auto& l : *labels) {
+      if (!l.is_object() || !l.value("predicate", nlohmann::json()).is_string()) continue;
+      auto ins = db.Prepare("INSERT INTO concept_labels(turn, predicate, oidx, label) VALUES (?, ?, ?, ?)");
+      if (!ins.ok()) return ins.status();
+      ins->Bind(1, turn_id).Bind(2, l["predicate"].get<std::string>()).Bind(3, l.value("oidx", int64_t{-1}));
+      GDA_RETURN_IF_ERROR(ins->Bind(4, static_cast<int64_t>(l.value("label", false) ? 1 : 0)).Run());
+    }
+  }
+  if (auto syn = t.record.find("synonymy"); syn != t.record.end() && syn->is_array()) {
+    for (const auto& s : *syn) {
+      if (!s.is_object()) continue;
+      auto ins = db.Prepare("INSERT INTO synonymy_answers(turn, new_word, neighbor, answer) VALUES (?, ?, ?, ?)");
+      if (!ins.ok()) return ins.status();
+      ins->Bind(1, turn_id).Bind(2, s.value("new_word", std::string())).Bind(3, s.value("neighbor", std::string()));
+      GDA_RETURN_IF_ERROR(ins->Bind(4, static_cast<int64_t>(s.value("answer", false) ? 1 : 0)).Run());
+    }
+  }
+  return Status::Ok();
+}
+
+Status SaveInitAnswer(Database& db, int64_t dialog, const std::string& command, const std::string& rephrasing) {
+  auto st = db.Prepare(
+      "UPDATE dialogs SET command = ?, rephrasing = ?, status = 'answered', "
+      "started_at = COALESCE(started_at, strftime('%Y-%m-%dT%H:%M:%fZ','now')), "
+      "ended_at = strftime('%Y-%m-%dT%H:%M:%fZ','now') WHERE id = ?");
+  if (!st.ok()) return st.status();
+  return st->Bind(1, command).Bind(2, rephrasing).Bind(3, dialog).Run();
+}
+
+Result<int64_t> InsertSession(Database& db, int64_t assignment, const std::string& remote, const std::string& user_agent) {
+  auto st = db.Prepare("INSERT INTO sessions(assignment, remote, user_agent) VALUES (?, ?, ?)");
+  if (!st.ok()) return st.status();
+  Status s = st->Bind(1, assignment).Bind(2, remote).Bind(3, user_agent).Run();
+  if (!s.ok()) return s;
+  return db.LastInsertId();
+}
+
+Status EndSession(Database& db, int64_t session, const std::string& reason) {
+  auto st = db.Prepare(
+      "UPDATE sessions SET ended_at = strftime('%Y-%m-%dT%H:%M:%fZ','now'), end_reason = ? WHERE id = ? AND "
+      "ended_at IS NULL");
+  if (!st.ok()) return st.status();
+  return st->Bind(1, reason).Bind(2, session).Run();
+}
+
+Status SaveSurvey(Database& db, int64_t assignment, const SurveyRow& s, const std::string& code) {
+  auto st = db.Prepare(
+      "INSERT INTO surveys(assignment, tasks_easy, understood, frustrated, object_qs, use_navigation, use_delivery, "
+      "use_relocation, comment) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)");
+  if (!st.ok()) return st.status();
+  st->Bind(1, assignment);
+  for (int i = 0; i < 7; ++i) st->Bind(2 + i, static_cast<int64_t>(s.answers[i]));
+  GDA_RETURN_IF_ERROR(st->Bind(9, s.comment).Run());
+  auto a = db.Prepare(
+      "UPDATE assignments SET stage = 'submitted', completion_code = ?, "
+      "submitted_at = strftime('%Y-%m-%dT%H:%M:%fZ','now') WHERE id = ?");
+  if (!a.ok()) return a.status();
+  return a->Bind(1, code).Bind(2, assignment).Run();
+}
+
+}  // namespace gda::store

@@ -1,0 +1,92 @@
+// Typed reads and writes of the HIT tables (migrations/0002_hit.sql): workers,
+// assignments, sessions, dialogs, turns with their labels and synonymy answers,
+// surveys. Plain functions on a Database, so that the single writer can run
+// several of them inside one transaction. Not thread-safe (neither is Database).
+#ifndef GDA_SERVER_STORE_HIT_TABLES_H_
+#define GDA_SERVER_STORE_HIT_TABLES_H_
+
+#include <array>
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "agent/util/status.h"
+#include "server/store/database.h"
+
+namespace gda::store {
+
+// The current UTC time as ISO-8601 with milliseconds, e.g. 2026-01-02T03:04:05.678Z.
+std::string NowIso();
+
+struct AssignmentRow {
+  int64_t id = 0;
+  std::string assignment_id, hit_id, worker_id, phase, mode, condition, snapshot_id, turk_submit_to;
+  int64_t seed = 0;
+  std::string stage = "instructions";
+  int task_index = 0;
+  std::string completion_code;  // empty until submitted
+};
+
+struct DialogRow {
+  int64_t id = 0;
+  int position = 0;
+  std::string task_type;  // walking, delivery, relocation
+  nlohmann::json task;    // {"action": ..., role: constant}
+  std::string status = "pending";
+  int turns = 0;
+  nlohmann::json state;   // null until the first turn is stored
+};
+
+struct TurnRow {
+  int turn = 0;
+  nlohmann::json input;   // null for the opening
+  nlohmann::json output;
+  std::string received_at, replied_at;
+};
+
+// One stored turn and the dialog's state after it. Labels and synonymy answers
+// are read from `record` ("labels": [{predicate, oidx, label}], "synonymy":
+// [{new_word, neighbor, answer}]) and stored in their own tables.
+struct TurnWrite {
+  int64_t dialog = 0;
+  int turn = 0;
+  int64_t session = 0;
+  nlohmann::json input;  // null for the opening
+  nlohmann::json output, record, state;
+  std::string received_at;
+  double agent_ms = 0;
+  std::string dialog_status = "open";  // open or done
+  nlohmann::json chosen;               // the action, when done
+};
+
+// Likert answers 0..6 in the order of kSurveyItems.
+struct SurveyRow {
+  std::array<int, 7> answers{};
+  std::string comment;
+};
+extern const std::array<const char*, 7> kSurveyItems;
+
+Result<std::optional<AssignmentRow>> FindAssignment(Database& db, const std::string& assignment_id);
+// True when `worker_id` holds an assignment other than `assignment_id`.
+Result<bool> WorkerHasOtherAssignment(Database& db, const std::string& worker_id, const std::string& assignment_id);
+// Inserts the worker (if new), the assignment and its dialogs; fills the ids.
+Status InsertAssignment(Database& db, AssignmentRow& row, std::vector<DialogRow>& dialogs);
+Status SetStage(Database& db, int64_t assignment, const std::string& stage, int task_index);
+
+Result<std::vector<DialogRow>> LoadDialogs(Database& db, int64_t assignment);
+Result<std::vector<TurnRow>> LoadTurns(Database& db, int64_t dialog);
+Status SetDialogStatus(Database& db, int64_t dialog, const std::string& status);
+Status InsertTurn(Database& db, const TurnWrite& turn);
+Status SaveInitAnswer(Database& db, int64_t dialog, const std::string& command, const std::string& rephrasing);
+
+Result<int64_t> InsertSession(Database& db, int64_t assignment, const std::string& remote, const std::string& user_agent);
+Status EndSession(Database& db, int64_t session, const std::string& reason);
+
+// Stores the survey, the completion code and moves the assignment to 'submitted'.
+Status SaveSurvey(Database& db, int64_t assignment, const SurveyRow& survey, const std::string& completion_code);
+
+}  // namespace gda::store
+
+#endif  // GDA_SERVER_STORE_HIT_TABLES_H_

@@ -1,0 +1,92 @@
+#include "server/store/store_writer.h"
+
+#include <future>
+#include <vector>
+
+namespace gda::store {
+
+StoreWriter::StoreWriter(std::unique_ptr<Database> db) : db_(std::move(db)) { thread_ = std::thread([this] { Loop(); }); }
+
+StoreWriter::~StoreWriter() {
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    stopping_ = true;
+  }
+  cv_.notify_all();
+  if (thread_.joinable()) thread_.join();
+}
+
+void StoreWriter::Submit(Job job, Done done) {
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    queue_.push_back({std::move(job), std::move(done)});
+  }
+  cv_.notify_one();
+}
+
+Status StoreWriter::Run(Job job) {
+  std::promise<Status> promise;
+  auto future = promise.get_future();
+  Submit(std::move(job), [&promise](const Status& s) { promise.set_value(s); });
+  return future.get();
+}
+
+uint64_t StoreWriter::committed() const {
+  std::lock_guard<std::mutex> lock(mu_);
+  return committed_;
+}
+uint64_t StoreWriter::transactions() const {
+  std::lock_guard<std::mutex> lock(mu_);
+  return transactions_;
+}
+
+void StoreWriter::Loop() {
+  // At most this many jobs share a transaction, so one slow batch cannot hold
+  // every reply back for long.
+  constexpr size_t kMaxBatch = 256;
+  for (;;) {
+    std::vector<Entry> batch;
+    {
+      std::unique_lock<std::mutex> lock(mu_);
+      cv_.wait(lock, [this] { return stopping_ || !queue_.empty(); });
+      if (queue_.empty()) return;  // stopping and drained
+      while (!queue_.empty() && batch.size() < kMaxBatch) {
+        batch.push_back(std::move(queue_.front()));
+        queue_.pop_front();
+      }
+    }
+    std::vector<Status> results(batch.size());
+    Status begin = db_->Exec("BEGIN IMMEDIATE");
+    for (size_t i = 0; i < batch.size() && begin.ok(); ++i) {
+      // A savepoint per job: a failing job leaves no half-written rows and does
+      // not take its batch-mates down with it.
+      Status sp = db_->Exec("SAVEPOINT job");
+      if (!sp.ok()) {
+        results[i] = sp;
+        continue;
+      }
+      try {
+        results[i] = batch[i].job(*db_);
+      } catch (const std::exception& e) {
+        results[i] = Status::IoError(std::string("store job threw: ") + e.what());
+      }
+      if (!results[i].ok()) db_->Exec("ROLLBACK TO job");
+      db_->Exec("RELEASE job");
+    }
+    Status commit = begin.ok() ? db_->Exec("COMMIT") : begin;
+    if (!commit.ok()) db_->Exec("ROLLBACK");
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      if (commit.ok()) {
+        ++transactions_;
+        for (const Status& s : results) committed_ += s.ok() ? 1 : 0;
+      }
+    }
+    for (size_t i = 0; i < batch.size(); ++i) {
+      if (!batch[i].done) continue;
+      batch[i].done(commit.ok() ? results[i] : commit);
+    }
+  }
+}
+
+}  // namespace gda::store

@@ -1,0 +1,57 @@
+// A StoreWriter is the service's single SQLite writer: one thread owns the
+// Database and runs submitted jobs in order. Jobs queued together share one
+// transaction (group commit), each inside its own savepoint, and every job's
+// callback runs only after that transaction has committed, so a reply sent
+// from a callback is never ahead of the disk. Submit/Run are thread-safe.
+#ifndef GDA_SERVER_STORE_STORE_WRITER_H_
+#define GDA_SERVER_STORE_STORE_WRITER_H_
+
+#include <condition_variable>
+#include <deque>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <thread>
+
+#include "agent/util/status.h"
+#include "server/store/database.h"
+
+namespace gda::store {
+
+class StoreWriter {
+ public:
+  using Job = std::function<Status(Database&)>;
+  // Called on the writer thread with the job's status (or the commit's, when
+  // the commit fails). Keep it short: post work elsewhere.
+  using Done = std::function<void(const Status&)>;
+
+  // Takes ownership of `db` and starts the writer thread.
+  explicit StoreWriter(std::unique_ptr<Database> db);
+  ~StoreWriter();  // drains the queue, then joins
+
+  void Submit(Job job, Done done);
+  // Submits and waits; for callers off the I/O threads (CLI, worker pool).
+  Status Run(Job job);
+  // Jobs committed so far (for tests and metrics).
+  uint64_t committed() const;
+  uint64_t transactions() const;
+
+ private:
+  struct Entry {
+    Job job;
+    Done done;
+  };
+  void Loop();
+
+  std::unique_ptr<Database> db_;
+  mutable std::mutex mu_;
+  std::condition_variable cv_;
+  std::deque<Entry> queue_;
+  bool stopping_ = false;
+  uint64_t committed_ = 0, transactions_ = 0;
+  std::thread thread_;
+};
+
+}  // namespace gda::store
+
+#endif  // GDA_SERVER_STORE_STORE_WRITER_H_
