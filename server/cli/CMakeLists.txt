@@ -3,7 +3,7 @@
 file(GLOB GDA_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_command.cc)
 add_library(gda_cli_flags STATIC flags.cc world_flags.cc)
 target_link_libraries(gda_cli_flags PUBLIC gda_world)
-add_executable(gda main.cc commands.cc ${GDA_COMMAND_SOURCES})
+add_executable(gda main.cc commands.cc agent_flags.cc ${GDA_COMMAND_SOURCES})
 set_target_properties(gda PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_link_libraries(gda PRIVATE gda_cli_flags gda_world gda_store gda_http)
 # Libraries of the agent join as they appear (parser, grounding, perception, dialog, ...).

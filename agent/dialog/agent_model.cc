@@ -1,0 +1,163 @@
+#include "agent/dialog/agent_model.h"
+
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "agent/parser/perceptron_trainer.h"
+#include "agent/parser/training_pairs.h"
+#include "agent/parser/wordnet_vectors.h"
+
+namespace gda::dialog {
+namespace fs = std::filesystem;
+
+namespace {
+
+const char* const kFiles[] = {"parser/MODEL", "parser/ontology.lex", "parser/lexicon.lex", "parser/weights.bin",
+                              "concepts.json", "config.json"};
+
+Result<std::string> ReadFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return Status::IoError(path + ": cannot open file");
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// FNV-1a over each file's name and bytes: names a snapshot by what it holds.
+uint64_t Fnv1a(uint64_t h, const std::string& bytes) {
+  for (unsigned char c : bytes) h = (h ^ c) * 1099511628211ull;
+  return h;
+}
+
+std::string ContentId(const std::string& dir) {
+  uint64_t h = 1469598103934665603ull;
+  for (const char* f : kFiles) {
+    auto bytes = ReadFile(dir + "/" + f);
+    h = Fnv1a(Fnv1a(h, f), bytes.ok() ? *bytes : "");
+  }
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+// The perceptual predicates of the ontology: constants of type <i,t>.
+std::vector<std::string> PerceptualPredicates(const semantics::Ontology& ontology) {
+  std::vector<std::string> out;
+  for (size_t c = 0; c < ontology.size(); ++c) {
+    const semantics::Constant& k = ontology.constant(static_cast<semantics::ConstId>(c));
+    if (ontology.types().ToString(k.type) == "<i,t>") out.push_back(k.name);
+  }
+  return out;
+}
+
+}  // namespace
+
+Status AgentModel::Finish(bool word_vectors) {
+  if (word_vectors) {
+    auto vectors = parser::LoadDefaultWordVectors(world_->paths().data_dir);
+    if (vectors.ok()) {
+      auto shared = std::make_shared<const parser::WordVectors>(std::move(*vectors));
+      similarity_ = std::make_unique<parser::SimilarityIndex>(shared, lexicon().Words());
+    } else {
+      spdlog::warn("no word vectors, unknown words will not borrow entries: {}", vectors.status().message());
+    }
+  }
+  parser_ = std::make_unique<parser::CkyParser>(&lexicon(), &parser_model_.weights, similarity_.get());
+  auto kb = grounding::KnowledgeBase::Build(world_->office(), lexicon().ontology());
+  if (!kb.ok()) return kb.status();
+  kb_ = std::make_unique<grounding::KnowledgeBase>(std::move(*kb));
+  return Status::Ok();
+}
+
+Result<std::unique_ptr<AgentModel>> AgentModel::BuildSeed(std::shared_ptr<const world::World> world,
+                                                          const SeedOptions& options) {
+  std::unique_ptr<AgentModel> m(new AgentModel());
+  m->world_ = std::move(world);
+  const std::string parsing = m->world_->paths().data_dir + "/parsing/";
+  auto seed = parser::ParserModel::LoadSeed(m->world_->paths().data_dir);
+  if (!seed.ok()) return seed.status();
+  m->parser_model_ = std::move(*seed);
+  GDA_RETURN_IF_ERROR(m->Finish(options.word_vectors));
+  auto pairs = parser::LoadTrainingPairs(parsing + options.pairs);
+  if (!pairs.ok()) return pairs.status();
+  parser::TrainOptions train;
+  train.epochs = options.epochs;
+  parser::CkyParser trainer_parser(&m->lexicon(), &m->parser_model_.weights, m->similarity_.get());
+  parser::PerceptronTrainer trainer(&trainer_parser, train);
+  auto start = std::chrono::steady_clock::now();
+  auto stats = trainer.Train(*pairs, &m->parser_model_.weights);
+  if (!stats.ok()) return stats.status();
+  spdlog::info("seed parser trained on {} pairs, {} epochs, {:.1f} s", pairs->size(), options.epochs,
+               std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  // The lexicon gained induced entries; rebuild what depends on it.
+  GDA_RETURN_IF_ERROR(m->Finish(options.word_vectors));
+  auto concepts = perception::ConceptStore::Create(m->world_->objects());
+  if (!concepts.ok()) return concepts.status();
+  m->concepts_ = std::make_unique<perception::ConceptStore>(std::move(*concepts));
+  for (const std::string& p : PerceptualPredicates(m->lexicon().ontology()))
+    if (!m->concepts_->Has(p)) GDA_RETURN_IF_ERROR(m->concepts_->AddPredicate(p));
+  return m;
+}
+
+Result<std::unique_ptr<AgentModel>> AgentModel::Load(const std::string& dir, std::shared_ptr<const world::World> world,
+                                                     bool word_vectors) {
+  auto manifest_text = ReadFile(dir + "/manifest.json");
+  if (!manifest_text.ok()) return Status::NotFound(dir + ": not an agent snapshot (no manifest.json)");
+  nlohmann::json manifest = nlohmann::json::parse(*manifest_text, nullptr, false);
+  if (manifest.is_discarded() || manifest.value("format", "") != kFormat)
+    return Status::Corruption(dir + "/manifest.json: not a gda agent snapshot manifest");
+  if (manifest.value("version", 0) > kVersion)
+    return Status::Unsupported(dir + ": snapshot format version " + std::to_string(manifest.value("version", 0)) +
+                               " is newer than this gda (" + std::to_string(kVersion) + ")");
+  std::unique_ptr<AgentModel> m(new AgentModel());
+  m->world_ = std::move(world);
+  auto parser_model = parser::ParserModel::Load(dir + "/parser");
+  if (!parser_model.ok()) return parser_model.status();
+  m->parser_model_ = std::move(*parser_model);
+  auto config_text = ReadFile(dir + "/config.json");
+  if (!config_text.ok()) return config_text.status();
+  auto config = AgentConfig::FromJson(nlohmann::json::parse(*config_text, nullptr, false));
+  if (!config.ok()) return Status::Corruption(dir + "/config.json: " + config.status().message());
+  m->config_ = *config;
+  auto cache = perception::ContextCache::Build(m->world_->objects());
+  if (!cache.ok()) return cache.status();
+  auto concepts = perception::ConceptStore::Load(dir + "/concepts.json",
+                                                 std::make_shared<const perception::ContextCache>(std::move(*cache)));
+  if (!concepts.ok()) return concepts.status();
+  m->concepts_ = std::make_unique<perception::ConceptStore>(std::move(*concepts));
+  GDA_RETURN_IF_ERROR(m->Finish(word_vectors));
+  m->id_ = manifest.value("id", ContentId(dir));
+  if (m->id_ != ContentId(dir)) return Status::Corruption(dir + ": files do not match the manifest's content id");
+  return m;
+}
+
+Result<std::string> AgentModel::Save(const std::string& dir, const std::string& description) const {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) return Status::IoError(dir + ": " + ec.message());
+  GDA_RETURN_IF_ERROR(parser_model_.Save(dir + "/parser"));
+  GDA_RETURN_IF_ERROR(concepts_->Save(dir + "/concepts.json"));
+  {
+    std::ofstream config(dir + "/config.json");
+    config << config_.ToJson().dump(2) << "\n";
+  }
+  std::string id = ContentId(dir);
+  nlohmann::json manifest = {{"format", kFormat},
+                             {"version", kVersion},
+                             {"id", id},
+                             {"description", description},
+                             {"files", std::vector<std::string>(std::begin(kFiles), std::end(kFiles))},
+                             {"lexical_entries", lexicon().entries().size()},
+                             {"concept_predicates", concepts_->Predicates().size()}};
+  std::ofstream out(dir + "/manifest.json");
+  out << manifest.dump(2) << "\n";
+  if (!out) return Status::IoError(dir + "/manifest.json: cannot write");
+  return id;
+}
+
+}  // namespace gda::dialog

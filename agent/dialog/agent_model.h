@@ -1,0 +1,81 @@
+// An AgentModel is one agent snapshot loaded into memory: the ontology and
+// lexicon, the parser weights, word similarity, the map knowledge base, the
+// concept models, and the configuration. It is immutable in use except for
+// what dialogs add under parse_mutex() (new words' entries in the shared term
+// pool and ontology); dialogs copy the concept store before learning.
+// Snapshots on disk are immutable folders named by their content id.
+#ifndef GDA_AGENT_DIALOG_AGENT_MODEL_H_
+#define GDA_AGENT_DIALOG_AGENT_MODEL_H_
+
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include "agent/dialog/agent_config.h"
+#include "agent/grounding/knowledge_base.h"
+#include "agent/parser/cky_parser.h"
+#include "agent/parser/lexicon.h"
+#include "agent/parser/parser_model.h"
+#include "agent/parser/similarity_index.h"
+#include "agent/parser/weights.h"
+#include "agent/perception/concept_store.h"
+#include "agent/util/status.h"
+#include "agent/world/world.h"
+
+namespace gda::dialog {
+
+struct SeedOptions {
+  std::string pairs = "parser_init_commands.txt";  // under data/parsing/
+  int epochs = 10;
+  bool word_vectors = true;  // load (or build and cache) the WordNet vectors for unknown words
+};
+
+class AgentModel {
+ public:
+  static constexpr const char* kFormat = "gda-agent-snapshot";
+  static constexpr int kVersion = 1;
+
+  // The Initial agent of the paper: seed lexicon, parser trained on the seed
+  // pairs, the seed perceptual predicates with no labels.
+  static Result<std::unique_ptr<AgentModel>> BuildSeed(std::shared_ptr<const world::World> world,
+                                                       const SeedOptions& options);
+  // Loads a snapshot folder written by Save(); a newer format version is refused.
+  static Result<std::unique_ptr<AgentModel>> Load(const std::string& dir, std::shared_ptr<const world::World> world,
+                                                  bool word_vectors = true);
+  // Writes the snapshot (manifest.json, parser/ as a ParserModel, concepts.json,
+  // config.json) to `dir` and returns its content id.
+  Result<std::string> Save(const std::string& dir, const std::string& description) const;
+
+  const std::string& id() const { return id_; }
+  const world::World& world() const { return *world_; }
+  const AgentConfig& config() const { return config_; }
+  void set_config(AgentConfig c) { config_ = std::move(c); }
+  parser::Lexicon& lexicon() const { return *parser_model_.lexicon; }
+  const parser::Weights& weights() const { return parser_model_.weights; }
+  const parser::CkyParser& parser() const { return *parser_; }
+  const parser::SimilarityIndex* similarity() const { return similarity_.get(); }
+  const grounding::KnowledgeBase& kb() const { return *kb_; }
+  const perception::ConceptStore& concepts() const { return *concepts_; }
+  perception::ConceptStore& mutable_concepts() { return *concepts_; }
+  // Held while parsing and grounding: the parser interns categories and dialogs
+  // add new words to the shared ontology and term pool.
+  std::mutex& parse_mutex() const { return parse_mutex_; }
+
+ private:
+  AgentModel() = default;
+  Status Finish(bool word_vectors);  // builds parser, similarity, KB from lexicon + weights
+
+  std::shared_ptr<const world::World> world_;
+  parser::ParserModel parser_model_;
+  std::unique_ptr<parser::SimilarityIndex> similarity_;
+  std::unique_ptr<parser::CkyParser> parser_;
+  std::unique_ptr<grounding::KnowledgeBase> kb_;
+  std::unique_ptr<perception::ConceptStore> concepts_;
+  AgentConfig config_;
+  std::string id_ = "unsaved";
+  mutable std::mutex parse_mutex_;
+};
+
+}  // namespace gda::dialog
+
+#endif  // GDA_AGENT_DIALOG_AGENT_MODEL_H_

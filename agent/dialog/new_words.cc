@@ -1,0 +1,84 @@
+#include "agent/dialog/new_words.h"
+
+#include <algorithm>
+#include <cctype>
+
+namespace gda::dialog {
+namespace {
+
+// Words that carry no property of objects; never asked about even when unknown.
+const std::set<std::string> kFunctionWords = {
+    "a",    "an",   "the",  "to",    "from", "of",   "in",    "on",   "at",   "by",    "for",  "with", "and",
+    "or",   "it",   "its",  "this",  "that", "these", "those", "please", "can", "could", "would", "will", "you",
+    "me",   "my",   "i",    "is",    "are",  "be",   "there", "here", "then", "now",   "thank", "thanks", "just",
+    "some", "one",  "up",   "down",  "over", "into", "onto",  "out",  "off",  "him",   "her",  "his",  "them",
+    "room", "go",   "get",  "robot", "also", "so",   "very",  "which", "what", "where", "who", "has",
+    "somewhere", "something", "someone", "somebody", "anywhere", "anything", "anyone", "everything", "nothing",
+    "place", "thing", "object", "item", "stuff", "take", "bring", "give", "put", "need", "needs", "want", "like"};
+
+bool LooksLikeAWord(const std::string& w) {
+  return w.size() >= 3 && std::all_of(w.begin(), w.end(), [](char c) { return std::islower(static_cast<unsigned char>(c)); });
+}
+
+}  // namespace
+
+bool IsConceptWord(const std::string& word, const parser::Lexicon& lexicon, const grounding::KnowledgeBase& kb) {
+  const std::vector<size_t>* entries = lexicon.EntriesStartingWith(word);
+  if (!entries) return false;
+  const semantics::Ontology& ontology = lexicon.ontology();
+  for (size_t i : *entries) {
+    const parser::LexicalEntry& e = lexicon.entry(i);
+    if (e.tokens.size() != 1) continue;
+    std::vector<semantics::ConstId> constants;
+    lexicon.pool().CollectConstants(e.term, &constants);
+    for (semantics::ConstId c : constants)
+      if (ontology.types().ToString(ontology.constant(c).type) == "<i,t>" && !kb.IsMapPredicate(c)) return true;
+  }
+  return false;
+}
+
+std::optional<NewWord> FindNewWord(const std::vector<std::string>& unknown, const std::set<std::string>& seen,
+                                   const parser::Lexicon& lexicon, const parser::SimilarityIndex* similarity,
+                                   const grounding::KnowledgeBase& kb, int max_neighbours, double min_similarity) {
+  if (!similarity) return std::nullopt;
+  for (const std::string& w : unknown) {
+    if (seen.count(w) || kFunctionWords.count(w) || !LooksLikeAWord(w) || !similarity->HasVector(w)) continue;
+    NewWord nw{w, {}};
+    for (const parser::Neighbour& n : similarity->Nearest(w, 12)) {
+      if (n.similarity < min_similarity) break;
+      if (IsConceptWord(n.word, lexicon, kb)) nw.neighbours.push_back(n.word);
+      if (static_cast<int>(nw.neighbours.size()) >= max_neighbours) break;
+    }
+    if (!nw.neighbours.empty()) return nw;
+  }
+  return std::nullopt;
+}
+
+std::vector<std::string> SynonymEntryLines(const std::string& word, const std::string& neighbour,
+                                           const parser::Lexicon& lexicon, const grounding::KnowledgeBase& kb) {
+  std::vector<std::string> lines;
+  const std::vector<size_t>* entries = lexicon.EntriesStartingWith(neighbour);
+  if (!entries) return lines;
+  for (size_t i : *entries) {
+    const parser::LexicalEntry& e = lexicon.entry(i);
+    if (e.tokens.size() != 1) continue;
+    std::string line = lexicon.EntryLine(i);
+    size_t sep = line.find(" :- ");
+    if (sep == std::string::npos) continue;
+    // Only the concept senses: the neighbour's other senses are not what the worker confirmed.
+    std::vector<semantics::ConstId> constants;
+    lexicon.pool().CollectConstants(e.term, &constants);
+    bool concept = false;
+    for (semantics::ConstId c : constants)
+      concept = concept || (lexicon.ontology().types().ToString(lexicon.ontology().constant(c).type) == "<i,t>" &&
+                            !kb.IsMapPredicate(c));
+    if (concept) lines.push_back(word + line.substr(sep));
+  }
+  return lines;
+}
+
+std::vector<std::string> NewConceptEntryLines(const std::string& word) {
+  return {word + " :- N : " + word, word + " :- N/N : lambda P:<i,t>.(and(" + word + ", P))"};
+}
+
+}  // namespace gda::dialog

@@ -1,0 +1,41 @@
+// New words met in a dialog: which unknown word is worth asking about (it is
+// a real word whose nearest known words include a concept word; junk such as
+// typos, numbers and function words is never asked about), and the lexical
+// entries that make it a synonym of a known concept word or a new concept.
+#ifndef GDA_AGENT_DIALOG_NEW_WORDS_H_
+#define GDA_AGENT_DIALOG_NEW_WORDS_H_
+
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "agent/grounding/knowledge_base.h"
+#include "agent/parser/lexicon.h"
+#include "agent/parser/similarity_index.h"
+
+namespace gda::dialog {
+
+struct NewWord {
+  std::string word;
+  std::vector<std::string> neighbours;  // known concept words, most similar first
+};
+
+// The first of `unknown` worth a new-word sub-dialog, skipping `seen`.
+std::optional<NewWord> FindNewWord(const std::vector<std::string>& unknown, const std::set<std::string>& seen,
+                                   const parser::Lexicon& lexicon, const parser::SimilarityIndex* similarity,
+                                   const grounding::KnowledgeBase& kb, int max_neighbours, double min_similarity);
+
+// True when some entry of `word` means a perceptual predicate (over items).
+bool IsConceptWord(const std::string& word, const parser::Lexicon& lexicon, const grounding::KnowledgeBase& kb);
+
+// Entry lines giving `word` every concept entry of `neighbour` ("golden :- N : yellow").
+std::vector<std::string> SynonymEntryLines(const std::string& word, const std::string& neighbour,
+                                           const parser::Lexicon& lexicon, const grounding::KnowledgeBase& kb);
+
+// Entry lines for a new concept predicate `word`, as a bare noun and as an adjective.
+std::vector<std::string> NewConceptEntryLines(const std::string& word);
+
+}  // namespace gda::dialog
+
+#endif  // GDA_AGENT_DIALOG_NEW_WORDS_H_

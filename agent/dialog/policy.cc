@@ -1,0 +1,112 @@
+#include "agent/dialog/policy.h"
+
+namespace gda::dialog {
+
+nlohmann::json PolicyMemory::ToJson() const {
+  nlohmann::json roles = nlohmann::json::object();
+  for (const auto& [r, n] : failed_open) roles[RoleName(r)] = n;
+  return {{"failed_open_task", failed_open_task}, {"failed_open", roles}, {"task_denied", task_denied}};
+}
+
+PolicyMemory PolicyMemory::FromJson(const nlohmann::json& j) {
+  PolicyMemory m;
+  m.failed_open_task = j.value("failed_open_task", 0);
+  m.task_denied = j.value("task_denied", false);
+  if (j.contains("failed_open"))
+    for (const auto& [r, n] : j["failed_open"].items())
+      if (auto role = RoleFromName(r)) m.failed_open[*role] = n.get<int>();
+  return m;
+}
+
+std::map<Role, std::string> ConfidentRoles(const BeliefState& belief, const PolicyConfig& config) {
+  std::map<Role, std::string> known;
+  for (Role r : kAllRoles) {
+    auto [value, mass] = belief.Top(r);
+    if (!value.empty() && (belief.confirmed(r) || mass >= config.confirm_threshold)) known[r] = value;
+  }
+  return known;
+}
+
+namespace {
+
+int Failed(const PolicyMemory& m, Role r) {
+  auto it = m.failed_open.find(r);
+  return it == m.failed_open.end() ? 0 : it->second;
+}
+
+Question Ask(QuestionKind kind, Role role, const std::map<Role, std::string>& known) {
+  Question q;
+  q.kind = kind;
+  q.role = role;
+  q.known = known;
+  return q;
+}
+
+// Open question for `role`, or a choice list once open questions failed often enough.
+Question OpenOrChoose(Role role, const BeliefState& belief, const PolicyConfig& config, const PolicyMemory& memory,
+                      const std::map<Role, std::string>& known) {
+  int failed = Failed(memory, role);
+  if (failed >= config.open_asks_before_choice) {
+    Question q = Ask(QuestionKind::kChooseRole, role, known);
+    for (const auto& [value, mass] : belief.Ranked(role)) {
+      if (static_cast<int>(q.options.size()) >= config.max_choice_options) break;
+      q.options.push_back(value);
+    }
+    return q;
+  }
+  Question q = Ask(QuestionKind::kOpenRole, role, known);
+  q.variant = failed;
+  return q;
+}
+
+}  // namespace
+
+Question NextQuestion(const BeliefState& belief, const PolicyConfig& config, const PolicyMemory& memory) {
+  const auto known = ConfidentRoles(belief, config);
+  auto [action, action_mass] = belief.Top(Role::kAction);
+  const bool action_known = known.count(Role::kAction) > 0;
+
+  if (!action_known) {
+    if (memory.failed_open_task == 0) return Ask(QuestionKind::kOpenTask, Role::kAction, known);
+    if (memory.failed_open_task == 1) return Ask(QuestionKind::kRephraseTask, Role::kAction, known);
+    return OpenOrChoose(Role::kAction, belief, config, memory, known);
+  }
+
+  const std::vector<Role> needed = RolesOfAction(action);
+  bool all_confirmed = belief.confirmed(Role::kAction), all_known = true;
+  for (Role r : needed) {
+    all_confirmed = all_confirmed && belief.confirmed(r);
+    all_known = all_known && known.count(r);
+  }
+  std::map<Role, std::string> task;  // the task as the belief has it, limited to this action's roles
+  task[Role::kAction] = action;
+  for (Role r : needed)
+    if (known.count(r)) task[r] = known.at(r);
+  if (all_confirmed) return Ask(QuestionKind::kDone, Role::kAction, task);
+  if (all_known && !memory.task_denied) return Ask(QuestionKind::kConfirmTask, Role::kAction, task);
+
+  if (!belief.confirmed(Role::kAction)) {
+    Question q = Ask(QuestionKind::kConfirmRole, Role::kAction, task);
+    q.value = action;
+    return q;
+  }
+  // The least-confident unconfirmed role of the action.
+  Role target = needed.front();
+  double lowest = 2;
+  for (Role r : needed) {
+    if (belief.confirmed(r)) continue;
+    double mass = belief.Top(r).second;
+    if (mass < lowest) {
+      lowest = mass;
+      target = r;
+    }
+  }
+  if (known.count(target)) {
+    Question q = Ask(QuestionKind::kConfirmRole, target, task);
+    q.value = known.at(target);
+    return q;
+  }
+  return OpenOrChoose(target, belief, config, memory, task);
+}
+
+}  // namespace gda::dialog

@@ -1,0 +1,42 @@
+// The clarification policy: from the belief state to the next question, as in
+// the paper's Table I. It settles the action first, then the least-confident
+// role the action needs; a role whose top value has enough mass is confirmed,
+// otherwise asked openly; after two failed open questions for a role it offers
+// a choice list ranked by belief; when every role is confident it confirms the
+// whole task; when every role is confirmed it is done. Stateless; the memory
+// it needs travels in PolicyMemory (part of the dialog's saved state).
+#ifndef GDA_AGENT_DIALOG_POLICY_H_
+#define GDA_AGENT_DIALOG_POLICY_H_
+
+#include <map>
+#include <nlohmann/json.hpp>
+
+#include "agent/dialog/belief_state.h"
+#include "agent/dialog/question.h"
+
+namespace gda::dialog {
+
+struct PolicyConfig {
+  double confirm_threshold = 0.5;  // top-value mass at which a role is confirmed rather than asked openly
+  int open_asks_before_choice = 2;  // failed open questions for one role before a choice list
+  int max_choice_options = 30;      // entries in a choice list, best first (every room fits)
+};
+
+struct PolicyMemory {
+  int failed_open_task = 0;         // "What should I do?" answers that settled no action
+  std::map<Role, int> failed_open;  // per role, open questions that did not settle it
+  bool task_denied = false;         // the whole-task confirmation was denied: go role by role
+
+  nlohmann::json ToJson() const;
+  static PolicyMemory FromJson(const nlohmann::json& j);
+};
+
+Question NextQuestion(const BeliefState& belief, const PolicyConfig& config, const PolicyMemory& memory);
+
+// The roles the belief is confident about (confirmed, or top mass at or above the
+// threshold), with their top values: the context a question shows.
+std::map<Role, std::string> ConfidentRoles(const BeliefState& belief, const PolicyConfig& config);
+
+}  // namespace gda::dialog
+
+#endif  // GDA_AGENT_DIALOG_POLICY_H_

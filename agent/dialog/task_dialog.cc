@@ -1,0 +1,283 @@
+#include "agent/dialog/task_dialog.h"
+
+#include <algorithm>
+
+#include "agent/dialog/active_learning.h"
+
+namespace gda::dialog {
+namespace {
+
+constexpr const char* kConceptFraming =
+    "I'm still learning the meanings of some words. I'm going to ask you a few questions about these nearby "
+    "objects before we continue.";
+constexpr const char* kBackToTask = "Thanks. Now, back to business.";
+constexpr const char* kYesNoReask = "Sorry, I didn't understand that. Please answer yes or no.";
+
+Expects ExpectsOf(QuestionKind kind) { return Render(Question{kind}).expects; }
+
+}  // namespace
+
+TaskDialog::TaskDialog(const AgentModel* model, DialogContext context)
+    : model_(model), context_(std::move(context)), rng_(context_.seed), concepts_(model->concepts()) {
+  for (int oidx : model_->config().items) candidates_.items.push_back("oidx_" + std::to_string(oidx));
+  for (const world::Person& p : model_->world().office().people()) candidates_.people.push_back(p.id);
+  for (const world::Room& r : model_->world().office().rooms()) candidates_.rooms.push_back(r.id);
+  belief_ = BeliefState(candidates_, model_->config().belief);
+}
+
+grounding::Grounder TaskDialog::MakeGrounder() const {
+  return grounding::Grounder(&model_->kb(), &model_->lexicon().ontology(), grounding::GroundingOptions{model_->config().items},
+                             [this](const std::string& pred, int oidx) { return concepts_.Confidence(pred, oidx); });
+}
+
+DialogOutput TaskDialog::Open() {
+  record_ = {{"turn", 0}};
+  DialogOutput out = Ask(Question{QuestionKind::kOpenTask}, "");
+  record_["output"] = ToJson(out);
+  return out;
+}
+
+Status TaskDialog::CheckInputFits(const DialogInput& in) const {
+  const Expects expects = ExpectsOf(pending_.kind);
+  auto refuse = [&](const std::string& wanted) {
+    return Status::InvalidArgument(std::string("the agent asked for ") + wanted + ", not '" + ToString(in.kind) + "'");
+  };
+  switch (expects) {
+    case Expects::kText:
+    case Expects::kYesNo:
+      if (in.kind == InputKind::kText || in.kind == InputKind::kYes || in.kind == InputKind::kNo) return Status::Ok();
+      return refuse(expects == Expects::kText ? "text" : "yes, no or text");
+    case Expects::kObject:
+      if (in.kind == InputKind::kNoneOfThem) return Status::Ok();
+      if (in.kind != InputKind::kObject) return refuse("an object or none");
+      if (std::find(context_.nearby.begin(), context_.nearby.end(), in.oidx) == context_.nearby.end())
+        return Status::InvalidArgument("object " + std::to_string(in.oidx) + " is not one of the nearby objects");
+      return Status::Ok();
+    case Expects::kChoice:
+      if (in.kind == InputKind::kNoneOfThem) return Status::Ok();
+      if (in.kind != InputKind::kChoice) return refuse("a choice from the list");
+      if (!in.choice.empty() &&
+          std::find(pending_.options.begin(), pending_.options.end(), in.choice) == pending_.options.end())
+        return Status::InvalidArgument("'" + in.choice + "' is not one of the options");
+      return Status::Ok();
+    case Expects::kNothing:
+      return Status::InvalidArgument("the dialog is over");
+  }
+  return Status::Ok();
+}
+
+Result<DialogOutput> TaskDialog::Respond(const DialogInput& input) {
+  if (done()) return Status::InvalidArgument("the dialog is over: the agent has already performed the task");
+  GDA_RETURN_IF_ERROR(CheckInputFits(input));
+  ++turns_;
+  record_ = {{"turn", turns_}, {"question", pending_.ToJson()}, {"input", ToJson(input)}};
+  reply_.reset();
+  size_t labels_before = labels_.size(), synonymy_before = synonymy_.size();
+  switch (pending_.kind) {
+    case QuestionKind::kOpenTask:
+    case QuestionKind::kRephraseTask:
+    case QuestionKind::kOpenRole:
+      HandleTaskText(input.kind == InputKind::kText ? input.text : input.kind == InputKind::kYes ? "yes" : "no");
+      break;
+    case QuestionKind::kConfirmRole:
+    case QuestionKind::kConfirmTask:
+      HandleConfirmation(input);
+      break;
+    case QuestionKind::kChooseRole:
+      if (input.kind == InputKind::kChoice && !input.choice.empty()) {
+        Confirm(pending_.role, input.choice);
+      } else {
+        // None of these: one more open question, then the list again.
+        memory_.failed_open[pending_.role] = model_->config().policy.open_asks_before_choice - 1;
+      }
+      break;
+    case QuestionKind::kNewWordIsPerceptual:
+    case QuestionKind::kNewWordSynonym: {
+      Understanding u;
+      std::optional<bool> yes = YesNo(input, &u);
+      if (!yes) ReAsk();
+      else HandleNewWordAnswer(*yes);
+      break;
+    }
+    case QuestionKind::kConceptShow:
+    case QuestionKind::kConceptYesNo:
+      HandleConceptAnswer(input);
+      break;
+    case QuestionKind::kDone:
+      break;
+  }
+  DialogOutput out = reply_ ? *reply_ : Next();
+  nlohmann::json labels = nlohmann::json::array(), synonymy = nlohmann::json::array();
+  for (size_t i = labels_before; i < labels_.size(); ++i)
+    labels.push_back({std::get<0>(labels_[i]), std::get<1>(labels_[i]), std::get<2>(labels_[i]) ? 1 : 0});
+  for (size_t i = synonymy_before; i < synonymy_.size(); ++i)
+    synonymy.push_back({std::get<0>(synonymy_[i]), std::get<1>(synonymy_[i]), std::get<2>(synonymy_[i])});
+  record_["labels"] = labels;
+  record_["synonymy"] = synonymy;
+  record_["belief"] = belief_.ToJson();
+  record_["output"] = ToJson(out);
+  return out;
+}
+
+Understanding TaskDialog::UnderstandText(const std::string& text, std::optional<Role> asked_role) {
+  std::lock_guard<std::mutex> lock(model_->parse_mutex());
+  grounding::Grounder grounder = MakeGrounder();
+  UnderstandingOptions options;
+  options.k = model_->config().parse_k;
+  options.asked_role = asked_role;
+  options.extra_entries = &extra_entries_;
+  Understanding u = Understand(model_->parser(), grounder, model_->kb(), text, options);
+  // Words learnt in this dialog are known now.
+  u.unknown_words.erase(std::remove_if(u.unknown_words.begin(), u.unknown_words.end(),
+                                       [&](const std::string& w) {
+                                         for (const auto& [learned, of] : learned_words_)
+                                           if (learned == w) return true;
+                                         return false;
+                                       }),
+                        u.unknown_words.end());
+  record_["understanding"] = u.ToJson();
+  return u;
+}
+
+std::optional<bool> TaskDialog::YesNo(const DialogInput& input, Understanding* u) {
+  if (input.kind == InputKind::kYes) return true;
+  if (input.kind == InputKind::kNo) return false;
+  *u = UnderstandText(input.text, std::nullopt);
+  return u->yes_no;
+}
+
+void TaskDialog::ApplyUtterance(const Understanding& u, std::optional<Role> asked_role, double rho) {
+  if (u.bx.empty()) return;
+  BeliefEvent e;
+  e.kind = BeliefEvent::Kind::kUtterance;
+  e.rho = rho;
+  e.asked_role = asked_role;
+  e.readings = u.readings;
+  events_.push_back(std::move(e));
+  belief_.Update(u.bx, rho);
+}
+
+void TaskDialog::Confirm(Role role, const std::string& value) {
+  events_.push_back({BeliefEvent::Kind::kConfirm, role, value, 0, std::nullopt, {}});
+  belief_.Confirm(role, value);
+}
+
+void TaskDialog::Deny(Role role, const std::string& value) {
+  events_.push_back({BeliefEvent::Kind::kDeny, role, value, 0, std::nullopt, {}});
+  belief_.Deny(role, value);
+}
+
+void TaskDialog::HandleTaskText(const std::string& text) {
+  std::optional<Role> asked;
+  if (pending_.kind == QuestionKind::kOpenRole) asked = pending_.role;
+  Understanding u = UnderstandText(text, asked);
+  const AgentConfig& config = model_->config();
+  if (new_words_asked_ < config.max_new_words) {
+    std::optional<NewWord> nw;
+    {
+      std::lock_guard<std::mutex> lock(model_->parse_mutex());
+      nw = FindNewWord(u.unknown_words, words_seen_, model_->lexicon(), model_->similarity(), model_->kb(),
+                       config.max_new_word_neighbours, config.new_word_min_similarity);
+    }
+    if (nw) {
+      words_seen_.insert(nw->word);
+      ++new_words_asked_;
+      new_word_ = nw;
+      neighbour_index_ = 0;
+      stashed_text_ = text;
+      stashed_question_ = pending_;
+      Question q{QuestionKind::kNewWordIsPerceptual};
+      q.word = nw->word;
+      reply_ = Ask(q, "");
+      return;
+    }
+  }
+  FinishTaskText(u, pending_);
+}
+
+void TaskDialog::FinishTaskText(const Understanding& u, const Question& answered) {
+  const AgentConfig& config = model_->config();
+  std::optional<Role> asked;
+  if (answered.kind == QuestionKind::kOpenRole) asked = answered.role;
+  ApplyUtterance(u, asked, opening_answered_ ? config.belief.rho : config.belief.rho_first);
+  const auto known = ConfidentRoles(belief_, config.policy);
+  if (answered.kind == QuestionKind::kOpenRole) {
+    if (!known.count(answered.role)) ++memory_.failed_open[answered.role];
+  } else if (!known.count(Role::kAction)) {
+    ++memory_.failed_open_task;
+  }
+  if (!opening_answered_) {
+    opening_answered_ = true;
+    on_topic_ = u.perceptual_predicates;
+    in_concept_questions_ = config.max_concept_questions > 0 && !context_.nearby.empty();
+  }
+}
+
+void TaskDialog::ReAsk() {
+  Question q = pending_;
+  ++q.variant;
+  reply_ = Ask(q, kYesNoReask);
+}
+
+void TaskDialog::HandleConfirmation(const DialogInput& input) {
+  Understanding u;
+  std::optional<bool> yes = YesNo(input, &u);
+  const double rho = model_->config().belief.rho;
+  if (!yes && u.bx.empty()) return ReAsk();
+  if (pending_.kind == QuestionKind::kConfirmTask) {
+    if (yes && *yes) {
+      for (const auto& [role, value] : pending_.known) Confirm(role, value);
+      return;
+    }
+    memory_.task_denied = true;
+  } else if (yes && *yes) {
+    Confirm(pending_.role, pending_.value);
+    return;
+  } else {
+    Deny(pending_.role, pending_.value);
+  }
+  // A "no" that says more ("no, to bob's office") also updates the belief.
+  ApplyUtterance(u, pending_.kind == QuestionKind::kConfirmRole ? std::optional<Role>(pending_.role) : std::nullopt, rho);
+}
+
+DialogOutput TaskDialog::Next() {
+  const AgentConfig& config = model_->config();
+  if (in_concept_questions_) {
+    if (concept_questions_ < config.max_concept_questions) {
+      ConceptQuestionContext ctx{&concepts_, context_.nearby, config.items, on_topic_, config.off_topic_questions, &asked_};
+      if (std::optional<Question> q = NextConceptQuestion(ctx, &rng_)) {
+        std::string preface = concept_framing_said_ ? "" : kConceptFraming;
+        concept_framing_said_ = true;
+        return Ask(*q, preface);
+      }
+    }
+    in_concept_questions_ = false;
+    if (concept_framing_said_) preface_ = kBackToTask;
+  }
+  Question q = NextQuestion(belief_, config.policy, memory_);
+  // Never the same question twice in a row: an open question is rephrased.
+  if (q.Key() == last_key_) {
+    if (q.kind == QuestionKind::kOpenTask) q.kind = QuestionKind::kRephraseTask;
+    else q.variant = pending_.variant + 1;
+  }
+  std::string preface = preface_;
+  preface_.clear();
+  return Ask(q, preface);
+}
+
+DialogOutput TaskDialog::Ask(Question q, const std::string& preface) {
+  pending_ = q;
+  last_key_ = q.Key();
+  asked_.insert(last_key_);
+  DialogOutput out = Render(q, preface);
+  if (q.kind == QuestionKind::kDone) {
+    world::Task task;
+    task.action = q.known.count(Role::kAction) ? q.known.at(Role::kAction) : "";
+    for (const auto& [role, value] : q.known)
+      if (role != Role::kAction) task.roles[RoleName(role)] = value;
+    out.action = task;
+  }
+  return out;
+}
+
+}  // namespace gda::dialog

@@ -1,0 +1,116 @@
+// A TaskDialog is one conversation of the agent with a worker about one task:
+// it keeps the belief over the task, asks the policy's questions until every
+// role is confirmed, runs the new-word and active-learning sub-dialogs, and
+// records each turn for later learning. It borrows the AgentModel (which must
+// outlive it) and owns a copy of the concept models that it retrains as it
+// learns. One thread at a time; parsing takes the model's parse lock.
+#ifndef GDA_AGENT_DIALOG_TASK_DIALOG_H_
+#define GDA_AGENT_DIALOG_TASK_DIALOG_H_
+
+#include <random>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "agent/dialog/agent_model.h"
+#include "agent/dialog/belief_state.h"
+#include "agent/dialog/dialog.h"
+#include "agent/dialog/new_words.h"
+#include "agent/dialog/policy.h"
+#include "agent/dialog/question.h"
+#include "agent/dialog/understanding.h"
+
+namespace gda::dialog {
+
+class TaskDialog : public Dialog {
+ public:
+  TaskDialog(const AgentModel* model, DialogContext context);
+  // Restores a dialog saved by SaveState() (new words re-learned, labels re-trained).
+  static Result<std::unique_ptr<TaskDialog>> Restore(const AgentModel* model, const nlohmann::json& state);
+
+  DialogOutput Open() override;
+  Result<DialogOutput> Respond(const DialogInput& input) override;
+  bool done() const override { return pending_.kind == QuestionKind::kDone; }
+  nlohmann::json SaveState() const override;
+  nlohmann::json TurnRecord() const override { return record_; }
+
+  const BeliefState& belief() const { return belief_; }
+  const perception::ConceptStore& concepts() const { return concepts_; }
+
+ private:
+  // A change to the belief, kept so the belief can be recomputed when the
+  // concept models change (the command is re-grounded with what was learnt).
+  struct BeliefEvent {
+    enum class Kind { kUtterance, kConfirm, kDeny } kind = Kind::kUtterance;
+    Role role = Role::kAction;
+    std::string value;
+    double rho = 0.5;
+    std::optional<Role> asked_role;
+    std::vector<Reading> readings;  // forms and weights; groundings are recomputed
+  };
+
+  Status CheckInputFits(const DialogInput& input) const;
+  // Understands free text (the caller holds no lock).
+  Understanding UnderstandText(const std::string& text, std::optional<Role> asked_role);
+  // Yes or no from buttons or from the parser; `u` receives the text's understanding.
+  std::optional<bool> YesNo(const DialogInput& input, Understanding* u);
+  void ApplyUtterance(const Understanding& u, std::optional<Role> asked_role, double rho);
+  void Confirm(Role role, const std::string& value);
+  void Deny(Role role, const std::string& value);
+  // The free-text answer to a task question: new words first, then the belief.
+  void HandleTaskText(const std::string& text);
+  void FinishTaskText(const Understanding& u, const Question& answered);
+  void HandleConfirmation(const DialogInput& input);
+  void ReAsk();
+  void HandleNewWordAnswer(bool yes);
+  void HandleConceptAnswer(const DialogInput& input);
+  void LearnLabel(const std::string& word, int oidx, bool applies);
+  Status AddEntries(const std::vector<std::string>& lines);
+  void Reground();
+  // Picks and renders the next question (sub-dialog or policy).
+  DialogOutput Next();
+  DialogOutput Ask(Question q, const std::string& preface);
+  grounding::Grounder MakeGrounder() const;
+
+  const AgentModel* model_;
+  DialogContext context_;
+  std::mt19937_64 rng_;
+  RoleCandidates candidates_;
+  BeliefState belief_;
+  PolicyMemory memory_;
+  perception::ConceptStore concepts_;
+  std::vector<BeliefEvent> events_;
+
+  Question pending_;
+  std::string last_key_;
+  std::set<std::string> asked_;  // keys of every question asked
+  int turns_ = 0;
+  bool opening_answered_ = false;
+  std::string preface_;  // said before the next question ("Thanks. Now, back to business.")
+
+  // New-word sub-dialog.
+  std::optional<NewWord> new_word_;
+  size_t neighbour_index_ = 0;
+  std::string stashed_text_;  // the utterance whose new word is being asked about
+  Question stashed_question_;  // the question that utterance answered
+  std::set<std::string> words_seen_;
+  int new_words_asked_ = 0;
+  std::vector<std::string> learned_lines_;  // entries for new words, in the lexicon's notation
+  std::vector<std::pair<std::string, std::string>> learned_words_;  // word -> synonym of ("" for a new concept)
+
+  // Active learning.
+  bool in_concept_questions_ = false;
+  int concept_questions_ = 0;
+  std::vector<std::string> on_topic_;
+  std::vector<std::tuple<std::string, int, bool>> labels_;  // (word, oidx, applies) gathered
+  std::vector<std::tuple<std::string, std::string, bool>> synonymy_;  // (new word, neighbour, answer)
+
+  std::vector<parser::LexicalEntry> extra_entries_;  // learned_lines_ parsed (terms in the model's pool)
+  std::optional<DialogOutput> reply_;  // set by a handler that answers itself (a re-ask, a sub-dialog)
+  bool concept_framing_said_ = false;
+  nlohmann::json record_;
+};
+
+}  // namespace gda::dialog
+
+#endif  // GDA_AGENT_DIALOG_TASK_DIALOG_H_

@@ -1,0 +1,122 @@
+// TaskDialog: the new-word and active-learning sub-dialogs and re-grounding.
+#include <algorithm>
+
+#include "agent/dialog/task_dialog.h"
+#include "agent/semantics/term_reader.h"
+
+namespace gda::dialog {
+
+Status TaskDialog::AddEntries(const std::vector<std::string>& lines) {
+  std::lock_guard<std::mutex> lock(model_->parse_mutex());
+  for (const std::string& line : lines) {
+    auto entry = model_->lexicon().ParseLine(line);
+    if (!entry.ok()) return entry.status();
+    extra_entries_.push_back(std::move(*entry));
+    learned_lines_.push_back(line);
+  }
+  return Status::Ok();
+}
+
+void TaskDialog::HandleNewWordAnswer(bool yes) {
+  const std::string word = new_word_->word;
+  auto resume = [&] {
+    new_word_.reset();
+    FinishTaskText(UnderstandText(stashed_text_, stashed_question_.kind == QuestionKind::kOpenRole
+                                                     ? std::optional<Role>(stashed_question_.role)
+                                                     : std::nullopt),
+                   stashed_question_);
+  };
+  auto ask_neighbour = [&] {
+    Question q{QuestionKind::kNewWordSynonym};
+    q.word = word;
+    q.neighbour = new_word_->neighbours[neighbour_index_];
+    reply_ = Ask(q, "");
+  };
+  if (pending_.kind == QuestionKind::kNewWordIsPerceptual) {
+    if (!yes) return resume();  // not a property of things: leave it to similar-word borrowing
+    return ask_neighbour();
+  }
+  const std::string neighbour = pending_.neighbour;
+  synonymy_.push_back({word, neighbour, yes});
+  if (yes) {
+    std::vector<std::string> lines;
+    {
+      std::lock_guard<std::mutex> lock(model_->parse_mutex());
+      lines = SynonymEntryLines(word, neighbour, model_->lexicon(), model_->kb());
+    }
+    AddEntries(lines);
+    std::string of = concepts_.Canonical(neighbour);
+    if (!of.empty()) concepts_.AddSynonym(word, of);
+    learned_words_.push_back({word, neighbour});
+    return resume();
+  }
+  if (++neighbour_index_ < new_word_->neighbours.size()) return ask_neighbour();
+  // None of the neighbours: a new concept with its own (untrained) model.
+  {
+    std::lock_guard<std::mutex> lock(model_->parse_mutex());
+    semantics::Ontology& ontology = model_->lexicon().ontology();
+    auto type = ontology.types().Parse("<i,t>");
+    if (type.ok()) ontology.Add(word, *type, false);
+  }
+  AddEntries(NewConceptEntryLines(word));
+  if (!concepts_.Has(word)) concepts_.AddPredicate(word);
+  learned_words_.push_back({word, ""});
+  resume();
+}
+
+void TaskDialog::LearnLabel(const std::string& word, int oidx, bool applies) {
+  if (concepts_.AddLabel(word, oidx, applies, /*retrain=*/false).ok()) labels_.push_back({word, oidx, applies});
+}
+
+void TaskDialog::HandleConceptAnswer(const DialogInput& input) {
+  const std::string word = pending_.word;
+  if (pending_.kind == QuestionKind::kConceptShow) {
+    if (input.kind == InputKind::kObject) {
+      LearnLabel(word, input.oidx, true);
+    } else {
+      // None of them: the word applies to none of the nearby objects.
+      for (int o : context_.nearby) LearnLabel(word, o, false);
+    }
+  } else {
+    Understanding u;
+    std::optional<bool> yes = YesNo(input, &u);
+    if (!yes) return ReAsk();
+    LearnLabel(word, pending_.oidx, *yes);
+  }
+  ++concept_questions_;
+  concepts_.Train(word);
+  Reground();
+}
+
+void TaskDialog::Reground() {
+  BeliefState belief(candidates_, model_->config().belief);
+  std::lock_guard<std::mutex> lock(model_->parse_mutex());
+  grounding::Grounder grounder = MakeGrounder();
+  const semantics::Ontology& ontology = model_->lexicon().ontology();
+  for (BeliefEvent& e : events_) {
+    if (e.kind == BeliefEvent::Kind::kConfirm) {
+      belief.Confirm(e.role, e.value);
+      continue;
+    }
+    if (e.kind == BeliefEvent::Kind::kDeny) {
+      belief.Deny(e.role, e.value);
+      continue;
+    }
+    semantics::TermPool pool(&model_->lexicon().pool());
+    for (Reading& r : e.readings) {
+      auto term = semantics::ReadTerm(&pool, r.form);
+      if (!term.ok()) continue;  // keeps the groundings it had
+      auto groundings = grounder.Ground(&pool, *term);
+      if (!groundings.ok()) continue;
+      r.groundings.clear();
+      for (const grounding::Grounding& g : *groundings) {
+        if (static_cast<int>(r.groundings.size()) >= kGroundingsKept) break;
+        r.groundings.push_back({g.denotation.ToString(ontology), g.confidence});
+      }
+    }
+    belief.Update(RoleDistributionsOf(e.readings, ontology, e.asked_role), e.rho);
+  }
+  belief_ = std::move(belief);
+}
+
+}  // namespace gda::dialog

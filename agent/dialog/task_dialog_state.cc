@@ -1,0 +1,158 @@
+// TaskDialog: saving the whole dialog state to JSON and restoring it exactly.
+#include <sstream>
+
+#include "agent/dialog/task_dialog.h"
+
+namespace gda::dialog {
+namespace {
+
+constexpr int kStateVersion = 1;
+
+nlohmann::json ReadingsToJson(const std::vector<Reading>& readings) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const Reading& r : readings) {
+    nlohmann::json g = nlohmann::json::array();
+    for (const auto& [d, c] : r.groundings) g.push_back({d, c});
+    out.push_back({{"category", r.category}, {"form", r.form}, {"score", r.score}, {"weight", r.weight}, {"groundings", g}});
+  }
+  return out;
+}
+
+std::vector<Reading> ReadingsFromJson(const nlohmann::json& j) {
+  std::vector<Reading> out;
+  for (const auto& r : j) {
+    Reading reading{r.at("category").get<std::string>(), r.at("form").get<std::string>(), r.at("score").get<double>(),
+                    r.at("weight").get<double>(), {}};
+    for (const auto& g : r.at("groundings")) reading.groundings.push_back({g[0].get<std::string>(), g[1].get<double>()});
+    out.push_back(std::move(reading));
+  }
+  return out;
+}
+
+}  // namespace
+
+nlohmann::json TaskDialog::SaveState() const {
+  std::ostringstream rng;
+  rng << rng_;
+  nlohmann::json events = nlohmann::json::array();
+  for (const BeliefEvent& e : events_) {
+    events.push_back({{"kind", static_cast<int>(e.kind)},
+                      {"role", RoleName(e.role)},
+                      {"value", e.value},
+                      {"rho", e.rho},
+                      {"asked_role", e.asked_role ? RoleName(*e.asked_role) : ""},
+                      {"readings", ReadingsToJson(e.readings)}});
+  }
+  nlohmann::json labels = nlohmann::json::array(), synonymy = nlohmann::json::array(), words = nlohmann::json::array();
+  for (const auto& [w, o, a] : labels_) labels.push_back({w, o, a});
+  for (const auto& [w, n, a] : synonymy_) synonymy.push_back({w, n, a});
+  for (const auto& [w, of] : learned_words_) words.push_back({w, of});
+  return {{"version", kStateVersion},
+          {"snapshot", model_->id()},
+          {"nearby", context_.nearby},
+          {"seed", context_.seed},
+          {"rng", rng.str()},
+          {"belief", belief_.ToJson()},
+          {"memory", memory_.ToJson()},
+          {"events", events},
+          {"pending", pending_.ToJson()},
+          {"last_key", last_key_},
+          {"asked", std::vector<std::string>(asked_.begin(), asked_.end())},
+          {"turns", turns_},
+          {"opening_answered", opening_answered_},
+          {"preface", preface_},
+          {"new_word", new_word_ ? nlohmann::json{{"word", new_word_->word}, {"neighbours", new_word_->neighbours}}
+                                 : nlohmann::json(nullptr)},
+          {"neighbour_index", neighbour_index_},
+          {"stashed_text", stashed_text_},
+          {"stashed_question", stashed_question_.ToJson()},
+          {"words_seen", std::vector<std::string>(words_seen_.begin(), words_seen_.end())},
+          {"new_words_asked", new_words_asked_},
+          {"learned_lines", learned_lines_},
+          {"learned_words", words},
+          {"in_concept_questions", in_concept_questions_},
+          {"concept_questions", concept_questions_},
+          {"concept_framing_said", concept_framing_said_},
+          {"on_topic", on_topic_},
+          {"labels", labels},
+          {"synonymy", synonymy},
+          {"record", record_}};
+}
+
+Result<std::unique_ptr<TaskDialog>> TaskDialog::Restore(const AgentModel* model, const nlohmann::json& s) {
+  if (!s.is_object() || s.value("version", 0) != kStateVersion)
+    return Status::InvalidArgument("dialog state: missing or unsupported version");
+  try {
+    DialogContext context{s.at("nearby").get<std::vector<int>>(), s.at("seed").get<uint64_t>()};
+    auto d = std::make_unique<TaskDialog>(model, context);
+    std::istringstream rng(s.at("rng").get<std::string>());
+    rng >> d->rng_;
+    auto belief = BeliefState::FromJson(s.at("belief"));
+    if (!belief.ok()) return belief.status();
+    d->memory_ = PolicyMemory::FromJson(s.at("memory"));
+    for (const auto& e : s.at("events")) {
+      BeliefEvent event;
+      event.kind = static_cast<BeliefEvent::Kind>(e.at("kind").get<int>());
+      event.role = RoleFromName(e.at("role").get<std::string>()).value_or(Role::kAction);
+      event.value = e.at("value").get<std::string>();
+      event.rho = e.at("rho").get<double>();
+      event.asked_role = RoleFromName(e.at("asked_role").get<std::string>());
+      event.readings = ReadingsFromJson(e.at("readings"));
+      d->events_.push_back(std::move(event));
+    }
+    auto pending = Question::FromJson(s.at("pending"));
+    auto stashed = Question::FromJson(s.at("stashed_question"));
+    if (!pending.ok()) return pending.status();
+    if (!stashed.ok()) return stashed.status();
+    d->pending_ = *pending;
+    d->stashed_question_ = *stashed;
+    d->last_key_ = s.at("last_key").get<std::string>();
+    for (const auto& k : s.at("asked")) d->asked_.insert(k.get<std::string>());
+    d->turns_ = s.at("turns").get<int>();
+    d->opening_answered_ = s.at("opening_answered").get<bool>();
+    d->preface_ = s.at("preface").get<std::string>();
+    if (!s.at("new_word").is_null())
+      d->new_word_ = NewWord{s["new_word"].at("word").get<std::string>(),
+                             s["new_word"].at("neighbours").get<std::vector<std::string>>()};
+    d->neighbour_index_ = s.at("neighbour_index").get<size_t>();
+    d->stashed_text_ = s.at("stashed_text").get<std::string>();
+    for (const auto& w : s.at("words_seen")) d->words_seen_.insert(w.get<std::string>());
+    d->new_words_asked_ = s.at("new_words_asked").get<int>();
+    d->in_concept_questions_ = s.at("in_concept_questions").get<bool>();
+    d->concept_questions_ = s.at("concept_questions").get<int>();
+    d->concept_framing_said_ = s.at("concept_framing_said").get<bool>();
+    d->on_topic_ = s.at("on_topic").get<std::vector<std::string>>();
+    for (const auto& sy : s.at("synonymy")) d->synonymy_.push_back({sy[0], sy[1], sy[2]});
+    d->record_ = s.at("record");
+    // Re-learn what the dialog learnt: new words' entries and concepts, then labels.
+    {
+      std::lock_guard<std::mutex> lock(model->parse_mutex());
+      semantics::Ontology& ontology = model->lexicon().ontology();
+      auto type = ontology.types().Parse("<i,t>");
+      for (const auto& w : s.at("learned_words"))
+        if (w[1].get<std::string>().empty() && type.ok()) ontology.Add(w[0].get<std::string>(), *type, false);
+    }
+    GDA_RETURN_IF_ERROR(d->AddEntries(s.at("learned_lines").get<std::vector<std::string>>()));
+    for (const auto& w : s.at("learned_words")) {
+      const std::string word = w[0], of = w[1];
+      d->learned_words_.push_back({word, of});
+      if (of.empty()) {
+        if (!d->concepts_.Has(word)) d->concepts_.AddPredicate(word);
+      } else if (std::string canonical = d->concepts_.Canonical(of); !canonical.empty()) {
+        d->concepts_.AddSynonym(word, canonical);
+      }
+    }
+    std::set<std::string> touched;
+    for (const auto& l : s.at("labels")) {
+      d->LearnLabel(l[0].get<std::string>(), l[1].get<int>(), l[2].get<bool>());
+      touched.insert(l[0].get<std::string>());
+    }
+    for (const std::string& w : touched) d->concepts_.Train(w);
+    d->belief_ = std::move(*belief);
+    return d;
+  } catch (const nlohmann::json::exception& e) {
+    return Status::InvalidArgument(std::string("dialog state: ") + e.what());
+  }
+}
+
+}  // namespace gda::dialog

@@ -1,0 +1,162 @@
+#include "agent/dialog/understanding.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "agent/parser/tokenizer.h"
+#include "agent/semantics/term_writer.h"
+
+namespace gda::dialog {
+namespace {
+
+
+
+// Splits "move(oidx_6, 3414, 3510)" into head and arguments.
+std::pair<std::string, std::vector<std::string>> SplitDenotation(const std::string& d) {
+  size_t open = d.find('(');
+  if (open == std::string::npos) return {d, {}};
+  std::vector<std::string> args;
+  std::string cur;
+  for (size_t i = open + 1; i + 1 < d.size(); ++i) {
+    if (d[i] == ',') {
+      args.push_back(cur);
+      cur.clear();
+    } else if (d[i] != ' ') {
+      cur += d[i];
+    }
+  }
+  args.push_back(cur);
+  return {d.substr(0, open), args};
+}
+
+// The role an atom answers, given its type and the question asked.
+std::optional<Role> RoleOfAtom(const std::string& type, std::optional<Role> asked) {
+  auto fits = [&](Role r) {
+    if (type == "i") return r == Role::kPatient;
+    if (type == "p") return r == Role::kRecipient;
+    if (type == "l") return r == Role::kSource || r == Role::kGoal;
+    if (type == "a") return r == Role::kAction;
+    return false;
+  };
+  if (asked && fits(*asked)) return asked;
+  if (type == "i") return Role::kPatient;
+  if (type == "p") return Role::kRecipient;
+  if (type == "l") return Role::kGoal;
+  return std::nullopt;
+}
+
+}  // namespace
+
+nlohmann::json Understanding::ToJson() const {
+  nlohmann::json readings_j = nlohmann::json::array();
+  for (const Reading& r : readings) {
+    nlohmann::json g = nlohmann::json::array();
+    for (const auto& [d, c] : r.groundings) g.push_back({{"denotation", d}, {"confidence", c}});
+    readings_j.push_back({{"category", r.category}, {"form", r.form}, {"score", r.score}, {"weight", r.weight}, {"groundings", g}});
+  }
+  nlohmann::json bx_j = nlohmann::json::object();
+  for (const auto& [role, dist] : bx) bx_j[RoleName(role)] = dist;
+  return {{"tokens", tokens},
+          {"unknown_words", unknown_words},
+          {"readings", readings_j},
+          {"bx", bx_j},
+          {"yes_no", yes_no ? nlohmann::json(*yes_no) : nlohmann::json(nullptr)},
+          {"perceptual_predicates", perceptual_predicates}};
+}
+
+RoleDistributions RoleDistributionsOf(const std::vector<Reading>& readings, const semantics::Ontology& ontology,
+                                      std::optional<Role> asked_role) {
+  RoleDistributions bx;
+  std::map<Role, double> mentioned;  // reading weight that spoke about each role
+  for (const Reading& r : readings) {
+    std::map<Role, RoleDistribution> local;
+    for (const auto& [denotation, conf] : r.groundings) {
+      auto [head, args] = SplitDenotation(denotation);
+      auto head_id = ontology.Find(head);
+      if (!head_id) continue;
+      const std::string type = ontology.types().ToString(ontology.constant(*head_id).type);
+      if (!args.empty()) {  // an action
+        local[Role::kAction][head] += conf;
+        std::vector<Role> roles = RolesOfAction(head);
+        for (size_t a = 0; a < args.size() && a < roles.size(); ++a) local[roles[a]][args[a]] += conf;
+      } else if (auto role = RoleOfAtom(type, asked_role)) {
+        local[*role][head] += conf;
+      }
+    }
+    for (auto& [role, dist] : local) {
+      double total = 0;
+      for (const auto& [v, m] : dist) total += m;
+      if (total <= 0) continue;
+      for (const auto& [v, m] : dist) bx[role][v] += r.weight * m / total;
+      mentioned[role] += r.weight;
+    }
+  }
+  for (auto& [role, dist] : bx) {
+    double silent = std::max(0.0, 1.0 - mentioned[role]);
+    if (silent > 1e-12) dist[kUnknownValue] += silent;
+    double total = 0;
+    for (const auto& [v, m] : dist) total += m;
+    for (auto& [v, m] : dist) m /= total;
+  }
+  return bx;
+}
+
+Understanding Understand(const parser::CkyParser& parser, const grounding::Grounder& grounder,
+                         const grounding::KnowledgeBase& kb, const std::string& utterance,
+                         const UnderstandingOptions& options) {
+  Understanding u;
+  u.tokens = parser::Tokenize(utterance);
+  for (const std::string& t : u.tokens)
+    if (!parser.lexicon().HasWord(t) &&
+        std::find(u.unknown_words.begin(), u.unknown_words.end(), t) == u.unknown_words.end())
+      u.unknown_words.push_back(t);
+  if (u.tokens.empty()) return u;
+  parser::ParseOptions popts;
+  popts.k = options.k;
+  popts.extra_entries = options.extra_entries;
+  auto result = parser.ParseTokens(u.tokens, popts);
+  if (!result.ok()) return u;
+  parser::ParseResult& pr = **result;
+  const semantics::Ontology& ontology = parser.lexicon().ontology();
+  for (const parser::Parse& p : pr.parses()) {
+    auto groundings = grounder.Ground(&pr.pool(), p.term);
+    if (!groundings.ok() || groundings->empty()) continue;
+    Reading r;
+    r.category = pr.CategoryString(p);
+    r.form = pr.FormString(p);
+    r.score = p.score;
+    for (const grounding::Grounding& g : *groundings) {
+      if (static_cast<int>(r.groundings.size()) >= kGroundingsKept) break;
+      r.groundings.push_back({g.denotation.ToString(ontology), g.confidence});
+    }
+    if (u.perceptual_predicates.empty() && u.readings.empty()) {
+      std::vector<semantics::ConstId> constants;
+      pr.pool().CollectConstants(p.term, &constants);
+      for (semantics::ConstId c : constants) {
+        const semantics::Constant& k = ontology.constant(c);
+        if (ontology.types().ToString(k.type) == "<i,t>" && !kb.IsMapPredicate(c)) u.perceptual_predicates.push_back(k.name);
+      }
+    }
+    u.readings.push_back(std::move(r));
+  }
+  // Readings share the utterance's belief by a softmax over their parse scores.
+  if (!u.readings.empty()) {
+    double best = u.readings.front().score, total = 0;
+    for (const Reading& r : u.readings) best = std::max(best, r.score);
+    for (Reading& r : u.readings) total += (r.weight = std::exp(r.score - best));
+    for (Reading& r : u.readings) r.weight /= total;
+  }
+  // Confirmations: the best reading that grounds to yes or no decides.
+  for (const Reading& r : u.readings) {
+    if (r.groundings.empty()) continue;
+    const std::string& top = r.groundings.front().first;
+    if (top == "yes" || top == "no") {
+      u.yes_no = top == "yes";
+      break;
+    }
+  }
+  u.bx = RoleDistributionsOf(u.readings, ontology, options.asked_role);
+  return u;
+}
+
+}  // namespace gda::dialog

@@ -1,0 +1,60 @@
+// Understanding one utterance: parse it (k best), ground every parse, and turn
+// the groundings into per-role distributions B_x for the belief update, a
+// yes/no reading for confirmations, and the words the lexicon does not know.
+// The caller must hold the agent's parse lock (the parser interns categories
+// and the grounder reads the shared ontology).
+#ifndef GDA_AGENT_DIALOG_UNDERSTANDING_H_
+#define GDA_AGENT_DIALOG_UNDERSTANDING_H_
+
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "agent/dialog/roles.h"
+#include "agent/grounding/grounder.h"
+#include "agent/parser/cky_parser.h"
+
+namespace gda::dialog {
+
+// Denotations kept per reading: every room of an ambiguous description fits.
+inline constexpr int kGroundingsKept = 64;
+
+struct Reading {  // one parse of the utterance and what it grounds to
+  std::string category;
+  std::string form;
+  double score = 0;
+  double weight = 0;  // share of the utterance's belief (softmax over scores of readings that ground)
+  std::vector<std::pair<std::string, double>> groundings;  // denotations, best first (the top few)
+};
+
+struct Understanding {
+  std::vector<std::string> tokens;
+  std::vector<std::string> unknown_words;  // tokens with no lexical entry
+  std::vector<Reading> readings;
+  RoleDistributions bx;           // per mentioned role, values (and ∅ for readings silent on it) summing to 1
+  std::optional<bool> yes_no;     // the utterance reads as yes or as no
+  std::vector<std::string> perceptual_predicates;  // concept words in the best reading, for on-topic learning
+  nlohmann::json ToJson() const;
+};
+
+struct UnderstandingOptions {
+  int k = 5;                             // parses considered
+  std::optional<Role> asked_role;        // the role an open question asked about, if any
+  const std::vector<parser::LexicalEntry>* extra_entries = nullptr;  // words learned in this dialog
+};
+
+// Parses and grounds `utterance`. Never fails: an empty or unparseable utterance
+// gives an Understanding with no readings.
+Understanding Understand(const parser::CkyParser& parser, const grounding::Grounder& grounder,
+                         const grounding::KnowledgeBase& kb, const std::string& utterance,
+                         const UnderstandingOptions& options);
+
+// B_x from readings whose groundings are given as denotation strings (used to
+// re-ground after the concept models change). Exposed for tests.
+RoleDistributions RoleDistributionsOf(const std::vector<Reading>& readings, const semantics::Ontology& ontology,
+                                      std::optional<Role> asked_role);
+
+}  // namespace gda::dialog
+
+#endif  // GDA_AGENT_DIALOG_UNDERSTANDING_H_
