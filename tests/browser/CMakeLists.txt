@@ -6,6 +6,12 @@ if(GDA_NODE AND EXISTS /usr/bin/chromium AND EXISTS ${PROJECT_SOURCE_DIR}/node_m
            COMMAND ${GDA_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/page_loads_test.mjs $<TARGET_FILE:gda>
                    ${CMAKE_CURRENT_BINARY_DIR}/screenshots)
   set_tests_properties(browser.page_loads PROPERTIES LABELS browser TIMEOUT 120)
+  if(TARGET gda_fake_serve)
+    add_test(NAME browser.whole_hit
+             COMMAND ${GDA_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/whole_hit_test.mjs $<TARGET_FILE:gda>
+                     $<TARGET_FILE:gda_fake_serve> ${CMAKE_CURRENT_BINARY_DIR}/screenshots)
+    set_tests_properties(browser.whole_hit PROPERTIES LABELS browser TIMEOUT 120)
+  endif()
 else()
   message(WARNING "browser tests skipped: run scripts/install-deps.sh (needs node, /usr/bin/chromium, playwright-core)")
 endif()

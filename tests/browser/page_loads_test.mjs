@@ -13,7 +13,8 @@ try {
   const response = await page.goto(server.url);
   assert.equal(response.status(), 200);
   assert.match(await page.title(), /robot dialog/i);
-  assert.match(await page.textContent('#status'), /not ready/);
+  // No phase is open on a fresh server: the page says so politely.
+  await page.waitForFunction(() => /not taking new workers/.test(document.querySelector('#status').textContent));
   await page.screenshot({ path: `${shots}/page_loads.png` });
   const health = await page.request.get(server.url + 'healthz');
   assert.equal((await health.json()).status, 'ok');

@@ -5,9 +5,13 @@ import { mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 
-export async function startServer(gda, extraArgs = []) {
+// options.before(dataDir) runs first (e.g. `gda phase create`); options.subcommand
+// null starts a binary that takes no subcommand (gda_fake_serve).
+export async function startServer(gda, extraArgs = [], options = {}) {
   const dataDir = mkdtempSync(join(tmpdir(), 'gda-browser-'));
-  const proc = spawn(gda, ['serve', '--port', '0', '--data-dir', dataDir, ...extraArgs], { stdio: ['ignore', 'pipe', 'pipe'] });
+  if (options.before) options.before(dataDir);
+  const sub = options.subcommand === null ? [] : ['serve'];
+  const proc = spawn(gda, [...sub, '--port', '0', '--data-dir', dataDir, ...extraArgs], { stdio: ['ignore', 'pipe', 'pipe'] });
   let log = '';
   const url = await new Promise((resolve, reject) => {
     const timer = setTimeout(() => reject(new Error('gda serve did not start:\n' + log)), 20000);

@@ -14,7 +14,7 @@ port=$(grep -o '127.0.0.1:[0-9]*' "$log" | head -1 | cut -d: -f2)
 grep -q "database $tmp/var/gda.sqlite3" "$log" || { echo "database not reported:"; cat "$log"; exit 1; }
 health=$(curl -sf "http://127.0.0.1:$port/healthz")
 grep -q '"status":"ok"' <<<"$health" || { echo "bad healthz: $health"; exit 1; }
-curl -sf "http://127.0.0.1:$port/" | grep -q "not ready" || { echo "page missing"; exit 1; }
+curl -sf "http://127.0.0.1:$port/" | grep -q "Robot dialog task" || { echo "page missing"; exit 1; }
 [ "$(curl -s -o /dev/null -w '%{content_type}' "http://127.0.0.1:$port/maps/3510.png")" = "image/png" ]
 [ "$(curl -s -o /dev/null -w '%{http_code}' --path-as-is "http://127.0.0.1:$port/../README.md")" = "404" ]
 [ -f "$tmp/var/gda.sqlite3" ]
