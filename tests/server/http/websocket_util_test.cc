@@ -1,0 +1,35 @@
+#include <gtest/gtest.h>
+
+#include "server/http/metrics.h"
+#include "server/http/websocket.h"
+
+namespace gda::http {
+namespace {
+
+TEST(IsValidUtf8, AcceptsUtf8AndRefusesOverlongsAndSurrogates) {
+  EXPECT_TRUE(IsValidUtf8("plain"));
+  EXPECT_TRUE(IsValidUtf8("caf\xc3\xa9 \xf0\x9f\xa4\x96"));
+  EXPECT_FALSE(IsValidUtf8("\xff"));
+  EXPECT_FALSE(IsValidUtf8("\xc0\xaf"));          // overlong '/'
+  EXPECT_FALSE(IsValidUtf8("\xed\xa0\x80"));      // a surrogate
+  EXPECT_FALSE(IsValidUtf8("\xe2\x82"));          // truncated
+}
+
+TEST(ErrorMessage, IsJsonWithEscapedMessage) {
+  EXPECT_EQ(ErrorMessage("bad", "a \"quoted\" word"),
+            R"({"code":"bad","fatal":false,"message":"a \"quoted\" word","type":"error"})");
+}
+
+TEST(Metrics, RendersPrometheusText) {
+  Metrics m;
+  m.Describe("gda_turns_total", "counter", "turns");
+  m.Increment("gda_turns_total");
+  m.Observe("gda_turn_latency_seconds", 0.003);
+  std::string text = m.Render();
+  EXPECT_NE(text.find("# TYPE gda_turns_total counter\ngda_turns_total 1\n"), std::string::npos);
+  EXPECT_NE(text.find("gda_turn_latency_seconds_bucket{le=\"0.005\"} 1"), std::string::npos);
+  EXPECT_DOUBLE_EQ(m.Quantile("gda_turn_latency_seconds", 0.99), 0.005);
+}
+
+}  // namespace
+}  // namespace gda::http

@@ -1,0 +1,89 @@
+#include "server/store/store_writer.h"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <filesystem>
+
+#include "server/store/hit_tables.h"
+#include "server/store/migrations.h"
+#include "server/store/phase_tables.h"
+
+namespace gda::store {
+namespace {
+
+std::unique_ptr<Database> FreshDb(const std::string& name) {
+  std::string path = ::testing::TempDir() + "/" + name + ".sqlite3";
+  std::filesystem::remove(path);
+  auto db = Database::Open(path);
+  EXPECT_TRUE(db.ok());
+  auto m = ReadMigrations(GDA_TEST_MIGRATIONS_DIR);
+  EXPECT_TRUE(m.ok());
+  EXPECT_TRUE(ApplyMigrations(**db, *m).ok());
+  return std::move(*db);
+}
+
+TEST(StoreWriter, CallbacksRunAfterCommitAndFailuresStayAlone) {
+  StoreWriter w(FreshDb("writer"));
+  PhaseRow p;
+  p.name = "p";
+  p.conditions = {{"initial", "s0"}};
+  ASSERT_TRUE(w.Run([&](Database& db) { return InsertPhase(db, p); }).ok());
+  std::atomic<int> ok{0}, failed{0};
+  for (int i = 0; i < 100; ++i)
+    w.Submit([i](Database& db) { return i % 10 == 0 ? Status::IoError("boom") : db.Exec("INSERT INTO workers(id) VALUES ('w" + std::to_string(i) + "')"); },
+             [&](const Status& s) { (s.ok() ? ok : failed)++; });
+  int count = 0;
+  ASSERT_TRUE(w.Run([&](Database& db) {
+    auto st = db.Prepare("SELECT COUNT(*) FROM workers");
+    st->Step();
+    count = static_cast<int>(st->ColumnInt(0));
+    return Status::Ok();
+  }).ok());
+  EXPECT_EQ(ok, 90);
+  EXPECT_EQ(failed, 10);
+  EXPECT_EQ(count, 90);  // the failing jobs' savepoints rolled back alone
+  EXPECT_LT(w.transactions(), 102u);  // grouped
+}
+
+TEST(HitTables, TurnStoresStateLabelsAndResumes) {
+  auto db = FreshDb("tables");
+  PhaseRow p;
+  p.name = "p";
+  p.conditions = {{"initial", "s0"}};
+  ASSERT_TRUE(InsertPhase(*db, p).ok());
+  AssignmentRow a;
+  a.assignment_id = "A";
+  a.worker_id = "W";
+  a.phase = "p";
+  a.mode = "mturk";
+  a.condition = "initial";
+  a.snapshot_id = "s0";
+  std::vector<DialogRow> dialogs(1);
+  dialogs[0].task_type = "walking";
+  dialogs[0].task = {{"action", "walk"}, {"goal", "3512"}};
+  ASSERT_TRUE(InsertAssignment(*db, a, dialogs).ok());
+  TurnWrite t;
+  t.dialog = dialogs[0].id;
+  t.turn = 0;
+  t.output = {{"text", "What should I do?"}};
+  t.record = {{"labels", {{{"predicate", "red"}, {"oidx", 3}, {"label", true}}}}};
+  t.state = {{"step", 1}};
+  t.received_at = NowIso();
+  ASSERT_TRUE(InsertTurn(*db, t).ok());
+  EXPECT_FALSE(InsertTurn(*db, t).ok());  // one row per (dialog, turn)
+  auto loaded = LoadDialogs(*db, a.id);
+  ASSERT_TRUE(loaded.ok());
+  EXPECT_EQ((*loaded)[0].turns, 1);
+  EXPECT_EQ((*loaded)[0].state["step"], 1);
+  auto turns = LoadTurns(*db, dialogs[0].id);
+  EXPECT_EQ((*turns)[0].output["text"], "What should I do?");
+  auto st = db->Prepare("SELECT predicate, oidx, label FROM concept_labels");
+  ASSERT_TRUE(st->Step());
+  EXPECT_EQ(st->ColumnText(0), "red");
+  auto other = WorkerHasOtherAssignment(*db, "W", "B");
+  EXPECT_TRUE(*other);
+}
+
+}  // namespace
+}  // namespace gda::store
