@@ -1,0 +1,38 @@
+// libFuzzer target: lexicon lines and logical forms from arbitrary bytes must
+// give an entry or a clear error, never a crash, hang or unbounded recursion.
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "agent/parser/lexicon.h"
+#include "agent/semantics/term_reader.h"
+#include "agent/semantics/term_writer.h"
+
+namespace {
+gda::parser::Lexicon* Base() {
+  static auto* lex = [] {
+    auto ont = gda::semantics::Ontology::Load(GDA_SOURCE_DIR "/data/parsing/ont.lex");
+    return new gda::parser::Lexicon(std::move(*ont));
+  }();
+  return lex;
+}
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  std::string text(reinterpret_cast<const char*>(data), size);
+  gda::parser::Lexicon* lex = Base();
+  // A term read into an overlay must write back to text that reads to the same term.
+  gda::semantics::TermPool overlay(&lex->pool());
+  auto t = gda::semantics::ReadTerm(&overlay, text);
+  if (t.ok()) {
+    std::string written = gda::semantics::WriteTerm(overlay, *t);
+    auto again = gda::semantics::ReadTerm(&overlay, written);
+    if (!again.ok() || *again != *t) __builtin_trap();
+    (void)overlay.Canonical(*t);
+  }
+  (void)gda::semantics::Ontology::Parse(text, "fuzz");
+  auto e = lex->ParseLine(text);  // may intern categories and terms in the base
+  (void)e;
+  return 0;
+}
