@@ -10,6 +10,9 @@ nlohmann::json AgentConfig::ToJson() const {
           {"confirm_threshold", policy.confirm_threshold},
           {"open_asks_before_choice", policy.open_asks_before_choice},
           {"max_choice_options", policy.max_choice_options},
+          {"short_list_size", policy.short_list_size},
+          {"short_list_ratio", policy.short_list_ratio},
+          {"implicit_action", policy.implicit_action},
           {"parse_k", parse_k},
           {"max_concept_questions", max_concept_questions},
           {"off_topic_questions", off_topic_questions},
@@ -30,6 +33,9 @@ Result<AgentConfig> AgentConfig::FromJson(const nlohmann::json& j) {
     c.policy.confirm_threshold = j.value("confirm_threshold", c.policy.confirm_threshold);
     c.policy.open_asks_before_choice = j.value("open_asks_before_choice", c.policy.open_asks_before_choice);
     c.policy.max_choice_options = j.value("max_choice_options", c.policy.max_choice_options);
+    c.policy.short_list_size = j.value("short_list_size", c.policy.short_list_size);
+    c.policy.short_list_ratio = j.value("short_list_ratio", c.policy.short_list_ratio);
+    c.policy.implicit_action = j.value("implicit_action", c.policy.implicit_action);
     c.parse_k = j.value("parse_k", c.parse_k);
     c.max_concept_questions = j.value("max_concept_questions", c.max_concept_questions);
     c.off_topic_questions = j.value("off_topic_questions", c.off_topic_questions);

@@ -20,7 +20,7 @@ struct AgentConfig {
   int max_concept_questions = 3;     // active-learning questions per dialog (the paper's G2 cap)
   bool off_topic_questions = true;   // after on-topic words, ask about other concept words
   int max_new_word_neighbours = 3;   // "Does 'X' mean the same thing as 'Y'?" over at most this many Y
-  double new_word_min_similarity = 0.55;  // a neighbour must be at least this similar
+  double new_word_min_similarity = 0.6;  // a neighbour must be at least this similar
   int max_new_words = 2;             // new-word sub-dialogs per dialog
   std::vector<int> items = {6, 11, 12, 13, 22, 25, 26, 28};  // objects a task may involve
 

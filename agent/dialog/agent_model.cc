@@ -87,7 +87,8 @@ Result<std::unique_ptr<AgentModel>> AgentModel::BuildSeed(std::shared_ptr<const 
   if (!pairs.ok()) return pairs.status();
   parser::TrainOptions train;
   train.epochs = options.epochs;
-  parser::CkyParser trainer_parser(&m->lexicon(), &m->parser_model_.weights, m->similarity_.get());
+  // Training sees only the seed words; borrowing for unknown words is for parse time.
+  parser::CkyParser trainer_parser(&m->lexicon(), &m->parser_model_.weights, nullptr);
   parser::PerceptronTrainer trainer(&trainer_parser, train);
   auto start = std::chrono::steady_clock::now();
   auto stats = trainer.Train(*pairs, &m->parser_model_.weights);

@@ -38,6 +38,8 @@ nlohmann::json ToJson(const DialogOutput& out) {
     spans.push_back({{"role", s.role}, {"begin", s.begin}, {"end", s.end}, {"referent", s.referent}});
   nlohmann::json j = {{"text", out.text},       {"spans", spans},       {"expects", ToString(out.expects)},
                       {"options", out.options}, {"objects", out.objects}, {"done", out.done}};
+  j["question"] = {{"kind", out.question.kind}, {"role", out.question.role}, {"value", out.question.value},
+                   {"task", out.question.task}, {"word", out.question.word}};
   if (out.action) {
     nlohmann::json action = {{"action", out.action->action}};
     for (const auto& [role, value] : out.action->roles) action[role] = value;
@@ -97,6 +99,14 @@ Result<DialogOutput> OutputFromJson(const nlohmann::json& j) {
     out.options = j.value("options", std::vector<std::string>{});
     out.objects = j.value("objects", std::vector<int>{});
     out.done = j.value("done", false);
+    if (j.contains("question") && j["question"].is_object()) {
+      const auto& q = j["question"];
+      out.question.kind = q.value("kind", "");
+      out.question.role = q.value("role", "");
+      out.question.value = q.value("value", "");
+      out.question.task = q.value("task", std::map<std::string, std::string>{});
+      out.question.word = q.value("word", "");
+    }
     if (j.contains("action") && j["action"].is_object()) {
       world::Task task;
       for (const auto& [k, v] : j["action"].items()) {

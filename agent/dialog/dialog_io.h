@@ -5,6 +5,7 @@
 #ifndef GDA_AGENT_DIALOG_DIALOG_IO_H_
 #define GDA_AGENT_DIALOG_DIALOG_IO_H_
 
+#include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -36,6 +37,18 @@ struct RoleSpan {
   std::string referent;  // the constant: "3510", "b", "oidx_6"
 };
 
+// What a question is about, for programs (the simulator, the robot bridge, a
+// page that shows a picker): its kind ("open_role", "confirm_task", ...), the
+// role and value asked about (the neighbour for a synonym question, the object
+// for a concept yes/no), the task as the agent has it, the new or concept word.
+struct QuestionInfo {
+  std::string kind;
+  std::string role;
+  std::string value;
+  std::map<std::string, std::string> task;  // role -> constant, including "action"
+  std::string word;
+};
+
 struct DialogOutput {
   std::string text;
   std::vector<RoleSpan> spans;
@@ -44,6 +57,7 @@ struct DialogOutput {
   std::vector<int> objects;           // objects shown with the question (nearby objects, or the one asked about)
   std::optional<world::Task> action;  // set on the last turn: what the agent performs
   bool done = false;
+  QuestionInfo question;
 };
 
 const char* ToString(InputKind kind);

@@ -16,6 +16,8 @@ const std::set<std::string> kFunctionWords = {
     "somewhere", "something", "someone", "somebody", "anywhere", "anything", "anyone", "everything", "nothing",
     "place", "thing", "object", "item", "stuff", "take", "bring", "give", "put", "need", "needs", "want", "like"};
 
+constexpr int kNeighboursLookedAt = 3;
+
 bool LooksLikeAWord(const std::string& w) {
   return w.size() >= 3 && std::all_of(w.begin(), w.end(), [](char c) { return std::islower(static_cast<unsigned char>(c)); });
 }
@@ -42,9 +44,14 @@ std::optional<NewWord> FindNewWord(const std::vector<std::string>& unknown, cons
                                    const grounding::KnowledgeBase& kb, int max_neighbours, double min_similarity) {
   if (!similarity) return std::nullopt;
   for (const std::string& w : unknown) {
-    if (seen.count(w) || kFunctionWords.count(w) || !LooksLikeAWord(w) || !similarity->HasVector(w)) continue;
+    const bool plural_of_function_word = w.back() == 's' && kFunctionWords.count(w.substr(0, w.size() - 1));
+    if (seen.count(w) || kFunctionWords.count(w) || plural_of_function_word || !LooksLikeAWord(w) ||
+        !similarity->HasVector(w))
+      continue;
+    // Ask only when the word's nearest known words are concept words: "grab" is
+    // nearest to "take", so it is a verb to borrow, not a property to ask about.
     NewWord nw{w, {}};
-    for (const parser::Neighbour& n : similarity->Nearest(w, 12)) {
+    for (const parser::Neighbour& n : similarity->Nearest(w, kNeighboursLookedAt)) {
       if (n.similarity < min_similarity) break;
       if (IsConceptWord(n.word, lexicon, kb)) nw.neighbours.push_back(n.word);
       if (static_cast<int>(nw.neighbours.size()) >= max_neighbours) break;

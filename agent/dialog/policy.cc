@@ -42,10 +42,17 @@ Question Ask(QuestionKind kind, Role role, const std::map<Role, std::string>& kn
   return q;
 }
 
-// Open question for `role`, or a choice list once open questions failed often enough.
+// Open question for `role`, a short list when the belief sits on a few values,
+// or the full ranked list once open questions failed often enough.
 Question OpenOrChoose(Role role, const BeliefState& belief, const PolicyConfig& config, const PolicyMemory& memory,
                       const std::map<Role, std::string>& known) {
   int failed = Failed(memory, role);
+  if (std::vector<std::string> few = ShortList(belief, role, config); !few.empty()) {
+    Question q = Ask(QuestionKind::kChooseRole, role, known);
+    q.options = few;
+    q.variant = 1;  // "Which of these do you mean?"
+    return q;
+  }
   if (failed >= config.open_asks_before_choice) {
     Question q = Ask(QuestionKind::kChooseRole, role, known);
     for (const auto& [value, mass] : belief.Ranked(role)) {
@@ -60,6 +67,19 @@ Question OpenOrChoose(Role role, const BeliefState& belief, const PolicyConfig& 
 }
 
 }  // namespace
+
+std::vector<std::string> ShortList(const BeliefState& belief, Role role, const PolicyConfig& config) {
+  const auto ranked = belief.Ranked(role);
+  if (ranked.size() < 2 || ranked.front().second <= 0) return {};
+  const double floor = config.short_list_ratio * ranked.front().second;
+  std::vector<std::string> few;
+  for (const auto& [value, mass] : ranked) {
+    if (mass < floor) break;
+    few.push_back(value);
+  }
+  if (few.size() < 2 || static_cast<int>(few.size()) > config.short_list_size) return {};
+  return few;
+}
 
 Question NextQuestion(const BeliefState& belief, const PolicyConfig& config, const PolicyMemory& memory) {
   const auto known = ConfidentRoles(belief, config);
@@ -85,7 +105,7 @@ Question NextQuestion(const BeliefState& belief, const PolicyConfig& config, con
   if (all_confirmed) return Ask(QuestionKind::kDone, Role::kAction, task);
   if (all_known && !memory.task_denied) return Ask(QuestionKind::kConfirmTask, Role::kAction, task);
 
-  if (!belief.confirmed(Role::kAction)) {
+  if (!belief.confirmed(Role::kAction) && (memory.task_denied || !config.implicit_action)) {
     Question q = Ask(QuestionKind::kConfirmRole, Role::kAction, task);
     q.value = action;
     return q;

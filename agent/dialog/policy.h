@@ -20,6 +20,14 @@ struct PolicyConfig {
   double confirm_threshold = 0.5;  // top-value mass at which a role is confirmed rather than asked openly
   int open_asks_before_choice = 2;  // failed open questions for one role before a choice list
   int max_choice_options = 30;      // entries in a choice list, best first (every room fits)
+  // When the belief of a role sits on a few values (at most short_list_size
+  // values hold at least short_list_ratio of the top value's mass, and every
+  // other value less), offer those as a short list.
+  int short_list_size = 4;
+  double short_list_ratio = 0.3;
+  // Take a confident action as given and confirm it with the whole task (or a
+  // role question phrased with it) instead of asking about it first.
+  bool implicit_action = true;
 };
 
 struct PolicyMemory {
@@ -32,6 +40,9 @@ struct PolicyMemory {
 };
 
 Question NextQuestion(const BeliefState& belief, const PolicyConfig& config, const PolicyMemory& memory);
+
+// The few values holding most of `role`'s belief, when there are 2..short_list_size of them.
+std::vector<std::string> ShortList(const BeliefState& belief, Role role, const PolicyConfig& config);
 
 // The roles the belief is confident about (confirmed, or top mass at or above the
 // threshold), with their top values: the context a question shows.

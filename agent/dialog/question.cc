@@ -250,7 +250,7 @@ DialogOutput Render(const Question& q, const std::string& preface) {
     case QuestionKind::kChooseRole: {
       Question open = q;
       open.variant = 0;
-      t << "I'm still not sure. Please pick one from this list. ";
+      t << (q.variant == 1 ? "Which of these do you mean? " : "I'm still not sure. Please pick one from this list. ");
       OpenRole(t, open);
       out.expects = Expects::kChoice;
       out.options = q.options;
@@ -284,6 +284,13 @@ DialogOutput Render(const Question& q, const std::string& preface) {
   }
   if (q.kind == QuestionKind::kOpenTask || q.kind == QuestionKind::kRephraseTask || q.kind == QuestionKind::kOpenRole)
     out.expects = Expects::kText;
+  out.question.kind = ToString(q.kind);
+  out.question.role = RoleName(q.role);
+  out.question.value = q.kind == QuestionKind::kConceptYesNo   ? "oidx_" + std::to_string(q.oidx)
+                       : q.kind == QuestionKind::kNewWordSynonym ? q.neighbour
+                                                                 : q.value;
+  for (const auto& [r, v] : q.known) out.question.task[RoleName(r)] = v;
+  out.question.word = q.word;
   // Spans whose referent is unknown (a role shown only as "something") are dropped.
   std::vector<RoleSpan> spans;
   for (const RoleSpan& s : out.spans)

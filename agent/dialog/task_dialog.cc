@@ -85,9 +85,17 @@ Result<DialogOutput> TaskDialog::Respond(const DialogInput& input) {
       break;
     case QuestionKind::kChooseRole:
       if (input.kind == InputKind::kChoice && !input.choice.empty()) {
-        Confirm(pending_.role, input.choice);
+        Confirm(pending_.role, input.choice);  // (the action stays to be confirmed: a pick says less than a yes)
+      } else if (pending_.variant == 1) {
+        // None of a short list: those values are wrong.
+        for (const std::string& v : pending_.options) Deny(pending_.role, v);
+      } else if (!belief_.confirmed(Role::kAction) && pending_.role != Role::kAction &&
+                 pending_.known.count(Role::kAction)) {
+        // Nothing fits the role: the action it belongs to must be wrong.
+        Deny(Role::kAction, pending_.known.at(Role::kAction));
+        memory_.failed_open.erase(pending_.role);
       } else {
-        // None of these: one more open question, then the list again.
+        // None of the full list: one more open question, then the list again.
         memory_.failed_open[pending_.role] = model_->config().policy.open_asks_before_choice - 1;
       }
       break;
@@ -160,6 +168,22 @@ void TaskDialog::ApplyUtterance(const Understanding& u, std::optional<Role> aske
 void TaskDialog::Confirm(Role role, const std::string& value) {
   events_.push_back({BeliefEvent::Kind::kConfirm, role, value, 0, std::nullopt, {}});
   belief_.Confirm(role, value);
+  // A denied task all of whose roles but one are now confirmed as they were:
+  // the remaining one was what was wrong.
+  for (const auto& task : denied_tasks_) {
+    std::optional<Role> differs;
+    int unconfirmed = 0;
+    for (const auto& [r, v] : task) {
+      if (belief_.confirmed(r) && belief_.Top(r).first == v) continue;
+      if (belief_.confirmed(r)) {
+        unconfirmed = 2;  // confirmed to something else: this task is out anyway
+        break;
+      }
+      differs = r;
+      ++unconfirmed;
+    }
+    if (unconfirmed == 1 && !belief_.denied(*differs, task.at(*differs))) Deny(*differs, task.at(*differs));
+  }
 }
 
 void TaskDialog::Deny(Role role, const std::string& value) {
@@ -213,6 +237,14 @@ void TaskDialog::FinishTaskText(const Understanding& u, const Question& answered
   }
 }
 
+// A yes to "You want me to go to here?" also says yes to the action the
+// question was phrased with.
+void TaskDialog::ConfirmActionOf(const Question& q) {
+  auto action = q.known.find(Role::kAction);
+  if (q.role != Role::kAction && action != q.known.end() && !belief_.confirmed(Role::kAction))
+    Confirm(Role::kAction, action->second);
+}
+
 void TaskDialog::ReAsk() {
   Question q = pending_;
   ++q.variant;
@@ -230,8 +262,10 @@ void TaskDialog::HandleConfirmation(const DialogInput& input) {
       return;
     }
     memory_.task_denied = true;
+    denied_tasks_.push_back(pending_.known);
   } else if (yes && *yes) {
     Confirm(pending_.role, pending_.value);
+    ConfirmActionOf(pending_);
     return;
   } else {
     Deny(pending_.role, pending_.value);

@@ -62,6 +62,7 @@ class TaskDialog : public Dialog {
   void FinishTaskText(const Understanding& u, const Question& answered);
   void HandleConfirmation(const DialogInput& input);
   void ReAsk();
+  void ConfirmActionOf(const Question& q);
   void HandleNewWordAnswer(bool yes);
   void HandleConceptAnswer(const DialogInput& input);
   void LearnLabel(const std::string& word, int oidx, bool applies);
@@ -80,6 +81,7 @@ class TaskDialog : public Dialog {
   PolicyMemory memory_;
   perception::ConceptStore concepts_;
   std::vector<BeliefEvent> events_;
+  std::vector<std::map<Role, std::string>> denied_tasks_;  // whole-task confirmations answered no
 
   Question pending_;
   std::string last_key_;

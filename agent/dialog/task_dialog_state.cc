@@ -47,7 +47,14 @@ nlohmann::json TaskDialog::SaveState() const {
   for (const auto& [w, o, a] : labels_) labels.push_back({w, o, a});
   for (const auto& [w, n, a] : synonymy_) synonymy.push_back({w, n, a});
   for (const auto& [w, of] : learned_words_) words.push_back({w, of});
+  nlohmann::json denied_tasks = nlohmann::json::array();
+  for (const auto& task : denied_tasks_) {
+    nlohmann::json t = nlohmann::json::object();
+    for (const auto& [r, v] : task) t[RoleName(r)] = v;
+    denied_tasks.push_back(t);
+  }
   return {{"version", kStateVersion},
+          {"denied_tasks", denied_tasks},
           {"snapshot", model_->id()},
           {"nearby", context_.nearby},
           {"seed", context_.seed},
@@ -90,6 +97,12 @@ Result<std::unique_ptr<TaskDialog>> TaskDialog::Restore(const AgentModel* model,
     auto belief = BeliefState::FromJson(s.at("belief"));
     if (!belief.ok()) return belief.status();
     d->memory_ = PolicyMemory::FromJson(s.at("memory"));
+    for (const auto& t : s.at("denied_tasks")) {
+      std::map<Role, std::string> task;
+      for (const auto& [r, v] : t.items())
+        if (auto role = RoleFromName(r)) task[*role] = v.get<std::string>();
+      d->denied_tasks_.push_back(task);
+    }
     for (const auto& e : s.at("events")) {
       BeliefEvent event;
       event.kind = static_cast<BeliefEvent::Kind>(e.at("kind").get<int>());

@@ -13,9 +13,13 @@ std::vector<std::unique_ptr<Command>> AllCommands() {
   GDA_REGISTER(ServeCommand);
   GDA_REGISTER(WorldCommand);
   GDA_REGISTER(GroundCommand);
+  GDA_REGISTER(SnapshotCommand);
+  GDA_REGISTER(ChatCommand);
+  GDA_REGISTER(SimulateCommand);
   GDA_REGISTER(PhaseCommand);
   GDA_REGISTER(ExportCommand);
   GDA_REGISTER(EvalPerceptionCommand);
+  GDA_REGISTER(EvalParserCommand);
   GDA_REGISTER(ParseCommand);
   GDA_REGISTER(SimilarCommand);
   GDA_REGISTER(TrainParserCommand);

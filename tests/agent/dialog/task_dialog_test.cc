@@ -29,28 +29,37 @@ TEST(TaskDialog, NavigationTranscript) {
 
 TEST(TaskDialog, DeliveryWithADenialTranscript) {
   TaskDialog d(&SeedAgent(), NoConceptQuestions());
-  std::string t = RunScript(d, {"bring the yellow can to bob", "yes", "the yellow can", "the can", "choice:oidx_11",
-                                "no", "no", "mallory", "yes"});
+  std::string t = RunScript(d, {"bring the yellow can to bob", "the yellow can", "the can", "choice:oidx_11", "no",
+                                "yes", "mallory", "yes"});
   ExpectGolden("delivery_denial.txt", t);
 }
 
 TEST(TaskDialog, RelocationTranscript) {
   TaskDialog d(&SeedAgent(), NoConceptQuestions());
-  std::string t = RunScript(d, {"move the yellow can from the kitchen to bob 's office", "yes", "the yellow can",
-                                "a can", "choice:oidx_11", "yes"});
+  std::string t = RunScript(d, {"move the yellow can from the kitchen to bob 's office", "the yellow can", "a can",
+                                "choice:oidx_11", "yes"});
   ExpectGolden("relocation.txt", t);
 }
 
 TEST(TaskDialog, ChoiceListAfterTwoFailedOpenQuestions) {
   TaskDialog d(&SeedAgent(), NoConceptQuestions());
-  std::string t = RunScript(d, {"go to an office", "yes", "an office", "the office", "choice:3510"});
+  std::string t = RunScript(d, {"go to an office", "an office", "the office", "choice:3510", "yes"});
   ExpectGolden("choice_list.txt", t);
   EXPECT_NE(t.find("[choice"), std::string::npos) << t;
 }
 
+TEST(TaskDialog, ShortListWhenTheBeliefSitsOnAFewValues) {
+  TaskDialog d(&SeedAgent(), NoConceptQuestions());
+  std::string t = RunScript(d, {"go to the lounge", "choice:3514", "yes"});
+  ExpectGolden("short_list.txt", t);
+  EXPECT_NE(t.find("Which of these do you mean?"), std::string::npos) << t;
+  EXPECT_TRUE(d.done());
+}
+
 TEST(TaskDialog, ActiveLearningSubDialog) {
   TaskDialog d(&SeedAgent(), {kFold0, 11});
-  std::string t = RunScript(d, {"bring the yellow can to bob", "object:2", "none", "no", "yes", "yes", "the yellow can"});
+  std::string t = RunScript(d, {"bring the yellow can to bob", "object:2", "no", "yes", "the yellow can", "a yellow can", "choice:oidx_11",
+                                "yes"});
   ExpectGolden("active_learning.txt", t);
   EXPECT_NE(t.find("I'm still learning"), std::string::npos) << t;
   EXPECT_FALSE(d.concepts().Find("yellow")->labels().empty());
@@ -58,7 +67,8 @@ TEST(TaskDialog, ActiveLearningSubDialog) {
 
 TEST(TaskDialog, NewWordSubDialog) {
   TaskDialog d(&SeedAgent(), NoConceptQuestions());
-  std::string t = RunScript(d, {"bring the golden can to bob", "yes", "yes", "yes", "the golden can"});
+  std::string t = RunScript(d, {"bring the golden can to bob", "yes", "yes", "the golden can", "a can", "choice:oidx_11",
+                                "yes"});
   ExpectGolden("new_word.txt", t);
 }
 

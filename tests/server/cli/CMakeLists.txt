@@ -7,3 +7,5 @@ add_test(NAME cli.world_summary COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/world_comman
 add_test(NAME cli.serve_healthz COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/serve_healthz_test.sh $<TARGET_FILE:gda>)
 set_tests_properties(cli.world_summary PROPERTIES LABELS unit)
 set_tests_properties(cli.serve_healthz PROPERTIES LABELS e2e TIMEOUT 60)
+add_test(NAME cli.eval_parser COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/eval_parser_command_test.sh $<TARGET_FILE:gda>)
+set_tests_properties(cli.eval_parser PROPERTIES LABELS unit TIMEOUT 60)

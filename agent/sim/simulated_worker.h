@@ -1,0 +1,46 @@
+// A SimulatedWorker pursues one study command's task the way the paper's
+// workers did, made repeatable: it opens with the command (then its
+// rephrasings), answers a role question with that role's recorded answers in
+// order and then with a name from the world, answers confirmations
+// truthfully, answers concept questions about nearby objects from the
+// annotations, picks the right entry of a choice list, and gives up after 30
+// turns. Deterministic; borrows the world and the annotations.
+#ifndef GDA_AGENT_SIM_SIMULATED_WORKER_H_
+#define GDA_AGENT_SIM_SIMULATED_WORKER_H_
+
+#include <map>
+#include <optional>
+#include <string>
+
+#include "agent/dialog/dialog_io.h"
+#include "agent/sim/study_command.h"
+#include "agent/world/world.h"
+
+namespace gda::sim {
+
+class SimulatedWorker {
+ public:
+  static constexpr int kPatienceTurns = 30;  // workers could leave for the survey after 30 turns
+
+  SimulatedWorker(const world::World* world, StudyCommand command);
+
+  // The reply to the agent's output; nullopt when the worker gives up.
+  std::optional<dialog::DialogInput> Reply(const dialog::DialogOutput& out);
+  int turns() const { return turns_; }
+
+ private:
+  std::string NameFor(const std::string& role) const;  // a name from the world for the task's value
+  std::string NextRoleAnswer(const std::string& role);
+  std::optional<bool> Label(const std::string& word, int oidx) const;
+
+  const world::World* world_;
+  StudyCommand command_;
+  int turns_ = 0;
+  size_t rephrasings_used_ = 0;
+  std::map<std::string, size_t> answers_used_;  // role -> role_answers given so far
+  std::map<std::pair<int, std::string>, bool> labels_;  // annotations: (oidx, word) -> applies
+};
+
+}  // namespace gda::sim
+
+#endif  // GDA_AGENT_SIM_SIMULATED_WORKER_H_

@@ -1,0 +1,141 @@
+// Real worker commands parsed and grounded end to end by the Initial agent
+// (seed lexicon, parser trained on the 44 seed pairs, no concept labels).
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <set>
+
+#include "agent/dialog/command_eval.h"
+#include "agent/dialog/understanding.h"
+#include "tests/agent/dialog/seed_agent.h"
+
+namespace gda::dialog {
+namespace {
+
+struct Agent {
+  AgentModel& model = SeedAgent();
+  grounding::Grounder grounder{&model.kb(), &model.lexicon().ontology(), grounding::GroundingOptions{model.config().items},
+                               [this](const std::string& p, int o) { return model.concepts().Confidence(p, o); }};
+  Understanding Read(const std::string& utterance, std::optional<Role> asked = std::nullopt) const {
+    UnderstandingOptions options;
+    options.asked_role = asked;
+    return Understand(model.parser(), grounder, model.kb(), utterance, options);
+  }
+};
+
+const Agent& TheAgent() {
+  static Agent* a = new Agent;
+  return *a;
+}
+
+// The top denotation of the best reading, "" with none.
+std::string Top(const Understanding& u) {
+  return u.readings.empty() || u.readings[0].groundings.empty() ? "" : u.readings[0].groundings[0].first;
+}
+
+std::set<std::string> RoomsOfType(const std::string& type) {
+  std::set<std::string> rooms;
+  std::ifstream in(std::string(GDA_TEST_DATA_DIR) + "/office/static_facts.txt");
+  std::string prefix = type + "(";
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind(prefix, 0) == 0) rooms.insert(line.substr(prefix.size(), line.size() - prefix.size() - 1));
+  return rooms;
+}
+
+TEST(CommandGrounding, WaltersOfficeIs3422) {
+  Understanding u = TheAgent().Read("go to walter 's office");
+  ASSERT_FALSE(u.readings.empty());
+  EXPECT_EQ(Top(u), "walk(3422)");
+  EXPECT_NEAR(u.readings[0].groundings[0].second, 1.0, 1e-9);
+  EXPECT_EQ(TopAction(u), (TaskValues{{Role::kAction, "walk"}, {Role::kGoal, "3422"}}));
+  EXPECT_GT(u.bx.at(Role::kGoal).at("3422"), 0.9);
+}
+
+TEST(CommandGrounding, LabByTheKitchenIs3414) {
+  Understanding u = TheAgent().Read("the lab by the kitchen");
+  EXPECT_EQ(Top(u), "3414");
+  EXPECT_EQ(TopAnswer(u, Role::kGoal, TheAgent().model.lexicon().ontology()), "3414");
+  EXPECT_EQ(TopAction(TheAgent().Read("go to the lab by the kitchen")),
+            (TaskValues{{Role::kAction, "walk"}, {Role::kGoal, "3414"}}));
+}
+
+TEST(CommandGrounding, TheOfficeSpreadsOverTheElevenOffices) {
+  std::set<std::string> offices = RoomsOfType("office");
+  ASSERT_EQ(offices.size(), 11u);
+  Understanding u = TheAgent().Read("go to the office");
+  ASSERT_FALSE(u.readings.empty());
+  std::set<std::string> got;
+  for (const auto& [d, c] : u.readings[0].groundings) {
+    EXPECT_NEAR(c, 1.0 / 11, 1e-9) << d;
+    got.insert(d);
+  }
+  std::set<std::string> want;
+  for (const std::string& o : offices) want.insert("walk(" + o + ")");
+  EXPECT_EQ(got, want);
+  // Ambiguous: the walk is certain, the goal is not named.
+  EXPECT_EQ(TopAction(u), (TaskValues{{Role::kAction, "walk"}}));
+  for (const std::string& o : offices) EXPECT_NEAR(u.bx.at(Role::kGoal).at(o), 1.0 / 11, 1e-6);
+}
+
+TEST(CommandGrounding, PeopleAndRoomsOfOtherRealCommands) {
+  const Agent& a = TheAgent();
+  const semantics::Ontology& ont = a.model.lexicon().ontology();
+  EXPECT_EQ(TopAction(a.Read("give the yellow can to peggy")),
+            (TaskValues{{Role::kAction, "bring"}, {Role::kRecipient, "p"}}));  // no labels: no object picked
+  EXPECT_EQ(TopAnswer(a.Read("walter 's office", Role::kGoal), Role::kGoal, ont), "3422");
+  EXPECT_EQ(TopAnswer(a.Read("peggy", Role::kRecipient), Role::kRecipient, ont), "p");
+  EXPECT_EQ(TopAnswer(a.Read("go to the lab by the kitchen", Role::kGoal), Role::kGoal, ont), "3414");
+}
+
+// Every reading of every fixture command (and role answer) is normalised, and
+// every B_x sums to one; nothing crashes on what workers typed.
+TEST(CommandGrounding, FixtureCommandsGroundNormalised) {
+  auto pairs = LoadCommandPairs(std::string(GDA_TEST_FIXTURES_DIR) + "/study/commands-sample.jsonl");
+  ASSERT_TRUE(pairs.ok()) << pairs.status().message();
+  ASSERT_EQ(pairs->size(), 60u);
+  const Agent& a = TheAgent();
+  CommandEvaluation eval;
+  auto check = [](const Understanding& u, const std::string& what) {
+    for (const Reading& r : u.readings) {
+      double sum = 0;
+      for (const auto& [d, c] : r.groundings) {
+        EXPECT_GE(c, 0) << what;
+        sum += c;
+      }
+      if (r.groundings.size() < static_cast<size_t>(kGroundingsKept)) EXPECT_NEAR(sum, 1, 1e-6) << what << " " << r.form;
+      else EXPECT_LE(sum, 1 + 1e-6) << what;
+    }
+    for (const auto& [role, dist] : u.bx) {
+      double sum = 0;
+      for (const auto& [v, m] : dist) sum += m;
+      EXPECT_NEAR(sum, 1, 1e-6) << what << " role " << RoleName(role);
+    }
+  };
+  for (const CommandPair& p : *pairs) {
+    Understanding u = a.Read(p.command);
+    check(u, p.command);
+    eval.AddCommand(p.task, TopAction(u), BeliefArgmax(u), !u.readings.empty());
+    for (const RoleAnswer& ans : p.role_answers) {
+      Understanding ua = a.Read(ans.utterance, ans.role);
+      check(ua, ans.utterance);
+      if (p.task.count(ans.role))
+        eval.AddAnswer(ans.role, p.task.at(ans.role), TopAnswer(ua, ans.role, a.model.lexicon().ontology()),
+                       !ua.readings.empty());
+    }
+  }
+  std::printf("%s", eval.Report().c_str());
+  const Tally& all = eval.Commands("all");
+  EXPECT_EQ(all.n, 60);
+  // Floors a little under what the Initial agent does today (see the printed
+  // report), so a regression in parsing or grounding shows here.
+  // Today: 46 of 60 ground, 3 of 20 walks exact (0 deliveries and relocations:
+  // with no concept labels every object ties), role F1 0.27, 16 of 182 answers.
+  EXPECT_GE(all.parsed, 42);
+  EXPECT_GE(eval.Commands("walk").exact, 3);
+  EXPECT_GE(all.roles.F1(), 0.22);
+  EXPECT_GE(eval.Answers("all").exact, 13);
+}
+
+}  // namespace
+}  // namespace gda::dialog

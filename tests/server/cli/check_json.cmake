@@ -1,0 +1,22 @@
+# cmake -DJSON_FILE=F -DCHECKS="a.b=LO:HI;..." -P check_json.cmake
+# Parses JSON_FILE (a real JSON parse, no tools beyond CMake) and fails unless
+# each dotted path holds a number in [LO, HI].
+file(READ "${JSON_FILE}" json)
+string(JSON type ERROR_VARIABLE err TYPE "${json}")
+if(err)
+  message(FATAL_ERROR "not JSON: ${err}")
+endif()
+foreach(check IN LISTS CHECKS)
+  string(REGEX MATCH "^([^=]+)=([^:]+):(.+)$" _ "${check}")
+  set(path "${CMAKE_MATCH_1}")
+  set(lo "${CMAKE_MATCH_2}")
+  set(hi "${CMAKE_MATCH_3}")
+  string(REPLACE "." ";" keys "${path}")
+  string(JSON value ERROR_VARIABLE err GET "${json}" ${keys})
+  if(err)
+    message(FATAL_ERROR "${path}: ${err}")
+  endif()
+  if(NOT (value GREATER_EQUAL lo AND value LESS_EQUAL hi))
+    message(FATAL_ERROR "${path} = ${value}, want [${lo}, ${hi}]")
+  endif()
+endforeach()
