@@ -117,9 +117,11 @@ Result<DialogOutput> TaskDialog::Respond(const DialogInput& input) {
   DialogOutput out = reply_ ? *reply_ : Next();
   nlohmann::json labels = nlohmann::json::array(), synonymy = nlohmann::json::array();
   for (size_t i = labels_before; i < labels_.size(); ++i)
-    labels.push_back({std::get<0>(labels_[i]), std::get<1>(labels_[i]), std::get<2>(labels_[i]) ? 1 : 0});
+    labels.push_back({{"predicate", std::get<0>(labels_[i])}, {"oidx", std::get<1>(labels_[i])},
+                      {"label", std::get<2>(labels_[i])}});
   for (size_t i = synonymy_before; i < synonymy_.size(); ++i)
-    synonymy.push_back({std::get<0>(synonymy_[i]), std::get<1>(synonymy_[i]), std::get<2>(synonymy_[i])});
+    synonymy.push_back({{"new_word", std::get<0>(synonymy_[i])}, {"neighbor", std::get<1>(synonymy_[i])},
+                        {"answer", std::get<2>(synonymy_[i])}});
   record_["labels"] = labels;
   record_["synonymy"] = synonymy;
   record_["belief"] = belief_.ToJson();

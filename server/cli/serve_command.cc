@@ -12,6 +12,7 @@
 #include "server/cli/commands.h"
 #include "server/cli/world_flags.h"
 #include "agent/dialog/dialog.h"
+#include "server/hit/agent_registry.h"
 #include "server/hit/hit_app.h"
 #include "server/store/migrations.h"
 
@@ -31,6 +32,8 @@ class ServeCommand : public Command {
     flags.Add("web-dir", &options_.web_dir, "the HIT page (HTML, CSS, JavaScript)");
     flags.Add("migrations-dir", &options_.migrations_dir, "schema migrations NNNN_name.sql (env GDA_MIGRATIONS_DIR)");
     flags.Add("admin-token", &options_.admin_token, "bearer token of the admin API /admin/api/ (env GDA_ADMIN_TOKEN); empty: off");
+    flags.Add("snapshots-dir", &snapshots_dir_, "agent snapshots, one folder per id (default DATA_DIR/snapshots)");
+    flags.Add("word-vectors", &word_vectors_, "let unknown words borrow the entries of similar words");
     flags.Add("pilot", &pilot_, "allow the standalone pilot mode (no MTurk parameters; shows a completion code)");
     flags.Add("ws-idle-timeout", &options_.websocket.idle_timeout_s, "seconds without traffic before a WebSocket closes (pings at half)");
     flags.Add("ws-rate", &options_.websocket.messages_per_second, "messages per second per connection (burst: 3 s worth)");
@@ -44,12 +47,14 @@ class ServeCommand : public Command {
       if (const char* t = std::getenv("GDA_ADMIN_TOKEN")) options_.admin_token = t;
     options_.hit.allow_pilot = pilot_;
 
-    // THE AGENT PLUGS IN HERE: return the loaded dialog::Agent for a snapshot id
-    // (owned by this function, alive until the server has stopped; nullptr for an
-    // unknown id). Until the agent lands (issue 5) there is none: dialog phases
-    // show "agent not ready", init phases run without an agent.
-    hit::AgentProvider agents = [](const std::string& snapshot_id) -> const dialog::Agent* { return nullptr; };
-    options_.agent_ready = false;
+    // The agents that phases name: "seed" (the Initial agent, built now so the
+    // first worker does not wait) and snapshots under --snapshots-dir.
+    auto shared_world = std::make_shared<const gda::world::World>(std::move(*world));
+    hit::AgentRegistry registry(shared_world,
+                                snapshots_dir_.empty() ? options_.data_dir + "/snapshots" : snapshots_dir_, word_vectors_);
+    if (Status s = registry.Preload("seed"); !s.ok()) return Fail(s);
+    hit::AgentProvider agents = [&registry](const std::string& id) { return registry.Get(id); };
+    options_.agent_ready = true;
 
     // Block the stop signals before any thread starts so that only sigwait sees them.
     sigset_t stop_signals;
@@ -58,7 +63,7 @@ class ServeCommand : public Command {
     sigaddset(&stop_signals, SIGTERM);
     pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
 
-    auto app = hit::HitApp::Start(options_, *world, agents);
+    auto app = hit::HitApp::Start(options_, *shared_world, agents);
     if (!app.ok()) return Fail(app.status());
     spdlog::info("database {} (schema version {}, {} migration(s) applied)", (*app)->db_path(),
                  (*app)->schema_version(), (*app)->migrations_applied());
@@ -85,6 +90,8 @@ class ServeCommand : public Command {
     return o;
   }();
   bool pilot_ = true;
+  bool word_vectors_ = true;
+  std::string snapshots_dir_;
   WorldFlags world_;
 };
 

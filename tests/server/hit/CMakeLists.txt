@@ -13,6 +13,9 @@ if(GDA_NODE_E2E AND EXISTS ${PROJECT_SOURCE_DIR}/node_modules/ws)
   add_test(NAME hit.e2e_whole_hit
            COMMAND ${GDA_NODE_E2E} ${CMAKE_CURRENT_SOURCE_DIR}/hit_e2e_test.mjs $<TARGET_FILE:gda> $<TARGET_FILE:gda_fake_serve>)
   set_tests_properties(hit.e2e_whole_hit PROPERTIES LABELS e2e TIMEOUT 120)
+  add_test(NAME hit.e2e_real_agent
+           COMMAND ${GDA_NODE_E2E} ${CMAKE_CURRENT_SOURCE_DIR}/real_agent_e2e_test.mjs $<TARGET_FILE:gda>)
+  set_tests_properties(hit.e2e_real_agent PROPERTIES LABELS e2e TIMEOUT 180)
 else()
   message(WARNING "hit e2e tests skipped: run scripts/install-deps.sh (needs node and the ws package)")
 endif()

@@ -1,0 +1,52 @@
+#include "server/hit/agent_registry.h"
+
+#include <spdlog/spdlog.h>
+
+#include <filesystem>
+
+namespace gda::hit {
+
+AgentRegistry::AgentRegistry(std::shared_ptr<const world::World> world, std::string snapshots_dir, bool word_vectors)
+    : world_(std::move(world)), snapshots_dir_(std::move(snapshots_dir)), word_vectors_(word_vectors) {}
+
+Result<std::unique_ptr<dialog::DialogAgent>> AgentRegistry::LoadAgent(const std::string& id) const {
+  if (id == "seed") {
+    auto model = dialog::AgentModel::BuildSeed(world_, dialog::SeedOptions{"parser_init_commands.txt", 10, word_vectors_});
+    if (!model.ok()) return model.status();
+    return std::make_unique<dialog::DialogAgent>(std::move(*model), id);
+  }
+  // Ids name folders under the snapshots directory; nothing else is reachable.
+  if (id.empty() || id.find('/') != std::string::npos || id.find("..") != std::string::npos)
+    return Status::InvalidArgument("snapshot id '" + id + "' is not a folder name");
+  auto model = dialog::AgentModel::Load(snapshots_dir_ + "/" + id, world_, word_vectors_);
+  if (!model.ok()) return model.status();
+  return std::make_unique<dialog::DialogAgent>(std::move(*model), id);
+}
+
+Status AgentRegistry::Preload(const std::string& id) {
+  std::lock_guard<std::mutex> lock(mu_);
+  if (agents_.count(id)) return Status::Ok();
+  auto agent = LoadAgent(id);
+  if (!agent.ok()) return agent.status();
+  agents_[id] = std::move(*agent);
+  return Status::Ok();
+}
+
+const dialog::Agent* AgentRegistry::Get(const std::string& id) {
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    auto it = agents_.find(id);
+    if (it != agents_.end()) return it->second.get();
+    if (failed_.count(id)) return nullptr;
+  }
+  if (Status s = Preload(id); !s.ok()) {
+    spdlog::error("agent snapshot '{}' cannot be loaded: {}", id, s.message());
+    std::lock_guard<std::mutex> lock(mu_);
+    failed_.insert(id);  // reported once; a restart retries
+    return nullptr;
+  }
+  std::lock_guard<std::mutex> lock(mu_);
+  return agents_.at(id).get();
+}
+
+}  // namespace gda::hit

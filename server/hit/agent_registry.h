@@ -1,0 +1,41 @@
+// AgentRegistry loads the agents that phases name, once each, and keeps them
+// for the life of the server: "seed" is the Initial agent built from data/,
+// any other id is the snapshot folder <snapshots_dir>/<id>. Thread-safe.
+#ifndef GDA_SERVER_HIT_AGENT_REGISTRY_H_
+#define GDA_SERVER_HIT_AGENT_REGISTRY_H_
+
+#include <map>
+#include <memory>
+#include <mutex>
+#include <set>
+#include <string>
+
+#include "agent/dialog/dialog_agent.h"
+#include "agent/world/world.h"
+
+namespace gda::hit {
+
+class AgentRegistry {
+ public:
+  AgentRegistry(std::shared_ptr<const world::World> world, std::string snapshots_dir, bool word_vectors = true);
+
+  // The agent for `snapshot_id`, loading it on first use; nullptr (logged) when
+  // it cannot be loaded.
+  const dialog::Agent* Get(const std::string& snapshot_id);
+  // Loads `snapshot_id` now; the error says why it cannot be.
+  Status Preload(const std::string& snapshot_id);
+
+ private:
+  Result<std::unique_ptr<dialog::DialogAgent>> LoadAgent(const std::string& snapshot_id) const;
+
+  std::shared_ptr<const world::World> world_;
+  std::string snapshots_dir_;
+  bool word_vectors_;
+  std::mutex mu_;
+  std::map<std::string, std::unique_ptr<dialog::DialogAgent>> agents_;
+  std::set<std::string> failed_;
+};
+
+}  // namespace gda::hit
+
+#endif  // GDA_SERVER_HIT_AGENT_REGISTRY_H_
