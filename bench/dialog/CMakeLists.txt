@@ -1,0 +1,2 @@
+add_executable(gda_bench_dialog dialog_bench.cc)
+target_link_libraries(gda_bench_dialog PRIVATE gda_sim)
