@@ -164,13 +164,27 @@ function updateControls() {
       return b;
     }), Object.assign(el('button', { type: 'button', class: 'none', text: 'None of them' }), { onclick: () => sendSay({ kind: 'none' }) }));
   }
-  if (expects === 'choice') $('choice').replaceChildren(...o.options.map((c) => el('option', { value: c, text: labelOf(c) })));
+  // A choice list shows each option as what the worker knows it by: the object's
+  // photo, the person's picture and name, the room's map.
+  if (expects === 'choice') {
+    $('choices').replaceChildren(...o.options.map((c) => {
+      const action = { walk: 'go somewhere', bring: 'deliver something to someone', move: 'move something from one place to another' }[c];
+      const b = el('button', { type: 'button', title: action || labelOf(c), 'data-choice': c },
+        ...(action ? [] : [el('img', { src: pictureOf(c), alt: labelOf(c) })]),
+        el('span', { text: action || (/^oidx_/.test(c) ? '' : labelOf(c)) }));
+      b.onclick = () => sendSay({ kind: 'choice', choice: c });
+      return b;
+    }), Object.assign(el('button', { type: 'button', class: 'none', text: 'None of these' }),
+      { onclick: () => sendSay({ kind: 'choice', choice: '' }) }));
+  }
   const finished = s.task_status === 'done' || s.task_status === 'answered';
   const canExit = !init && open && s.user_turns >= s.max_turns;
   $('next').hidden = !(finished || canExit);
   $('next').textContent = s.task_index + 1 < s.tasks.length ? (canExit && !finished ? 'End task and go on' : 'Next task')
     : (canExit && !finished ? 'End task and take survey' : 'Go to the survey');
   if (!$('text-form').hidden && !busy) $('text').focus();
+  // The controls may have grown (a picture grid): keep the newest message in view.
+  scrollChat();
 }
 
 let lastInput = null;
@@ -219,7 +233,6 @@ $('begin').onclick = () => send({ type: 'begin' });
 $('text-form').onsubmit = (e) => { e.preventDefault(); const t = $('text').value.trim(); if (t) { $('text').value = ''; sendSay({ kind: 'text', text: t }); } };
 $('yes').onclick = () => sendSay({ kind: 'yes' });
 $('no').onclick = () => sendSay({ kind: 'no' });
-$('choose').onclick = () => sendSay({ kind: 'choice', choice: $('choice').value });
 $('next').onclick = () => { $('next').hidden = true; send({ type: 'next' }); };
 $('init-form').onsubmit = (e) => {
   e.preventDefault();

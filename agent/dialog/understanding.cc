@@ -38,7 +38,11 @@ std::optional<Role> RoleOfAtom(const std::string& type, std::optional<Role> aske
     if (type == "a") return r == Role::kAction;
     return false;
   };
-  if (asked && fits(*asked)) return asked;
+  if (asked) {
+    // An answer to "What should I deliver?" that grounds to a room is a misreading, not a goal.
+    if (fits(*asked)) return asked;
+    return std::nullopt;
+  }
   if (type == "i") return Role::kPatient;
   if (type == "p") return Role::kRecipient;
   if (type == "l") return Role::kGoal;

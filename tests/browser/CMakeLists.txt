@@ -6,6 +6,10 @@ if(GDA_NODE AND EXISTS /usr/bin/chromium AND EXISTS ${PROJECT_SOURCE_DIR}/node_m
            COMMAND ${GDA_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/page_loads_test.mjs $<TARGET_FILE:gda>
                    ${CMAKE_CURRENT_BINARY_DIR}/screenshots)
   set_tests_properties(browser.page_loads PROPERTIES LABELS browser TIMEOUT 120)
+  add_test(NAME browser.real_agent_hit
+           COMMAND ${GDA_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/real_agent_hit_test.mjs $<TARGET_FILE:gda>
+                   ${CMAKE_CURRENT_BINARY_DIR}/screenshots)
+  set_tests_properties(browser.real_agent_hit PROPERTIES LABELS browser TIMEOUT 180)
   if(TARGET gda_fake_serve)
     add_test(NAME browser.whole_hit
              COMMAND ${GDA_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/whole_hit_test.mjs $<TARGET_FILE:gda>
