@@ -6,28 +6,12 @@
 #include <fstream>
 #include <sstream>
 
+#include "agent/dialog/understanding.h"
+
 namespace gda::dialog {
 namespace {
 
 const char* const kActions[] = {"walk", "bring", "move"};
-
-// Splits "move(oidx_6, 3414, 3510)" into head and arguments.
-std::pair<std::string, std::vector<std::string>> SplitDenotation(const std::string& d) {
-  size_t open = d.find('(');
-  if (open == std::string::npos || d.back() != ')') return {d, {}};
-  std::vector<std::string> args;
-  std::string cur;
-  for (size_t i = open + 1; i + 1 < d.size(); ++i) {
-    if (d[i] == ',') {
-      args.push_back(cur);
-      cur.clear();
-    } else if (d[i] != ' ') {
-      cur += d[i];
-    }
-  }
-  args.push_back(cur);
-  return {d.substr(0, open), args};
-}
 
 // The action's role values, or {} when `d` is not an action denotation.
 TaskValues ActionValues(const std::string& d) {

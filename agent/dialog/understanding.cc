@@ -11,24 +11,6 @@ namespace {
 
 
 
-// Splits "move(oidx_6, 3414, 3510)" into head and arguments.
-std::pair<std::string, std::vector<std::string>> SplitDenotation(const std::string& d) {
-  size_t open = d.find('(');
-  if (open == std::string::npos) return {d, {}};
-  std::vector<std::string> args;
-  std::string cur;
-  for (size_t i = open + 1; i + 1 < d.size(); ++i) {
-    if (d[i] == ',') {
-      args.push_back(cur);
-      cur.clear();
-    } else if (d[i] != ' ') {
-      cur += d[i];
-    }
-  }
-  args.push_back(cur);
-  return {d.substr(0, open), args};
-}
-
 // The role an atom answers, given its type and the question asked.
 std::optional<Role> RoleOfAtom(const std::string& type, std::optional<Role> asked) {
   auto fits = [&](Role r) {
@@ -50,6 +32,23 @@ std::optional<Role> RoleOfAtom(const std::string& type, std::optional<Role> aske
 }
 
 }  // namespace
+
+std::pair<std::string, std::vector<std::string>> SplitDenotation(const std::string& d) {
+  size_t open = d.find('(');
+  if (open == std::string::npos || d.back() != ')') return {d, {}};
+  std::vector<std::string> args;
+  std::string cur;
+  for (size_t i = open + 1; i + 1 < d.size(); ++i) {
+    if (d[i] == ',') {
+      args.push_back(cur);
+      cur.clear();
+    } else if (d[i] != ' ') {
+      cur += d[i];
+    }
+  }
+  args.push_back(cur);
+  return {d.substr(0, open), args};
+}
 
 nlohmann::json Understanding::ToJson() const {
   nlohmann::json readings_j = nlohmann::json::array();

@@ -55,6 +55,10 @@ Understanding Understand(const parser::CkyParser& parser, const grounding::Groun
 RoleDistributions RoleDistributionsOf(const std::vector<Reading>& readings, const semantics::Ontology& ontology,
                                       std::optional<Role> asked_role);
 
+// Splits a denotation string "move(oidx_6, 3414, 3510)" into its head and
+// arguments; an atom ("3414") has no arguments.
+std::pair<std::string, std::vector<std::string>> SplitDenotation(const std::string& d);
+
 }  // namespace gda::dialog
 
 #endif  // GDA_AGENT_DIALOG_UNDERSTANDING_H_
