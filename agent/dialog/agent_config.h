@@ -21,7 +21,7 @@ struct AgentConfig {
   bool off_topic_questions = true;   // after on-topic words, ask about other concept words
   int max_new_word_neighbours = 3;   // "Does 'X' mean the same thing as 'Y'?" over at most this many Y
   double new_word_min_similarity = 0.6;  // a neighbour must be at least this similar
-  int max_new_words = 2;             // new-word sub-dialogs per dialog
+  int max_new_words = 1;             // new-word sub-dialogs per dialog (each costs up to four questions)
   std::vector<int> items = {6, 11, 12, 13, 22, 25, 26, 28};  // objects a task may involve
 
   nlohmann::json ToJson() const;

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "agent/dialog/new_words.h"
 #include "agent/parser/perceptron_trainer.h"
 #include "agent/parser/training_pairs.h"
 #include "agent/parser/wordnet_vectors.h"
@@ -68,6 +69,7 @@ Status AgentModel::Finish(bool word_vectors) {
     }
   }
   parser_ = std::make_unique<parser::CkyParser>(&lexicon(), &parser_model_.weights, similarity_.get());
+  name_words_ = NameWords(world_->office());
   auto kb = grounding::KnowledgeBase::Build(world_->office(), lexicon().ontology());
   if (!kb.ok()) return kb.status();
   kb_ = std::make_unique<grounding::KnowledgeBase>(std::move(*kb));

@@ -9,6 +9,7 @@
 
 #include <memory>
 #include <mutex>
+#include <set>
 #include <string>
 
 #include "agent/dialog/agent_config.h"
@@ -56,6 +57,8 @@ class AgentModel {
   const parser::SimilarityIndex* similarity() const { return similarity_.get(); }
   const grounding::KnowledgeBase& kb() const { return *kb_; }
   const perception::ConceptStore& concepts() const { return *concepts_; }
+  // Words of people's names, which new-word questions skip.
+  const std::set<std::string>& name_words() const { return name_words_; }
   perception::ConceptStore& mutable_concepts() { return *concepts_; }
   // Held while parsing and grounding: the parser interns categories and dialogs
   // add new words to the shared ontology and term pool.
@@ -72,6 +75,7 @@ class AgentModel {
   std::unique_ptr<grounding::KnowledgeBase> kb_;
   std::unique_ptr<perception::ConceptStore> concepts_;
   AgentConfig config_;
+  std::set<std::string> name_words_;
   std::string id_ = "unsaved";
   mutable std::mutex parse_mutex_;
 };

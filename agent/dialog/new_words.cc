@@ -14,7 +14,11 @@ const std::set<std::string> kFunctionWords = {
     "some", "one",  "up",   "down",  "over", "into", "onto",  "out",  "off",  "him",   "her",  "his",  "them",
     "room", "go",   "get",  "robot", "also", "so",   "very",  "which", "what", "where", "who", "has",
     "somewhere", "something", "someone", "somebody", "anywhere", "anything", "anyone", "everything", "nothing",
-    "place", "thing", "object", "item", "stuff", "take", "bring", "give", "put", "need", "needs", "want", "like"};
+    "place", "thing", "object", "item", "stuff", "take", "bring", "give", "put", "need", "needs", "want", "like",
+    // Places and directions in a building, and counting: not properties of things on a table.
+    "person", "people", "hall", "hallway", "corridor", "floor", "building", "way", "side", "corner", "end", "door",
+    "across", "opposite", "straight", "next", "near", "far", "first", "second", "third", "last", "two", "three",
+    "four", "five", "good", "great", "nice", "okay", "works", "marked", "area", "spot", "location"};
 
 constexpr int kNeighboursLookedAt = 3;
 
@@ -41,12 +45,13 @@ bool IsConceptWord(const std::string& word, const parser::Lexicon& lexicon, cons
 
 std::optional<NewWord> FindNewWord(const std::vector<std::string>& unknown, const std::set<std::string>& seen,
                                    const parser::Lexicon& lexicon, const parser::SimilarityIndex* similarity,
-                                   const grounding::KnowledgeBase& kb, int max_neighbours, double min_similarity) {
+                                   const grounding::KnowledgeBase& kb, int max_neighbours, double min_similarity,
+                                   const std::set<std::string>& names) {
   if (!similarity) return std::nullopt;
   for (const std::string& w : unknown) {
     const bool plural_of_function_word = w.back() == 's' && kFunctionWords.count(w.substr(0, w.size() - 1));
     if (seen.count(w) || kFunctionWords.count(w) || plural_of_function_word || !LooksLikeAWord(w) ||
-        !similarity->HasVector(w))
+        !similarity->HasVector(w) || names.count(w))
       continue;
     // Ask only when the word's nearest known words are concept words: "grab" is
     // nearest to "take", so it is a verb to borrow, not a property to ask about.
@@ -82,6 +87,22 @@ std::vector<std::string> SynonymEntryLines(const std::string& word, const std::s
     if (concept) lines.push_back(word + line.substr(sep));
   }
   return lines;
+}
+
+std::set<std::string> NameWords(const world::Office& office) {
+  std::set<std::string> words;
+  for (const world::Person& p : office.people()) {
+    std::string w;
+    for (char c : p.display_name + " ") {
+      if (std::isalpha(static_cast<unsigned char>(c))) {
+        w += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+      } else {
+        if (!w.empty()) words.insert(w);
+        w.clear();
+      }
+    }
+  }
+  return words;
 }
 
 std::vector<std::string> NewConceptEntryLines(const std::string& word) {

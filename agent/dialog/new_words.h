@@ -13,6 +13,7 @@
 #include "agent/grounding/knowledge_base.h"
 #include "agent/parser/lexicon.h"
 #include "agent/parser/similarity_index.h"
+#include "agent/world/office.h"
 
 namespace gda::dialog {
 
@@ -21,10 +22,16 @@ struct NewWord {
   std::vector<std::string> neighbours;  // known concept words, most similar first
 };
 
-// The first of `unknown` worth a new-word sub-dialog, skipping `seen`.
+// The first of `unknown` worth a new-word sub-dialog, skipping `seen` and
+// `names` (words of people's names such as "ward" or "maroon": they name
+// people, they are not properties of things).
 std::optional<NewWord> FindNewWord(const std::vector<std::string>& unknown, const std::set<std::string>& seen,
                                    const parser::Lexicon& lexicon, const parser::SimilarityIndex* similarity,
-                                   const grounding::KnowledgeBase& kb, int max_neighbours, double min_similarity);
+                                   const grounding::KnowledgeBase& kb, int max_neighbours, double min_similarity,
+                                   const std::set<std::string>& names);
+
+// The lower-case words of the people's display names ("robert", "bob", "brown", ...).
+std::set<std::string> NameWords(const world::Office& office);
 
 // True when some entry of `word` means a perceptual predicate (over items).
 bool IsConceptWord(const std::string& word, const parser::Lexicon& lexicon, const grounding::KnowledgeBase& kb);

@@ -203,7 +203,7 @@ void TaskDialog::HandleTaskText(const std::string& text) {
     {
       std::lock_guard<std::mutex> lock(model_->parse_mutex());
       nw = FindNewWord(u.unknown_words, words_seen_, model_->lexicon(), model_->similarity(), model_->kb(),
-                       config.max_new_word_neighbours, config.new_word_min_similarity);
+                       config.max_new_word_neighbours, config.new_word_min_similarity, model_->name_words());
     }
     if (nw) {
       words_seen_.insert(nw->word);
