@@ -36,7 +36,7 @@ class GroundCommand : public Command {
       return 0;
     }
     if (u.readings.empty()) {
-      std::cout << "no grounded parse for: " << utterance_ << "\n";
+      std::cout << "no grounded parse for: " << utterance_.substr(0, 200) << (utterance_.size() > 200 ? "..." : "") << "\n";
       if (!u.unknown_words.empty()) std::cout << "unknown words: " << Join(u.unknown_words, ", ") << "\n";
       return 0;
     }
