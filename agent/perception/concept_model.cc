@@ -69,6 +69,9 @@ void ConceptModel::Train(const ContextCache& cache, const ConceptModelOptions& o
       agreement = 1.0;
     } else if (options.weighting == ContextWeighting::kCorrelation) {
       agreement = Correlation(fit.loo_scores, y);
+    } else if (options.weighting == ContextWeighting::kPairBoost) {
+      double a = fit.pair_auc >= 0 ? fit.pair_auc : RocAuc(fit.loo_scores, truth);
+      agreement = 1.0 / n_ctx + options.boost_gain * std::max(0.0, a - options.boost_threshold);
     } else {
       agreement = 2.0 * RocAuc(fit.loo_scores, truth) - 1.0;
     }

@@ -26,6 +26,12 @@ enum class ContextWeighting {
   kAuc,    // 2 * LOO ROC-AUC - 1, clipped at 0 (uses the ranking, not just the sign)
   kUniform,  // every context the same weight
   kCorrelation,  // Pearson correlation of the LOO scores with the classes, clipped at 0
+  // Uniform, plus boost_gain * max(0, A_c - boost_threshold) for a context whose
+  // leave-pair-out AUC A_c (kernel ridge only; LOO AUC otherwise) is high. LOO
+  // scores of kernel ridge are biased against the held-out object's class, so
+  // an uninformative context scores LOO AUC well below 0.5; leave-pair-out
+  // (Airola et al. 2011) is nearly unbiased for AUC.
+  kPairBoost,
 };
 
 enum class Combination {
@@ -37,11 +43,13 @@ struct ConceptModelOptions {
   Combination combination = Combination::kAverageScores;
   Classifier classifier = Classifier::kKernelRidge;
   Kernel kernel = Kernel::kLinear;
-  ContextWeighting weighting = ContextWeighting::kCorrelation;
+  ContextWeighting weighting = ContextWeighting::kPairBoost;
   double weight_power = 1.0;  // weights are raised to this power before normalising
   double ridge = 1.0;         // kernel ridge penalty, in units of the (unit-diagonal) kernel
   bool class_balanced = true; // weigh each class as if both had the same number of objects
   double score_scale = 3.0;   // confidence = logistic(score_scale * ensemble score in [-1, 1])
+  double boost_gain = 2.0;       // kPairBoost: extra weight per unit of pair AUC above the threshold (0 = uniform)
+  double boost_threshold = 0.8;  // kPairBoost: pair AUC in [0.5, 1] a context must exceed to be boosted
 };
 
 // Votes for one object: how many times people said the word applies / does not.

@@ -23,7 +23,7 @@ class ConceptStore {
  public:
   // File format written by Save(); Load() rejects files of a newer version.
   static constexpr const char* kMagic = "gda-concepts";
-  static constexpr int kVersion = 1;
+  static constexpr int kVersion = 2;  // 2: pair_boost weighting; reads 1
 
   explicit ConceptStore(std::shared_ptr<const ContextCache> cache, ConceptModelOptions options = {});
 

@@ -1,5 +1,8 @@
 // ConceptStore's model file: JSON, so a snapshot can be read and diffed.
-// {"magic": "gda-concepts", "version": 1, "options": {...}, "contexts": [...],
+// Version 2 added the weighting "pair_boost" and the options boost_gain and
+// boost_threshold; a version-1 file reads the same (absent options take their
+// defaults, which version 1 never used).
+// {"magic": "gda-concepts", "version": 2, "options": {...}, "contexts": [...],
 //  "predicates": {"yellow": {"labels": [[oidx, pos, neg], ...], "trained": true,
 //                 "weights": [...], "confidence": [[oidx, c], ...]}, ...},
 //  "synonyms": {"word": "predicate", ...}}
@@ -28,7 +31,8 @@ json OptionsToJson(const ConceptModelOptions& o) {
   return {{"classifier", ToString(o.classifier)}, {"kernel", ToString(o.kernel)},
           {"weighting", ToString(o.weighting)},   {"combination", ToString(o.combination)},
           {"weight_power", o.weight_power},       {"ridge", o.ridge},
-          {"class_balanced", o.class_balanced},   {"score_scale", o.score_scale}};
+          {"class_balanced", o.class_balanced},   {"score_scale", o.score_scale},
+          {"boost_gain", o.boost_gain},           {"boost_threshold", o.boost_threshold}};
 }
 
 Result<ConceptModelOptions> OptionsFromJson(const json& j) {
@@ -36,7 +40,8 @@ Result<ConceptModelOptions> OptionsFromJson(const json& j) {
   auto classifier = ParseEnum(j, "classifier", {Classifier::kKernelRidge, Classifier::kLinearSvm});
   auto kernel = ParseEnum(j, "kernel", {Kernel::kLinear, Kernel::kRbf});
   auto weighting = ParseEnum(j, "weighting", {ContextWeighting::kCorrelation, ContextWeighting::kKappa,
-                                              ContextWeighting::kAuc, ContextWeighting::kUniform});
+                                              ContextWeighting::kAuc, ContextWeighting::kUniform,
+                                              ContextWeighting::kPairBoost});
   auto combination = ParseEnum(j, "combination", {Combination::kAverageScores, Combination::kSumKernels});
   if (!classifier.ok()) return classifier.status();
   if (!kernel.ok()) return kernel.status();
@@ -50,6 +55,8 @@ Result<ConceptModelOptions> OptionsFromJson(const json& j) {
   o.ridge = j.value("ridge", o.ridge);
   o.class_balanced = j.value("class_balanced", o.class_balanced);
   o.score_scale = j.value("score_scale", o.score_scale);
+  o.boost_gain = j.value("boost_gain", o.boost_gain);
+  o.boost_threshold = j.value("boost_threshold", o.boost_threshold);
   return o;
 }
 
@@ -63,6 +70,7 @@ std::string ToString(ContextWeighting w) {
     case ContextWeighting::kAuc: return "auc";
     case ContextWeighting::kUniform: return "uniform";
     case ContextWeighting::kCorrelation: return "correlation";
+    case ContextWeighting::kPairBoost: return "pair_boost";
   }
   return "correlation";
 }

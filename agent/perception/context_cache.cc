@@ -24,13 +24,22 @@ ContextFeatures BuildContext(const world::FeatureContext& src, const std::vector
   Eigen::MatrixXd raw = src.features.cast<double>();
   if (options.transform == FeatureTransform::kSignedSqrt)
     raw = raw.unaryExpr([](double x) { return x < 0 ? -std::sqrt(-x) : std::sqrt(x); });
-  // Per-dimension z-scores over every observation; a constant dimension carries
-  // no information and is left at zero rather than divided by zero.
+  // Centred over every observation, then either z-scored per dimension (a
+  // constant dimension carries no information and is left at zero rather than
+  // divided by zero) or divided by one scale, the root of the dimensions' mean
+  // variance, so that <x, x> / dim averages 1 either way and the kernels and
+  // the ridge penalty keep their units.
   Eigen::RowVectorXd mean = raw.colwise().mean();
   Eigen::MatrixXd centred = raw.rowwise() - mean;
-  Eigen::RowVectorXd sd = (centred.colwise().squaredNorm() / std::max<Eigen::Index>(1, raw.rows() - 1)).cwiseSqrt();
-  for (Eigen::Index d = 0; d < sd.size(); ++d) sd(d) = sd(d) > 1e-12 ? 1.0 / sd(d) : 0.0;
-  Eigen::MatrixXd z = centred.array().rowwise() * sd.array();
+  Eigen::RowVectorXd var = centred.colwise().squaredNorm() / std::max<Eigen::Index>(1, raw.rows() - 1);
+  Eigen::RowVectorXd inv_sd(var.size());
+  if (options.standardize == Standardize::kPerDimension) {
+    for (Eigen::Index d = 0; d < var.size(); ++d) inv_sd(d) = var(d) > 1e-24 ? 1.0 / std::sqrt(var(d)) : 0.0;
+  } else {
+    double mean_var = var.mean();
+    inv_sd.setConstant(mean_var > 1e-24 ? 1.0 / std::sqrt(mean_var) : 0.0);
+  }
+  Eigen::MatrixXd z = centred.array().rowwise() * inv_sd.array();
 
   ctx.trial_features.resize(static_cast<Eigen::Index>(n) * ctx.trials, ctx.dim);
   ctx.object_means.resize(n, ctx.dim);

@@ -1,5 +1,5 @@
 // A ContextCache holds, per behavior-modality context, what every concept model
-// needs and never changes: features standardised per dimension, the per-object
+// needs and never changes: features centred and scaled (per context or per dimension), the per-object
 // mean of the trials, and object-by-object kernel matrices (linear and RBF).
 // Built once from an ObjectSet (about 0.1 s); immutable and safe to share
 // between threads and between every ConceptModel of a ConceptStore.
@@ -24,6 +24,13 @@ enum class FeatureTransform {
   kSignedSqrt,  // sign(x) sqrt|x|: tames heavy-tailed histogram bins and DFT energies
 };
 
+// How a context's (transformed) values are scaled after centring each dimension.
+enum class Standardize {
+  kPerContext,    // one scale for the whole context: the dimensions' mean variance becomes 1
+                  // (keeps high-variance dimensions, e.g. low DFT bins, dominant; default)
+  kPerDimension,  // z-score every dimension (a near-constant, noisy dimension weighs as much as any)
+};
+
 struct ContextCacheOptions {
   FeatureTransform transform = FeatureTransform::kSignedSqrt;
   double rbf_scale = 1.0;  // RBF bandwidth^2 = rbf_scale * median squared distance between objects
@@ -33,6 +40,7 @@ struct ContextCacheOptions {
   // 5 candidates for the kappa weights instead of 17, so the weights are less
   // often won by noise on a couple of dozen labelled objects.
   bool pool_modalities = true;
+  Standardize standardize = Standardize::kPerContext;  // last, so older brace initialisers still compile
 };
 
 // One context. Objects are addressed by their dense index (ContextCache::Index).
@@ -40,7 +48,7 @@ struct ContextFeatures {
   std::string name;  // "lift-haptics"
   int dim = 0;
   int trials = 0;                  // trials per object
-  Eigen::MatrixXd trial_features;  // (objects * trials) x dim, standardised; rows of object j: j*trials ...
+  Eigen::MatrixXd trial_features;  // (objects * trials) x dim, centred and scaled; rows of object j: j*trials ...
   Eigen::MatrixXd object_means;    // objects x dim: mean of the object's standardised trials
   Eigen::MatrixXd linear_kernel;   // objects x objects: <m_i, m_j> / dim
   Eigen::MatrixXd rbf_kernel;      // objects x objects: exp(-|m_i - m_j|^2 / median distance^2)
@@ -52,7 +60,7 @@ struct ContextFeatures {
 
 class ContextCache {
  public:
-  // Standardises every context over all observations of all objects (no labels
+  // Centres and scales every context over all observations of all objects (no labels
   // are used, so this is unsupervised and may include objects never labelled).
   // `options.contexts`, when non-empty, keeps only those contexts; an unknown
   // name is an InvalidArgument error.

@@ -1,5 +1,6 @@
 #include "agent/perception/context_classifier.h"
 
+#include <algorithm>
 #include <opencv2/core.hpp>
 #include <opencv2/ml.hpp>
 
@@ -68,6 +69,30 @@ ContextFit FitKernelRidgeOn(const Eigen::MatrixXd& k, const std::vector<int>& tr
     }
     Eigen::VectorXd alpha = SolveKernelRidge(k, rest_objects, rest_y, options);
     fit.loo_scores[held] = Predict(k, rest_objects, alpha, train[held]);
+  }
+  if (options.weighting == ContextWeighting::kPairBoost) {
+    // n+ * n- refits of an (n-2)-object ridge: ~150 x 22^3 flops with 24 objects.
+    std::vector<int> pair_objects(n - 2), pair_y(n - 2);
+    double wins = 0;
+    int pairs = 0;
+    for (int p = 0; p < n; ++p) {
+      if (y[p] <= 0) continue;
+      for (int q = 0; q < n; ++q) {
+        if (y[q] > 0) continue;
+        for (int i = 0, r = 0; i < n; ++i) {
+          if (i == p || i == q) continue;
+          pair_objects[r] = train[i];
+          pair_y[r++] = y[i];
+        }
+        bool both = std::count(pair_y.begin(), pair_y.end(), 1) > 0 && std::count(pair_y.begin(), pair_y.end(), -1) > 0;
+        if (!both) continue;
+        Eigen::VectorXd a = SolveKernelRidge(k, pair_objects, pair_y, options);
+        double fp = Predict(k, pair_objects, a, train[p]), fq = Predict(k, pair_objects, a, train[q]);
+        wins += fp > fq ? 1.0 : (fp == fq ? 0.5 : 0.0);
+        ++pairs;
+      }
+    }
+    fit.pair_auc = pairs > 0 ? wins / pairs : 0.5;
   }
   Eigen::VectorXd alpha = SolveKernelRidge(k, train, y, options);
   fit.scores.resize(k.rows());

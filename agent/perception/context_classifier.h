@@ -16,6 +16,9 @@ namespace gda::perception {
 struct ContextFit {
   std::vector<double> loo_scores;  // per training object, from a model trained without it
   Eigen::VectorXd scores;          // per dense object of the cache, from the model trained on all
+  // Leave-pair-out AUC over the training objects: for every (positive, negative)
+  // pair, a model trained without both ranks them; < 0 when not computed.
+  double pair_auc = -1;
 };
 
 // `train` holds dense object indices, `y` their classes (+1 / -1), same length,

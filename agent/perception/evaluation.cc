@@ -80,6 +80,7 @@ Method Method::Paper() {
   m.model.weight_power = 1.0;
   m.model.class_balanced = false;
   m.cache.transform = FeatureTransform::kNone;
+  m.cache.standardize = Standardize::kPerDimension;
   m.cache.pool_modalities = false;
   return m;
 }
@@ -138,6 +139,7 @@ EvaluationReport CrossValidate(const ContextCache& cache, const LabelSet& labels
                                const CrossValidationOptions& cv) {
   std::vector<int> objects = labels.Objects();
   std::map<std::string, Accumulator> acc;
+  std::vector<int> chosen;
   if (cv.folds <= 0) {  // leave-one-object-out, pooled
     for (const auto& [p, votes] : labels.votes) {
       Accumulator& a = acc[p];
@@ -172,7 +174,18 @@ EvaluationReport CrossValidate(const ContextCache& cache, const LabelSet& labels
         (static_cast<int>(i % cv.folds) == f ? test_objects : train_objects).insert(order[i]);
       LabelSet train = labels.Restrict(train_objects);
       LabelSet test = labels.Restrict(test_objects);
-      EvaluationReport fold = EvaluateSplit(cache, train, test, options);
+      ConceptModelOptions fold_options = options;
+      if (!cv.candidates.empty()) {
+        CrossValidationOptions inner;
+        inner.folds = cv.inner_folds;
+        inner.repeats = cv.inner_repeats;
+        inner.seed = cv.seed * 1000003u + static_cast<uint64_t>(r * cv.folds + f);
+        int best = SelectByCrossValidation(cache, train, cv.candidates, inner);
+        fold_options = cv.candidates[best];
+        chosen.resize(cv.candidates.size());
+        ++chosen[best];
+      }
+      EvaluationReport fold = EvaluateSplit(cache, train, test, fold_options);
       for (const PredicateScore& s : fold.predicates) {
         Accumulator& a = acc[s.predicate];
         if (r == 0 && f == 0) {
@@ -191,7 +204,37 @@ EvaluationReport CrossValidate(const ContextCache& cache, const LabelSet& labels
     a.score.train_pos = labels.CountClass(p, 1);
     a.score.train_neg = labels.CountClass(p, -1);
   }
-  return Finish(acc);
+  EvaluationReport report = Finish(acc);
+  report.chosen = chosen;
+  return report;
+}
+
+std::vector<ConceptModelOptions> PairBoostCandidates(const ConceptModelOptions& base) {
+  std::vector<ConceptModelOptions> out;
+  ConceptModelOptions o = base;
+  o.weighting = ContextWeighting::kPairBoost;
+  o.boost_gain = 0;
+  out.push_back(o);
+  for (double gain : {2.0, 5.0, 20.0})
+    for (double threshold : {0.8, 0.9}) {
+      o.boost_gain = gain;
+      o.boost_threshold = threshold;
+      out.push_back(o);
+    }
+  return out;
+}
+
+int SelectByCrossValidation(const ContextCache& cache, const LabelSet& labels,
+                            const std::vector<ConceptModelOptions>& candidates, const CrossValidationOptions& cv) {
+  CrossValidationOptions plain = cv;
+  plain.candidates.clear();
+  int best = 0;
+  double best_auc = -1;
+  for (size_t i = 0; i < candidates.size(); ++i) {
+    double auc = CrossValidate(cache, labels, candidates[i], plain).mean_auc;
+    if (auc > best_auc + 1e-12) best_auc = auc, best = static_cast<int>(i);
+  }
+  return best;
 }
 
 }  // namespace gda::perception

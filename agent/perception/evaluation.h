@@ -41,6 +41,7 @@ struct EvaluationReport {
   std::vector<PredicateScore> predicates;  // by name
   double mean_auc = 0, mean_f1 = 0, mean_kappa = 0;
   int counted = 0;
+  std::vector<int> chosen;  // nested CV: how many outer folds chose each candidate
   // "mean_auc=0.712 mean_f1=0.541 mean_kappa=0.301 predicates=43"
   std::string SummaryLine() const;
   // One line per predicate: name, class counts, F1, kappa, AUC (counted ones; all with `all`).
@@ -55,7 +56,21 @@ struct CrossValidationOptions {
   int folds = 3;         // k of k-fold over objects; 0 = leave-one-object-out, pooled
   int repeats = 10;      // random partitions for k-fold (ignored for LOO)
   uint64_t seed = 2019;  // partitions are a deterministic function of the seed
+  // Nested selection (k-fold only): when non-empty, each outer fold trains with
+  // the candidate whose mean AUC is highest by an inner `inner_folds`-fold x
+  // `inner_repeats` CV over that fold's training objects alone (first on ties);
+  // the `options` argument is then unused.
+  std::vector<ConceptModelOptions> candidates;
+  int inner_folds = 3;
+  int inner_repeats = 2;
 };
+
+// The candidates `gda eval-perception --nested` selects among: kPairBoost with
+// gain 0 (uniform weights), 2, 5 and 20, thresholds 0.8 and 0.9.
+std::vector<ConceptModelOptions> PairBoostCandidates(const ConceptModelOptions& base);
+// The candidate with the best mean AUC by `cv` (k-fold) over `labels`; index into `candidates`.
+int SelectByCrossValidation(const ContextCache& cache, const LabelSet& labels,
+                            const std::vector<ConceptModelOptions>& candidates, const CrossValidationOptions& cv);
 
 // k-fold: each repeat shuffles the labelled objects and splits them into k folds;
 // every (predicate, fold) that meets the rule is scored on the fold's objects;

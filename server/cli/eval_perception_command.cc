@@ -18,7 +18,7 @@ class EvalPerceptionCommand : public Command {
   std::string Name() const override { return "eval-perception"; }
   std::string Synopsis() const override {
     return "gda eval-perception --train-labels FILE (--test-labels FILE | --cv-folds K|loo) [--contexts LIST] "
-           "[--method ours|paper]";
+           "[--method ours|paper] [--nested]";
   }
   std::string Summary() const override { return "score concept models on held-out objects (F1, kappa, ROC-AUC)"; }
   void DefineFlags(FlagSet& flags) override {
@@ -31,6 +31,8 @@ class EvalPerceptionCommand : public Command {
                                       "or loo (leave-one-object-out, AUC over pooled held-out confidences)");
     flags.Add("cv-repeats", &cv_repeats_, "random partitions for --cv-folds K");
     flags.Add("seed", &seed_, "seed of the cross-validation partitions");
+    flags.Add("nested", &nested_, "with --cv-folds K: each outer fold picks the context-weight boost "
+                                  "(pair_boost gain/threshold) by an inner 3-fold x 2 CV on its training objects");
     flags.Add("all", &all_, "also list predicates that do not meet the 3-positive/3-negative rule");
   }
   int Run() override {
@@ -64,7 +66,18 @@ class EvalPerceptionCommand : public Command {
                                   : std::to_string(cv.folds) + "-fold over objects x " + std::to_string(cv.repeats) +
                                         " repeats (seed " + std::to_string(seed_) + "), mean over folds")
                 << ", method " << method_ << ", " << cache->num_contexts() << " contexts\n";
+      if (nested_) {
+        if (cv.folds == 0) return Fail(Status::InvalidArgument("--nested needs --cv-folds K"));
+        cv.candidates = perception::PairBoostCandidates(method->model);
+      }
       report = perception::CrossValidate(*cache, *train, method->model, cv);
+      if (nested_) {
+        std::cout << "nested selection (folds per candidate gain/threshold):";
+        for (size_t i = 0; i < report.chosen.size(); ++i)
+          std::cout << " " << cv.candidates[i].boost_gain << "/" << cv.candidates[i].boost_threshold << "="
+                    << report.chosen[i];
+        std::cout << "\n";
+      }
     } else {
       auto test = perception::LoadLabelFile(test_path_, world->objects());
       if (!test.ok()) return Fail(test.status());
@@ -85,7 +98,7 @@ class EvalPerceptionCommand : public Command {
   WorldFlags world_;
   std::string train_path_, test_path_, contexts_, method_ = "ours", cv_folds_;
   int cv_repeats_ = 10, seed_ = 2019;
-  bool all_ = false;
+  bool all_ = false, nested_ = false;
 };
 
 GDA_DEFINE_COMMAND_FACTORY(EvalPerceptionCommand)

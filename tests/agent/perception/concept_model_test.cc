@@ -99,6 +99,22 @@ TEST(ConceptModel, TrainingIsDeterministic) {
   for (int oidx : Cache()->oidx()) EXPECT_EQ(a.Confidence(oidx), b.Confidence(oidx));
 }
 
+// With no boost, pair_boost weights every context the same; with the default
+// boost, fc7 (which ranks yellow objects almost perfectly) gets the largest weight.
+TEST(ConceptModel, PairBoostFavoursTheContextThatRanksPairs) {
+  ConceptModel m;
+  for (const auto& [oidx, v] : Annotations().votes.at("yellow")) m.SetVotes(oidx, v);
+  ConceptModelOptions flat;
+  flat.boost_gain = 0;
+  m.Train(*Cache(), flat);
+  for (double w : m.context_weights()) EXPECT_NEAR(w, 1.0 / Cache()->num_contexts(), 1e-12);
+  m.Train(*Cache(), ConceptModelOptions());
+  const auto& w = m.context_weights();
+  auto best = std::max_element(w.begin(), w.end()) - w.begin();
+  EXPECT_EQ(m.context_names()[best], "look-fc7");
+  EXPECT_GT(w[best], 1.5 / Cache()->num_contexts());
+}
+
 TEST(ConceptModel, PaperSvmMethodTrains) {
   ConceptModel m;
   for (const auto& [oidx, v] : Annotations().votes.at("full")) m.SetVotes(oidx, v);

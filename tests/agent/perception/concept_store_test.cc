@@ -101,6 +101,23 @@ TEST(ConceptStore, RejectsNewerVersion) {
   EXPECT_NE(loaded.status().message().find("version 999 is newer"), std::string::npos) << loaded.status().message();
 }
 
+// Version 1 files (no pair_boost options) still load; their models keep the
+// weighting they were saved with and relearn nothing.
+TEST(ConceptStore, LoadsVersionOneFiles) {
+  std::string path = TempPath("v1.json");
+  std::ofstream(path) << R"({"magic": "gda-concepts", "version": 1,
+    "options": {"classifier": "kernel_ridge", "kernel": "linear", "weighting": "correlation",
+                "combination": "average_scores", "weight_power": 1.0, "ridge": 1.0,
+                "class_balanced": true, "score_scale": 3.0},
+    "contexts": ["nothing-like-ours"], "predicates": {"yellow": {"labels": [[4, 1, 0], [0, 0, 1], [5, 1, 0],
+    [3, 0, 1], [19, 1, 0], [9, 0, 1]], "trained": false, "weights": [], "confidence": []}}, "synonyms": {}})";
+  auto loaded = ConceptStore::Load(path, Cache());
+  ASSERT_TRUE(loaded.ok()) << loaded.status().message();
+  EXPECT_EQ(loaded->options().weighting, ContextWeighting::kCorrelation);
+  EXPECT_TRUE(loaded->Find("yellow")->trained());  // contexts differ: retrained from the labels
+  std::remove(path.c_str());
+}
+
 TEST(ConceptStore, RejectsFilesThatAreNotConceptModels) {
   const std::string path = TempPath("bad_magic.json");
   std::ofstream(path) << R"({"magic": "something-else", "version": 1})";
