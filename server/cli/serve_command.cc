@@ -15,6 +15,7 @@
 #include "server/hit/agent_registry.h"
 #include "server/hit/hit_app.h"
 #include "server/store/migrations.h"
+#include "server/store/phase_tables.h"
 
 namespace gda::cli {
 
@@ -47,6 +48,8 @@ class ServeCommand : public Command {
       if (const char* t = std::getenv("GDA_ADMIN_TOKEN")) options_.admin_token = t;
     options_.hit.allow_pilot = pilot_;
 
+    if (Status s = EnsureAPhase(); !s.ok()) return Fail(s);
+
     // The agents that phases name: "seed" (the Initial agent, built now so the
     // first worker does not wait) and snapshots under --snapshots-dir.
     auto shared_world = std::make_shared<const gda::world::World>(std::move(*world));
@@ -78,6 +81,31 @@ class ServeCommand : public Command {
   }
 
  private:
+  // A fresh data directory gets one open phase, "default" (the paper's HIT on
+  // the training split with the Initial agent), so that `gda serve` hosts
+  // dialogs out of the box; a database that has phases is left as it is.
+  Status EnsureAPhase() {
+    std::error_code ec;
+    std::filesystem::create_directories(options_.data_dir, ec);
+    auto db = store::Database::Open(options_.data_dir + "/gda.sqlite3");
+    if (!db.ok()) return db.status();
+    auto migrations = store::ReadMigrations(options_.migrations_dir.empty() ? store::DefaultMigrationsDir()
+                                                                           : options_.migrations_dir);
+    if (!migrations.ok()) return migrations.status();
+    GDA_RETURN_IF_ERROR(store::ApplyMigrations(**db, *migrations));
+    auto phases = store::ListPhases(**db);
+    if (!phases.ok()) return phases.status();
+    if (!phases->empty()) return Status::Ok();
+    store::PhaseRow phase;
+    phase.name = "default";
+    phase.nearby = {10, 3, 27, 7, 18, 2, 20, 17};
+    phase.conditions.push_back({"default", "seed"});
+    GDA_RETURN_IF_ERROR(store::InsertPhase(**db, phase));
+    GDA_RETURN_IF_ERROR(store::SetPhaseStatus(**db, "default", "open"));
+    spdlog::info("no phases yet: opened phase 'default' (paper HIT, train split, Initial agent); see gda phase --help");
+    return Status::Ok();
+  }
+
   static int Fail(const Status& s) {
     spdlog::error("{}", s.message());
     return 1;
