@@ -1,7 +1,8 @@
 // A ConceptModel is what the agent knows of one perceptual predicate ("yellow",
 // "rattles"): the labels people gave for objects, and an ensemble over the
-// behavior-modality contexts, one classifier per context, each weighted by its
-// leave-one-object-out agreement with the labels (its kappa weight). It owns its
+// behavior-modality contexts, one classifier per context, each weighted by how
+// well it ranks held-out labelled objects (by default uniform plus a boost for a
+// high leave-pair-out AUC; the paper's kappa weight as an option). It owns its
 // state; it reads a ContextCache only while training. Not thread-safe to mutate;
 // const methods may be called concurrently.
 #ifndef GDA_AGENT_PERCEPTION_CONCEPT_MODEL_H_

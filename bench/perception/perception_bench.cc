@@ -3,9 +3,11 @@
 // (for our method and the paper's), and the latency of adding one label and
 // retraining a predicate with 24 labelled objects.
 //   perception_bench [--folds K|loo] [--repeats R] [--classifier krr|svm]
-//                    [--kernel rbf|linear] [--weighting auc|kappa] [--power P]
-//                    [--ridge L] [--unbalanced] [--contexts a,b] [--table]
-//                    [--latency-only]
+//                    [--kernel rbf|linear] [--weighting pair|corr|auc|kappa|uniform]
+//                    [--boost GAIN,THRESHOLD] [--power P] [--ridge L] [--unbalanced]
+//                    [--per-dimension] [--contexts a,b] [--table] [--latency-only]
+// The paper's method: --classifier svm --weighting kappa --unbalanced --no-pool
+// --transform none --per-dimension.
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -36,7 +38,9 @@ int main(int argc, char** argv) {
     else if (a == "--repeats") cv.repeats = std::atoi(next().c_str());
     else if (a == "--classifier") { std::string v = next(); opt.classifier = v == "svm" ? Classifier::kLinearSvm : v == "trial" ? Classifier::kTrialRidge : Classifier::kKernelRidge; }
     else if (a == "--kernel") opt.kernel = next() == "linear" ? Kernel::kLinear : Kernel::kRbf;
-    else if (a == "--weighting") { std::string v = next(); opt.weighting = v == "kappa" ? ContextWeighting::kKappa : v == "uniform" ? ContextWeighting::kUniform : v == "corr" ? ContextWeighting::kCorrelation : ContextWeighting::kAuc; }
+    else if (a == "--weighting") { std::string v = next(); opt.weighting = v == "kappa" ? ContextWeighting::kKappa : v == "uniform" ? ContextWeighting::kUniform : v == "corr" ? ContextWeighting::kCorrelation : v == "pair" ? ContextWeighting::kPairBoost : ContextWeighting::kAuc; }
+    else if (a == "--boost") { auto v = Split(next(), ','); opt.boost_gain = std::atof(v.at(0).c_str()); opt.boost_threshold = std::atof(v.at(1).c_str()); }
+    else if (a == "--per-dimension") cache_opt.standardize = Standardize::kPerDimension;
     else if (a == "--power") opt.weight_power = std::atof(next().c_str());
     else if (a == "--ridge") opt.ridge = std::atof(next().c_str());
     else if (a == "--unbalanced") opt.class_balanced = false;
