@@ -20,7 +20,13 @@ namespace gda::dialog {
 struct DialogContext {
   std::vector<int> nearby;  // objects shown to the worker for concept questions (e.g. fold0: 10,3,27,7,18,2,20,17)
   uint64_t seed = 0;        // seeds the dialog's random source (part of its saved state)
+  // Keys of concept questions asked in earlier dialogs of the same session
+  // (a HIT's three tasks): the agent never asks them again.
+  std::vector<std::string> asked_before;
 };
+
+// The concept-question keys a saved dialog state has asked (for the next dialog's context).
+std::vector<std::string> ConceptQuestionsAsked(const nlohmann::json& saved_state);
 
 class Dialog {
  public:

@@ -31,7 +31,9 @@ enum class QuestionKind {
 };
 
 struct Question {
-  QuestionKind kind = QuestionKind::kOpenTask;
+  explicit Question(QuestionKind k = QuestionKind::kOpenTask) : kind(k) {}
+
+  QuestionKind kind;
   Role role = Role::kAction;
   std::string value;                     // kConfirmRole: the value asked about
   std::map<Role, std::string> known;     // roles shown for context (and the whole task for kConfirmTask/kDone)

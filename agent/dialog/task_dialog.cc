@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "agent/dialog/active_learning.h"
+#include "agent/util/strings.h"
 
 namespace gda::dialog {
 namespace {
@@ -23,6 +24,15 @@ TaskDialog::TaskDialog(const AgentModel* model, DialogContext context)
   for (const world::Person& p : model_->world().office().people()) candidates_.people.push_back(p.id);
   for (const world::Room& r : model_->world().office().rooms()) candidates_.rooms.push_back(r.id);
   belief_ = BeliefState(candidates_, model_->config().belief);
+  asked_.insert(context_.asked_before.begin(), context_.asked_before.end());
+}
+
+std::vector<std::string> ConceptQuestionsAsked(const nlohmann::json& saved_state) {
+  std::vector<std::string> keys;
+  if (!saved_state.is_object() || !saved_state.contains("asked") || !saved_state["asked"].is_array()) return keys;
+  for (const auto& k : saved_state["asked"])
+    if (k.is_string() && StartsWith(k.get<std::string>(), "concept_")) keys.push_back(k.get<std::string>());
+  return keys;
 }
 
 grounding::Grounder TaskDialog::MakeGrounder() const {

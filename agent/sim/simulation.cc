@@ -16,7 +16,7 @@ SimulationReport Simulate(const dialog::AgentModel& model, const std::vector<Stu
     const StudyCommand& command = commands[i];
     DialogOutcome outcome;
     outcome.type = TaskType(command.task);
-    dialog::TaskDialog dialog(&model, {options.nearby, options.seed + i});
+    dialog::TaskDialog dialog(&model, {options.nearby, options.seed + i, {}});
     SimulatedWorker worker(&model.world(), command);
     dialog::DialogOutput out = dialog.Open();
     outcome.transcript = "task: " + command.task.ToString() + "\n";

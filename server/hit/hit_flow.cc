@@ -33,7 +33,11 @@ Status HitService::EnsureDialog(Live& live) {
   if (!live.agent) return Status::Unsupported("agent not ready");
   if (d->turns == 0) {
     const auto t0 = std::chrono::steady_clock::now();
-    dialog::DialogContext context{live.phase.nearby, static_cast<uint64_t>(live.row.seed) * 31 + d->position};
+    dialog::DialogContext context{live.phase.nearby, static_cast<uint64_t>(live.row.seed) * 31 + d->position, {}};
+    // The session's earlier dialogs' concept questions are not asked again.
+    for (const store::DialogRow& earlier : live.dialogs)
+      if (earlier.position < d->position)
+        for (const std::string& key : dialog::ConceptQuestionsAsked(earlier.state)) context.asked_before.push_back(key);
     auto started = live.agent->StartDialog(context);
     if (!started.ok()) return started.status();
     std::unique_ptr<dialog::Dialog> dlg = std::move(*started);
@@ -51,6 +55,7 @@ Status HitService::EnsureDialog(Live& live) {
     GDA_RETURN_IF_ERROR(store_.Run([&w](store::Database& db) { return store::InsertTurn(db, w); }));
     d->turns = 1;
     d->status = w.dialog_status;
+    d->state = w.state;
     live.transcript = nlohmann::json::array({{{"turn", 0}, {"input", nullptr}, {"output", w.output}}});
     live.dialog = std::move(dlg);
     return Status::Ok();
@@ -166,6 +171,7 @@ void HitService::HandleSay(const ConnPtr& conn, const std::shared_ptr<Live>& liv
                     }
                     cur->turns = w->turn + 1;
                     cur->status = w->dialog_status;
+                    cur->state = w->state;
                     live->transcript.push_back({{"turn", w->turn}, {"input", w->input}, {"output", w->output}});
                     Json reply = {{"type", "agent"},         {"turn", w->turn},
                                   {"output", w->output},     {"user_turns", live->user_turns()},

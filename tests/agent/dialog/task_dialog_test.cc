@@ -10,7 +10,7 @@ namespace {
 
 const std::vector<int> kFold0 = {10, 3, 27, 7, 18, 2, 20, 17};
 
-DialogContext NoConceptQuestions() { return {{}, 7}; }
+DialogContext NoConceptQuestions() { return {{}, 7, {}}; }
 
 TEST(TaskDialog, OpensWithTheOpenQuestion) {
   TaskDialog d(&SeedAgent(), NoConceptQuestions());
@@ -57,7 +57,7 @@ TEST(TaskDialog, ShortListWhenTheBeliefSitsOnAFewValues) {
 }
 
 TEST(TaskDialog, ActiveLearningSubDialog) {
-  TaskDialog d(&SeedAgent(), {kFold0, 11});
+  TaskDialog d(&SeedAgent(), {kFold0, 11, {}});
   std::string t = RunScript(d, {"bring the yellow can to bob", "object:2", "no", "yes", "the yellow can", "a yellow can", "choice:oidx_11",
                                 "yes"});
   ExpectGolden("active_learning.txt", t);
@@ -85,7 +85,7 @@ TEST(TaskDialog, InputThatDoesNotFitIsRefusedAndChangesNothing) {
 TEST(TaskDialog, SaveAndRestoreMidDialogContinuesIdentically) {
   const std::vector<std::string> first = {"bring the yellow can to bob", "object:2"};
   const std::vector<std::string> rest = {"none", "no", "yes", "yes", "yes"};
-  TaskDialog a(&SeedAgent(), {kFold0, 11});
+  TaskDialog a(&SeedAgent(), {kFold0, 11, {}});
   RunScript(a, first);
   auto b = TaskDialog::Restore(&SeedAgent(), nlohmann::json::parse(a.SaveState().dump()));
   ASSERT_TRUE(b.ok()) << b.status().message();
@@ -94,13 +94,28 @@ TEST(TaskDialog, SaveAndRestoreMidDialogContinuesIdentically) {
     auto oa = a.Respond(Input(in));
     auto ob = (*b)->Respond(Input(in));
     ASSERT_EQ(oa.ok(), ob.ok());
-    if (oa.ok()) EXPECT_EQ(ToJson(*oa), ToJson(*ob)) << "after " << in;
+    if (oa.ok()) {
+      EXPECT_EQ(ToJson(*oa), ToJson(*ob)) << "after " << in;
+    }
   }
   EXPECT_EQ(a.SaveState(), (*b)->SaveState());
 }
 
+TEST(TaskDialog, ConceptQuestionsOfEarlierDialogsAreNotAskedAgain) {
+  TaskDialog first(&SeedAgent(), {kFold0, 11, {}});
+  DialogOutput out = first.Open();
+  out = *first.Respond(Input("bring the yellow can to bob"));
+  ASSERT_EQ(out.question.kind, "concept_show");
+  std::vector<std::string> asked = ConceptQuestionsAsked(first.SaveState());
+  ASSERT_FALSE(asked.empty());
+  TaskDialog second(&SeedAgent(), {kFold0, 11, asked});
+  second.Open();
+  DialogOutput next = *second.Respond(Input("bring the yellow can to bob"));
+  EXPECT_FALSE(next.question.kind == "concept_show" && next.question.word == "yellow") << next.text;
+}
+
 TEST(TaskDialog, TurnRecordsCarryWhatLearningNeeds) {
-  TaskDialog d(&SeedAgent(), {kFold0, 3});
+  TaskDialog d(&SeedAgent(), {kFold0, 3, {}});
   d.Open();
   ASSERT_TRUE(d.Respond(Input("go to walter 's office")).ok());
   nlohmann::json r = d.TurnRecord();
