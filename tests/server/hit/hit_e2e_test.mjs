@@ -4,32 +4,20 @@
 // a reload, a second tab taking over, SIGKILL and restart mid-dialog with
 // nothing lost, a repeat worker turned away, metrics, thumbnails and export.
 // usage: node hit_e2e_test.mjs GDA GDA_FAKE_SERVE
-import { spawn, execFileSync } from 'node:child_process';
+import { execFileSync } from 'node:child_process';
 import { mkdtempSync, rmSync, readFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import assert from 'node:assert/strict';
 import { Client } from './ws_client.mjs';
+import { startServerProcess } from './server_process.mjs';
 
 const [gda, fakeServe] = process.argv.slice(2);
 const dataDir = mkdtempSync(join(tmpdir(), 'gda-hit-e2e-'));
 const token = 'test-token-0123456789';
 const sql = (q) => execFileSync('sqlite3', [join(dataDir, 'gda.sqlite3'), q]).toString().trim();
 
-function startServer() {
-  const proc = spawn(fakeServe, ['--data-dir', dataDir, '--admin-token', token], { stdio: ['ignore', 'pipe', 'pipe'] });
-  let log = '';
-  return new Promise((resolve, reject) => {
-    const timer = setTimeout(() => reject(new Error('server did not start:\n' + log)), 15000);
-    const onData = (d) => {
-      log += d;
-      const m = /listening on http:\/\/([0-9.:]+)\//.exec(log);
-      if (m) { clearTimeout(timer); resolve({ proc, host: m[1] }); }
-    };
-    proc.stdout.on('data', onData);
-    proc.stderr.on('data', onData);
-  });
-}
+const startServer = () => startServerProcess(fakeServe, ['--data-dir', dataDir, '--admin-token', token], 15000);
 
 const hello = (a, w = 'W-' + a) => ({ type: 'hello', mode: 'mturk', assignment_id: a, hit_id: 'HIT1', worker_id: w,
   turk_submit_to: 'https://workersandbox.mturk.com' });

@@ -5,33 +5,20 @@
 // and the conversation going on, every turn and concept label in the
 // database, the survey and the completion code.
 // usage: node real_agent_e2e_test.mjs GDA
-import { spawn, execFileSync } from 'node:child_process';
+import { execFileSync } from 'node:child_process';
 import { mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import assert from 'node:assert/strict';
 import { Client } from './ws_client.mjs';
+import { startServerProcess } from './server_process.mjs';
 import { taskOf, reply } from './sim_worker.mjs';
 
 const [gda] = process.argv.slice(2);
 const dataDir = mkdtempSync(join(tmpdir(), 'gda-real-e2e-'));
 const sql = (q) => execFileSync('sqlite3', [join(dataDir, 'gda.sqlite3'), q]).toString().trim();
 
-function startServer() {
-  const proc = spawn(gda, ['serve', '--port', '0', '--data-dir', dataDir], { stdio: ['ignore', 'pipe', 'pipe'] });
-  let log = '';
-  return new Promise((resolve, reject) => {
-    const timer = setTimeout(() => reject(new Error('gda serve did not start:\n' + log)), 60000);
-    const onData = (d) => {
-      log += d;
-      const m = /listening on http:\/\/([0-9.:]+)\//.exec(log);
-      if (m) { clearTimeout(timer); resolve({ proc, host: m[1] }); }
-    };
-    proc.stdout.on('data', onData);
-    proc.stderr.on('data', onData);
-    proc.on('exit', (code) => reject(new Error(`gda serve exited (${code}):\n${log}`)));
-  });
-}
+const startServer = () => startServerProcess(gda, ['serve', '--port', '0', '--data-dir', dataDir]);
 
 async function connect(host) {
   const c = await Client.connect(`ws://${host}/ws`);
