@@ -29,6 +29,12 @@ struct SeedOptions {
   std::string pairs = "parser_init_commands.txt";  // under data/parsing/
   int epochs = 10;
   bool word_vectors = true;  // load (or build and cache) the WordNet vectors for unknown words
+
+  static SeedOptions WithVectors(bool on) {
+    SeedOptions o;
+    o.word_vectors = on;
+    return o;
+  }
 };
 
 class AgentModel {

@@ -9,7 +9,7 @@ Result<std::unique_ptr<dialog::AgentModel>> AgentFlags::Load() const {
   if (!w.ok()) return w.status();
   auto shared = std::make_shared<const gda::world::World>(std::move(*w));
   Result<std::unique_ptr<dialog::AgentModel>> model =
-      model_dir.empty() ? dialog::AgentModel::BuildSeed(shared, dialog::SeedOptions{"parser_init_commands.txt", 10, word_vectors})
+      model_dir.empty() ? dialog::AgentModel::BuildSeed(shared, dialog::SeedOptions::WithVectors(word_vectors))
                         : dialog::AgentModel::Load(model_dir, shared, word_vectors);
   if (!model.ok()) spdlog::error("cannot load the agent: {}", model.status().message());
   return model;

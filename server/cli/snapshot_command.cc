@@ -42,8 +42,9 @@ class SnapshotCommand : public Command {
     }
     auto world = agent_.world.Load();
     if (!world.ok()) return 1;
-    auto model = dialog::AgentModel::BuildSeed(std::make_shared<const gda::world::World>(std::move(*world)),
-                                               dialog::SeedOptions{"parser_init_commands.txt", epochs_, agent_.word_vectors});
+    dialog::SeedOptions seed = dialog::SeedOptions::WithVectors(agent_.word_vectors);
+    seed.epochs = epochs_;
+    auto model = dialog::AgentModel::BuildSeed(std::make_shared<const gda::world::World>(std::move(*world)), seed);
     if (!model.ok()) {
       std::cerr << "gda snapshot seed: " << model.status().message() << "\n";
       return 1;

@@ -11,7 +11,7 @@ AgentRegistry::AgentRegistry(std::shared_ptr<const world::World> world, std::str
 
 Result<std::unique_ptr<dialog::DialogAgent>> AgentRegistry::LoadAgent(const std::string& id) const {
   if (id == "seed") {
-    auto model = dialog::AgentModel::BuildSeed(world_, dialog::SeedOptions{"parser_init_commands.txt", 10, word_vectors_});
+    auto model = dialog::AgentModel::BuildSeed(world_, dialog::SeedOptions::WithVectors(word_vectors_));
     if (!model.ok()) return model.status();
     return std::make_unique<dialog::DialogAgent>(std::move(*model), id);
   }
