@@ -129,9 +129,10 @@ Status PerceptronTrainer::StepLatent(const LatentExample& ex, Weights* w, EpochS
   return Status::Ok();
 }
 
-Result<std::vector<EpochStats>> PerceptronTrainer::Train(const std::vector<TrainingPair>& pairs, Weights* weights) {
+Result<std::vector<EpochStats>> PerceptronTrainer::RunEpochs(
+    size_t n, const std::function<Status(size_t, Weights*, EpochStats*)>& step, Weights* weights) {
   std::vector<EpochStats> out;
-  std::vector<size_t> order(pairs.size());
+  std::vector<size_t> order(n);
   std::iota(order.begin(), order.end(), 0);
   std::mt19937_64 rng(options_.seed);
   const Weights* saved = &parser_->weights();
@@ -141,7 +142,7 @@ Result<std::vector<EpochStats>> PerceptronTrainer::Train(const std::vector<Train
     if (options_.shuffle) std::shuffle(order.begin(), order.end(), rng);
     EpochStats stats;
     for (size_t i : order) {
-      Status s = StepGold(pairs[i], weights, &stats);
+      Status s = step(i, weights, &stats);
       weights->Tick();
       if (!s.ok()) {
         parser_->set_weights(saved);
@@ -156,32 +157,16 @@ Result<std::vector<EpochStats>> PerceptronTrainer::Train(const std::vector<Train
   return out;
 }
 
+Result<std::vector<EpochStats>> PerceptronTrainer::Train(const std::vector<TrainingPair>& pairs, Weights* weights) {
+  return RunEpochs(
+      pairs.size(), [&](size_t i, Weights* w, EpochStats* stats) { return StepGold(pairs[i], w, stats); }, weights);
+}
+
 Result<std::vector<EpochStats>> PerceptronTrainer::TrainLatent(const std::vector<LatentExample>& examples,
                                                                Weights* weights) {
-  std::vector<EpochStats> out;
-  std::vector<size_t> order(examples.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::mt19937_64 rng(options_.seed);
-  const Weights* saved = &parser_->weights();
-  parser_->set_weights(weights);
-  for (int epoch = 0; epoch < options_.epochs; ++epoch) {
-    auto start = std::chrono::steady_clock::now();
-    if (options_.shuffle) std::shuffle(order.begin(), order.end(), rng);
-    EpochStats stats;
-    for (size_t i : order) {
-      Status s = StepLatent(examples[i], weights, &stats);
-      weights->Tick();
-      if (!s.ok()) {
-        parser_->set_weights(saved);
-        return s;
-      }
-    }
-    stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    out.push_back(stats);
-  }
-  *weights = weights->Averaged();
-  parser_->set_weights(saved);
-  return out;
+  return RunEpochs(
+      examples.size(), [&](size_t i, Weights* w, EpochStats* stats) { return StepLatent(examples[i], w, stats); },
+      weights);
 }
 
 }  // namespace gda::parser

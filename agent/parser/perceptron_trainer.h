@@ -70,6 +70,11 @@ class PerceptronTrainer {
   Result<std::vector<EpochStats>> TrainLatent(const std::vector<LatentExample>& examples, Weights* weights);
 
  private:
+  // Epochs over n examples in shuffled order, `step` updating the weights;
+  // the weights end averaged and the parser gets its own weights back.
+  Result<std::vector<EpochStats>> RunEpochs(size_t n,
+                                            const std::function<Status(size_t, Weights*, EpochStats*)>& step,
+                                            Weights* weights);
   // One perceptron step on one gold pair, with induction when needed.
   Status StepGold(const TrainingPair& pair, Weights* w, EpochStats* stats);
   Status StepLatent(const LatentExample& ex, Weights* w, EpochStats* stats);
