@@ -9,7 +9,7 @@ import { chromium } from 'playwright-core';
 import { mkdirSync } from 'node:fs';
 import { execFileSync } from 'node:child_process';
 import assert from 'node:assert/strict';
-import { startServer, chromiumArgs } from './server.mjs';
+import { startServer, chromiumArgs, catchSubmit, turkSubmitTo } from './server.mjs';
 import { taskOf, reply } from '../server/hit/sim_worker.mjs';
 
 const [gda, shots] = process.argv.slice(2);
@@ -24,12 +24,8 @@ const browser = await chromium.launch({ executablePath: '/usr/bin/chromium', arg
 const shot = (page, name) => page.screenshot({ path: `${shots}/real_${name}.png` });
 try {
   const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
-  const submit = 'https://workersandbox.mturk.com';
-  let posted = null;
-  await page.route(`${submit}/**`, (route) => {
-    posted = route.request().postData();
-    route.fulfill({ status: 200, contentType: 'text/html', body: '<p>submitted</p>' });
-  });
+  const submit = turkSubmitTo;
+  const posted = await catchSubmit(page);
   // What the server sends the page, as it arrives.
   const inbox = [];
   page.on('websocket', (ws) => ws.on('framereceived', (f) => { try { inbox.push(JSON.parse(f.payload)); } catch {} }));
@@ -92,7 +88,7 @@ try {
   await shot(page, 'submitted');
   await page.click('#submit-form button');
   await page.waitForFunction(() => document.body.textContent.includes('submitted'));
-  assert.match(posted, new RegExp('completionCode=' + code));
+  assert.match(posted(), new RegExp('completionCode=' + code));
   console.log('ok: a whole HIT with the real agent in Chromium; screenshots in', shots);
 } finally {
   await browser.close();

@@ -35,3 +35,16 @@ export async function startServer(gda, extraArgs = [], options = {}) {
 }
 
 export const chromiumArgs = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking'];
+
+// MTurk's sandbox, as far as a HIT page can see it: the form POST to
+// {turkSubmitTo}/mturk/externalSubmit is answered locally (nothing leaves the
+// machine) and recorded. Returns the turkSubmitTo URL and a getter for the body.
+export const turkSubmitTo = 'https://workersandbox.mturk.com';
+export async function catchSubmit(page) {
+  let posted = null;
+  await page.route(`${turkSubmitTo}/**`, (route) => {
+    posted = route.request().postData();
+    route.fulfill({ status: 200, contentType: 'text/html', body: '<p>submitted</p>' });
+  });
+  return () => posted;
+}

@@ -7,7 +7,7 @@ import { chromium } from 'playwright-core';
 import { mkdirSync } from 'node:fs';
 import { execFileSync } from 'node:child_process';
 import assert from 'node:assert/strict';
-import { startServer, chromiumArgs } from './server.mjs';
+import { startServer, chromiumArgs, catchSubmit, turkSubmitTo } from './server.mjs';
 
 const [gda, fakeServe, shots] = process.argv.slice(2);
 mkdirSync(shots, { recursive: true });
@@ -22,12 +22,8 @@ const browser = await chromium.launch({ executablePath: '/usr/bin/chromium', arg
 const shot = (page, name) => page.screenshot({ path: `${shots}/${name}.png` });
 try {
   const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
-  const submit = 'https://workersandbox.mturk.com';
-  let posted = null;
-  await page.route(`${submit}/**`, (route) => {
-    posted = route.request().postData();
-    route.fulfill({ status: 200, contentType: 'text/html', body: '<p>submitted</p>' });
-  });
+  const submit = turkSubmitTo;
+  const posted = await catchSubmit(page);
   // Preview: instructions and the example, no dialog, no start button.
   await page.goto(`${server.url}?assignmentId=ASSIGNMENT_ID_NOT_AVAILABLE&hitId=H1`);
   await page.waitForSelector('#preview-note:not([hidden])');
@@ -95,8 +91,8 @@ try {
   await shot(page, '7_done');
   await page.click('#submit-form button');
   await page.waitForFunction(() => document.body.textContent.includes('submitted'));
-  assert.match(posted, /assignmentId=ASG1/);
-  assert.match(posted, new RegExp('completionCode=' + code));
+  assert.match(posted(), /assignmentId=ASG1/);
+  assert.match(posted(), new RegExp('completionCode=' + code));
   console.log('ok: whole HIT from preview to submit; screenshots in', shots);
 } finally {
   await browser.close();
