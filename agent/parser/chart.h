@@ -24,6 +24,9 @@ struct ChartItem {
   int32_t entry = -1;  // leaves: lexicon entry index, or -2 - k for extra entry k
   uint64_t entry_key = 0;   // leaves: the entry's feature key
   float similarity = 1.0f;  // borrowed leaves
+  // Borrowed leaves: how many other neighbours give the token this category
+  // with another meaning.
+  int16_t rivals = 0;
   int16_t begin = 0;
   int16_t end = 0;
   Rule rule = Rule::kLexical;

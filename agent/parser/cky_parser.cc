@@ -82,7 +82,7 @@ class ChartBuilder {
     return true;
   }
 
-  void AddLeaf(int b, int e, const LexicalEntry& entry, int32_t index, Rule rule, float similarity) {
+  void AddLeaf(int b, int e, const LexicalEntry& entry, int32_t index, Rule rule, float similarity, int rivals = 0) {
     TermId canonical = pool_.Canonical(entry.term);
     if (canonical == kNoTerm || !Allowed(canonical)) return;
     ChartItem it;
@@ -92,11 +92,12 @@ class ChartBuilder {
     it.entry = index;
     it.entry_key = entry.key;
     it.similarity = similarity;
+    it.rivals = static_cast<int16_t>(rivals);
     it.begin = static_cast<int16_t>(b);
     it.end = static_cast<int16_t>(e);
     it.rule = rule;
     feats_.clear();
-    LeafFeatures(rule, entry.key, tokens_[b], similarity, &feats_);
+    LeafFeatures(rule, entry.key, tokens_[b], similarity, rivals, &feats_);
     it.score = w_.Dot(feats_);
     leaves_[Index(b, e)].push_back(it);
   }
@@ -140,15 +141,35 @@ class ChartBuilder {
       }
     }
     if (known || sim_ == nullptr || opt_.max_neighbours <= 0) return;
+    // Each close neighbour lends its one-word entries. Neighbours that give
+    // the same category different meanings ("side" is as near "top" as
+    // "center") make every such borrowing a guess, which costs more.
+    struct Lent {
+      size_t id;
+      size_t neighbour;
+      float similarity;
+    };
+    std::vector<Lent> lent;
+    size_t n = 0;
     for (const Neighbour& nb : sim_->Nearest(tok, opt_.max_neighbours)) {
       if (nb.similarity < opt_.min_similarity) continue;
       const std::vector<size_t>* ids = lex_->EntriesStartingWith(nb.word);
       if (ids == nullptr) continue;
       for (size_t id : *ids) {
-        const LexicalEntry& e = lex_->entry(id);
-        if (e.tokens.size() != 1) continue;
-        AddLeaf(i, i + 1, e, static_cast<int32_t>(id), Rule::kBorrowed, nb.similarity);
+        if (lex_->entry(id).tokens.size() == 1) lent.push_back(Lent{id, n, nb.similarity});
       }
+      ++n;
+    }
+    for (const Lent& a : lent) {
+      const LexicalEntry& e = lex_->entry(a.id);
+      std::vector<size_t> rivals;
+      for (const Lent& b : lent) {
+        const LexicalEntry& o = lex_->entry(b.id);
+        if (b.neighbour == a.neighbour || o.category != e.category) continue;
+        if (pool_.Canonical(o.term) == pool_.Canonical(e.term)) continue;
+        if (std::find(rivals.begin(), rivals.end(), b.neighbour) == rivals.end()) rivals.push_back(b.neighbour);
+      }
+      AddLeaf(i, i + 1, e, static_cast<int32_t>(a.id), Rule::kBorrowed, a.similarity, static_cast<int>(rivals.size()));
     }
   }
 

@@ -1,5 +1,7 @@
 #include "agent/parser/features.h"
 
+#include <cmath>
+
 namespace gda::parser {
 
 using semantics::TermId;
@@ -55,7 +57,8 @@ void RuleFeatures(const CategoryTable& cats, Rule rule, CategoryId left, Categor
   out->push_back({feature::RuleCategoriesKey(rule, lh, rh), 1.0f});
 }
 
-void LeafFeatures(Rule rule, uint64_t entry_key, std::string_view token, float similarity, FeatureVector* out) {
+void LeafFeatures(Rule rule, uint64_t entry_key, std::string_view token, float similarity, int rivals,
+                  FeatureVector* out) {
   if (rule == Rule::kConstantName) {
     out->push_back({feature::kConstantName, 1.0f});
     return;
@@ -64,6 +67,12 @@ void LeafFeatures(Rule rule, uint64_t entry_key, std::string_view token, float s
   if (rule == Rule::kBorrowed) {
     out->push_back({feature::BorrowKey(StableStringHash(token), entry_key), 1.0f});
     out->push_back({feature::kBorrowPenalty, 1.0f - similarity});
+    if (rivals > 0) {
+      // A contested borrowing costs what skipping the token would, and more:
+      // it wins only where a derivation needs the word.
+      out->push_back({feature::kSkip, 1.0f});
+      out->push_back({feature::kBorrowRivals, std::log(1.0f + static_cast<float>(rivals))});
+    }
   }
 }
 

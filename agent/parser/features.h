@@ -44,6 +44,7 @@ namespace feature {
 inline constexpr uint64_t kSkip = 0x5c1b0001;
 inline constexpr uint64_t kBorrowPenalty = 0x5c1b0002;  // value: 1 - similarity
 inline constexpr uint64_t kConstantName = 0x5c1b0003;
+inline constexpr uint64_t kBorrowRivals = 0x5c1b0004;  // value: ln(1 + rivals)
 
 uint64_t Combine(uint64_t a, uint64_t b);
 uint64_t RuleKey(Rule r);
@@ -58,8 +59,10 @@ uint64_t SemanticKey(uint64_t pred_hash, uint32_t position, uint64_t arg_hash);
 // Features of one combinator step over categories `left` and `right` (right
 // is kNoCategory for unary rules).
 void RuleFeatures(const CategoryTable& cats, Rule rule, CategoryId left, CategoryId right, FeatureVector* out);
-// Features of a leaf: the entry's key, the token, and for borrowed entries the similarity.
-void LeafFeatures(Rule rule, uint64_t entry_key, std::string_view token, float similarity, FeatureVector* out);
+// Features of a leaf: the entry's key, the token, and for borrowed entries the
+// similarity and the number of rival meanings.
+void LeafFeatures(Rule rule, uint64_t entry_key, std::string_view token, float similarity, int rivals,
+                  FeatureVector* out);
 void SkipFeatures(std::string_view token, FeatureVector* out);
 // Root category and predicate-argument pairs of `canonical` (a canonical term).
 void RootFeatures(const CategoryTable& cats, CategoryId root, const semantics::TermPool& pool,

@@ -31,7 +31,7 @@ void ParseResult::CollectFeatures(int32_t id, FeatureVector* out) const {
     case Rule::kLexical:
     case Rule::kBorrowed:
     case Rule::kConstantName:
-      LeafFeatures(it.rule, it.entry_key, tokens_[it.begin], it.similarity, out);
+      LeafFeatures(it.rule, it.entry_key, tokens_[it.begin], it.similarity, it.rivals, out);
       return;
     case Rule::kSkipLeft:
       SkipFeatures(tokens_[it.begin], out);

@@ -1,33 +1,83 @@
 #include "agent/parser/similarity_index.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace gda::parser {
 
+namespace {
+
+// "head|verb.motion" -> ("head", "verb.motion"); a plain word -> ("", "").
+std::pair<std::string_view, std::string_view> SplitSenseRow(std::string_view w) {
+  size_t bar = w.rfind('|');
+  if (bar == std::string_view::npos || bar == 0 || bar + 1 == w.size()) return {};
+  return {w.substr(0, bar), w.substr(bar + 1)};
+}
+
+}  // namespace
+
 SimilarityIndex::SimilarityIndex(std::shared_ptr<const WordVectors> vectors, const std::vector<std::string>& candidates)
     : vectors_(std::move(vectors)) {
+  for (size_t i = 0; i < vectors_->size(); ++i) {
+    auto [base, sense] = SplitSenseRow(vectors_->word(i));
+    auto base_row = sense.empty() ? std::nullopt : vectors_->Find(base);
+    if (!base_row) {
+      log_rank_[i] = std::log(1.0f + static_cast<float>(all_.size()));
+      all_.push_back(i);
+      continue;
+    }
+    float prior = std::clamp(vectors_->Length(i), 1e-4f, 1.0f);
+    sense_rows_[*base_row].push_back(Row{i, std::log(prior), sense});
+  }
   for (const std::string& w : candidates) {
     if (auto row = vectors_->Find(w)) candidates_.push_back(*row);
   }
-  all_.resize(vectors_->size());
-  for (size_t i = 0; i < all_.size(); ++i) all_[i] = i;
   std::sort(candidates_.begin(), candidates_.end());
   candidates_.erase(std::unique(candidates_.begin(), candidates_.end()), candidates_.end());
 }
 
-std::vector<Neighbour> SimilarityIndex::Search(size_t query, const std::vector<size_t>& pool, int k) const {
-  std::vector<std::pair<float, size_t>> scored;
+std::vector<SimilarityIndex::Row> SimilarityIndex::RowsOf(size_t word_row) const {
+  std::vector<Row> rows{Row{word_row, 0.0f, {}}};
+  if (auto it = sense_rows_.find(word_row); it != sense_rows_.end()) {
+    rows.insert(rows.end(), it->second.begin(), it->second.end());
+  }
+  return rows;
+}
+
+std::vector<Neighbour> SimilarityIndex::Search(size_t query, const std::vector<size_t>& pool, int k,
+                                               bool for_display) const {
+  const std::vector<Row> query_rows = RowsOf(query);
+  struct Scored {
+    float score;
+    size_t row;
+    std::string_view sense;
+  };
+  std::vector<Scored> scored;
   scored.reserve(pool.size());
-  for (size_t row : pool) {
-    if (row == query) continue;
-    scored.emplace_back(vectors_->Cosine(query, row), row);
+  for (size_t word : pool) {
+    if (word == query) continue;
+    Scored best{-2.0f, word, {}};
+    const float commonness = for_display ? -kFrequencyWeight * log_rank_.at(word) : 0.0f;
+    const float prior_weight = for_display ? kPriorWeight : 0.0f;
+    auto consider = [&](const Row& other) {
+      for (const Row& q : query_rows) {
+        float s = vectors_->Cosine(q.row, other.row) + prior_weight * (q.log_prior + other.log_prior) + commonness;
+        if (s > best.score) best = Scored{s, word, q.sense.empty() ? other.sense : q.sense};
+      }
+    };
+    consider(Row{word, 0.0f, {}});
+    if (auto it = sense_rows_.find(word); it != sense_rows_.end()) {
+      for (const Row& r : it->second) consider(r);
+    }
+    scored.push_back(best);
   }
   size_t keep = std::min(scored.size(), static_cast<size_t>(std::max(0, k)));
   std::partial_sort(scored.begin(), scored.begin() + static_cast<long>(keep), scored.end(),
-                    [](const auto& a, const auto& b) { return a.first != b.first ? a.first > b.first : a.second < b.second; });
+                    [](const Scored& a, const Scored& b) { return a.score != b.score ? a.score > b.score : a.row < b.row; });
   std::vector<Neighbour> out;
   for (size_t i = 0; i < keep; ++i) {
-    out.push_back(Neighbour{vectors_->word(scored[i].second), (1.0f + scored[i].first) / 2.0f});
+    float sim = std::clamp((1.0f + scored[i].score) / 2.0f, 0.0f, 1.0f);
+    out.push_back(Neighbour{vectors_->word(scored[i].row), sim, std::string(scored[i].sense)});
   }
   return out;
 }
@@ -35,13 +85,13 @@ std::vector<Neighbour> SimilarityIndex::Search(size_t query, const std::vector<s
 std::vector<Neighbour> SimilarityIndex::Nearest(std::string_view word, int k) const {
   auto q = vectors_->Find(word);
   if (!q) return {};
-  return Search(*q, candidates_, k);
+  return Search(*q, candidates_, k, /*for_display=*/false);
 }
 
 std::vector<Neighbour> SimilarityIndex::NearestInVocabulary(std::string_view word, int k) const {
   auto q = vectors_->Find(word);
   if (!q) return {};
-  return Search(*q, all_, k);
+  return Search(*q, all_, k, /*for_display=*/true);
 }
 
 }  // namespace gda::parser

@@ -1,14 +1,27 @@
 // A SimilarityIndex answers "which known words are nearest to this one" over
 // a WordVectors table: among a candidate set (the lexicon's words) for
 // borrowing entries, or over the whole vocabulary for display. Similarity is
-// (1 + cos) / 2 in [0, 1], as in tsp. Shares the vectors; immutable, so
-// concurrent queries are safe.
+// (1 + score) / 2 in [0, 1], as in tsp, where the score is a cosine. Shares
+// the vectors; immutable, so concurrent queries are safe.
+//
+// Senses. A table may hold, beside a word's row, rows for its common parts
+// of speech, named "word|noun", "word|verb", "word|adj" or "word|adv", whose
+// length is that part's prior share of the word's uses (the WordNet vectors
+// have them). Two words then score the best cosine over their pairs of rows:
+// "head", mostly a noun near "top" and "center", also meets "go" through
+// "head|verb", and the parser's context decides which entries fit.
+// Vocabulary lists, read by people, rank as a reader would: a rarer part of
+// speech and a rarer word need more similarity, kPriorWeight * (ln prior_a +
+// ln prior_b) + kFrequencyWeight * -ln(1 + the word's rank in the table's
+// frequency order), so "tiny" lists "small" before "bantam".
+// Tables without sense rows (GoogleNews, GloVe) score by plain cosine.
 #ifndef GDA_AGENT_PARSER_SIMILARITY_INDEX_H_
 #define GDA_AGENT_PARSER_SIMILARITY_INDEX_H_
 
 #include <memory>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <vector>
 
 #include "agent/parser/word_vectors.h"
@@ -18,10 +31,17 @@ namespace gda::parser {
 struct Neighbour {
   std::string word;
   float similarity;
+  // The part of speech ("n", "v", "a", "r") through which the two words met
+  // (the query's sense row, else this word's), or empty when their
+  // whole-word rows matched best.
+  std::string sense;
 };
 
 class SimilarityIndex {
  public:
+  static constexpr float kPriorWeight = 0.06f;
+  static constexpr float kFrequencyWeight = 0.03f;
+
   SimilarityIndex(std::shared_ptr<const WordVectors> vectors, const std::vector<std::string>& candidates);
 
   // The k candidates nearest to `word` (never `word` itself), best first;
@@ -34,11 +54,20 @@ class SimilarityIndex {
   const WordVectors& vectors() const { return *vectors_; }
 
  private:
-  std::vector<Neighbour> Search(size_t query, const std::vector<size_t>& pool, int k) const;
+  struct Row {
+    size_t row;
+    float log_prior;  // 0 for a whole-word row
+    std::string_view sense;  // empty for a whole-word row
+  };
+  // ln(1 + rank) of each whole word in the table's (frequency) order.
+  std::unordered_map<size_t, float> log_rank_;
+  std::vector<Row> RowsOf(size_t word_row) const;
+  std::vector<Neighbour> Search(size_t query, const std::vector<size_t>& pool, int k, bool for_display) const;
 
   std::shared_ptr<const WordVectors> vectors_;
   std::vector<size_t> candidates_;  // rows of candidate words that have vectors
-  std::vector<size_t> all_;
+  std::vector<size_t> all_;         // rows of whole words
+  std::unordered_map<size_t, std::vector<Row>> sense_rows_;  // by whole-word row
 };
 
 }  // namespace gda::parser

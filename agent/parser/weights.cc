@@ -11,6 +11,7 @@ Weights Weights::WithPriors() {
   Weights w;
   w.Set(feature::kSkip, -1.0f);
   w.Set(feature::kBorrowPenalty, -4.0f);
+  w.Set(feature::kBorrowRivals, -1.0f);
   w.Set(feature::RuleKey(Rule::kForwardCompose), -0.5f);
   w.Set(feature::RuleKey(Rule::kBackwardCompose), -0.5f);
   w.Set(feature::RuleKey(Rule::kTypeRaise), -0.3f);

@@ -19,7 +19,8 @@ class Weights {
   // Empty (all zero) weights.
   Weights() = default;
   // Weights holding the priors an untrained parser needs: a skipped token
-  // costs 1, a borrowed entry costs 4 per unit of dissimilarity, composition
+  // costs 1, a borrowed entry costs 4 per unit of dissimilarity and 1 per nat
+  // of rival meanings (ln(1 + rivals)), composition
   // and type raising cost a little so plain application is preferred.
   static Weights WithPriors();
 

@@ -24,6 +24,7 @@ Status WordVectors::AddRow(std::string word, const float* v) {
     float x = v[k] * scale;
     data_.push_back(std::isfinite(x) ? x : 0.0f);
   }
+  lengths_.push_back(std::isfinite(norm) ? static_cast<float>(std::sqrt(norm)) : 0.0f);
   index_.emplace(word, words_.size());
   words_.push_back(std::move(word));
   return Status::Ok();
@@ -124,9 +125,11 @@ Status WordVectors::SaveWord2VecBinary(const std::string& path) const {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   if (!out) return Status::IoError("cannot write " + path);
   out << words_.size() << " " << dim_ << "\n";
+  std::vector<float> row(static_cast<size_t>(dim_));
   for (size_t i = 0; i < words_.size(); ++i) {
     out << words_[i] << ' ';
-    out.write(reinterpret_cast<const char*>(Row(i)), static_cast<std::streamsize>(dim_ * sizeof(float)));
+    for (int k = 0; k < dim_; ++k) row[static_cast<size_t>(k)] = Row(i)[k] * lengths_[i];
+    out.write(reinterpret_cast<const char*>(row.data()), static_cast<std::streamsize>(dim_ * sizeof(float)));
     out << '\n';
   }
   return out ? Status::Ok() : Status::IoError("write failed: " + path);
@@ -140,7 +143,7 @@ Status WordVectors::SaveText(const std::string& path) const {
   for (size_t i = 0; i < words_.size(); ++i) {
     out << words_[i];
     for (int k = 0; k < dim_; ++k) {
-      std::snprintf(buf, sizeof(buf), " %.5g", Row(i)[k]);
+      std::snprintf(buf, sizeof(buf), " %.5g", Row(i)[k] * lengths_[i]);
       out << buf;
     }
     out << '\n';

@@ -38,6 +38,9 @@ class WordVectors {
   const std::string& word(size_t i) const { return words_[i]; }
   std::optional<size_t> Find(std::string_view word) const;
   const float* Row(size_t i) const { return data_.data() + i * static_cast<size_t>(dim_); }
+  // The row's length before normalisation (sense rows carry their prior in it;
+  // see SimilarityIndex).
+  float Length(size_t i) const { return lengths_[i]; }
   float Cosine(size_t a, size_t b) const;
 
  private:
@@ -46,6 +49,7 @@ class WordVectors {
   int dim_ = 0;
   std::vector<std::string> words_;
   std::vector<float> data_;
+  std::vector<float> lengths_;
   std::unordered_map<std::string, size_t> index_;
 };
 

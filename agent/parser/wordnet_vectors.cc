@@ -31,10 +31,21 @@ char PointerClass(const std::string& sym) {
   return 0;
 }
 
+// WordNet's files and the part-of-speech letter their pointers use ("adj"
+// and "adv" must not share one: offsets are per file).
+constexpr std::pair<const char*, char> kFiles[] = {{"noun", 'n'}, {"verb", 'v'}, {"adj", 'a'}, {"adv", 'r'}};
+
+const char* FileName(char pos) {
+  for (const auto& [file, p] : kFiles) {
+    if (p == pos) return file;
+  }
+  return "?";
+}
+
 class WordNet {
  public:
   Status Load(const std::string& dir) {
-    for (const char* pos : {"noun", "verb", "adj", "adv"}) GDA_RETURN_IF_ERROR(LoadData(dir + "/data." + pos, pos[0]));
+    for (const auto& [file, pos] : kFiles) GDA_RETURN_IF_ERROR(LoadData(dir + "/data." + file, pos));
     for (auto& [key, raw] : raw_pointers_) {
       for (auto& [cls, target] : raw) {
         auto it = index_.find(target);
@@ -42,9 +53,14 @@ class WordNet {
       }
     }
     raw_pointers_.clear();
-    for (const char* pos : {"noun", "verb", "adj", "adv"}) GDA_RETURN_IF_ERROR(LoadIndex(dir + "/index." + pos, pos[0]));
+    for (const auto& [file, pos] : kFiles) GDA_RETURN_IF_ERROR(LoadIndex(dir + "/index." + file, pos));
+    LoadTagCounts(dir + "/cntlist.rev");
     return Status::Ok();
   }
+
+  // How often each part of speech of a lemma was tagged in the SemCor
+  // corpora (cntlist.rev; optional: without it every count is 0).
+  std::unordered_map<std::string, std::unordered_map<char, int>> tag_counts_;
 
   std::vector<Synset> synsets_;
   // lemma -> senses by rank, per part of speech; tagged marks frequency data.
@@ -122,6 +138,21 @@ class WordNet {
     return Status::Ok();
   }
 
+  void LoadTagCounts(const std::string& path) {
+    std::ifstream in(path);
+    std::string key;
+    int sense_number = 0, count = 0;
+    // "head%2:38:00:: 1 29": lemma, '%', ss_type (1 n, 2 v, 3 a, 4 r, 5 s).
+    while (in >> key >> sense_number >> count) {
+      size_t pct = key.find('%');
+      if (pct == std::string::npos || pct + 1 >= key.size()) continue;
+      static const char kPos[] = {0, 'n', 'v', 'a', 'r', 'a'};
+      int t = key[pct + 1] - '0';
+      if (t < 1 || t > 5) continue;
+      tag_counts_[key.substr(0, pct)][kPos[t]] += count;
+    }
+  }
+
   void AddGloss(const std::string& gloss, Synset* s) {
     std::string word;
     // Definitions only: example sentences (in quotes) name too much.
@@ -152,10 +183,8 @@ class WordNet {
   std::unordered_map<uint64_t, std::vector<std::pair<char, uint64_t>>> raw_pointers_;
 };
 
-}  // namespace
-float kRankDecay = 0.8f;  // sense-rank decay exponent; tunable for experiments
-float kGlossWeight = 0.3f;
-namespace {
+constexpr float kRankDecay = 0.8f;    // the r-th sense of a word weighs r^-kRankDecay
+constexpr float kGlossWeight = 0.3f;  // a gloss word against the synset itself
 
 bool IsPlainWord(const std::string& w) {
   if (w.empty()) return false;
@@ -178,57 +207,103 @@ Result<WordVectors> BuildWordNetVectors(const std::string& dir, const WordNetVec
     for (const auto& s : senses) keep |= s.tagged || s.pos == 'v' || s.pos == 'a';
     if (keep) vocab.push_back(lemma);
   }
-  std::sort(vocab.begin(), vocab.end());
+  // Most frequent first, as word2vec files are: by SemCor tag count, then by
+  // number of senses (which follows frequency), then alphabetically.
+  std::unordered_map<std::string, std::pair<int, int>> commonness;
+  for (const std::string& w : vocab) {
+    int tags = 0, senses = 0;
+    for (const auto& [pos, c] : wn.tag_counts_[w]) tags += c;
+    for (const auto& s : wn.lemmas_[w]) senses += static_cast<int>(s.synsets.size());
+    commonness[w] = {tags, senses};
+  }
+  std::sort(vocab.begin(), vocab.end(), [&](const std::string& a, const std::string& b) {
+    const auto &ca = commonness[a], &cb = commonness[b];
+    return ca != cb ? ca > cb : a < b;
+  });
   if (vocab.empty()) return Status::Corruption(dir + ": no WordNet lemmas found");
 
-  // Sparse profiles: rows are words, columns synsets.
-  std::vector<Eigen::Triplet<float>> triplets;
-  std::unordered_map<int64_t, float> row;
+  // Sparse profiles: rows are words, then the sense rows of words with more
+  // than one common part of speech; columns are synsets, then gloss words.
   const int64_t gloss_base = static_cast<int64_t>(wn.synsets_.size());
   const int64_t n_cols = gloss_base + static_cast<int64_t>(wn.gloss_words_.size());
-  std::vector<int> df(static_cast<size_t>(n_cols), 0);
-  std::vector<std::unordered_map<int64_t, float>> rows(vocab.size());
-  for (size_t w = 0; w < vocab.size(); ++w) {
-    row.clear();
-    const auto& all_senses = wn.lemmas_[vocab[w]];
-    size_t total = 0;
-    for (const auto& senses : all_senses) total += senses.synsets.size();
-    for (const auto& senses : all_senses) {
-      // A part of speech weighs by its share of the word's senses ("take" is
-      // mostly a verb), and earlier (more frequent) senses weigh more.
-      float pos_weight = static_cast<float>(senses.synsets.size()) / static_cast<float>(total);
-      for (size_t r = 0; r < senses.synsets.size(); ++r) {
-        float ws = pos_weight / std::pow(static_cast<float>(r + 1), kRankDecay);
-        int32_t s = senses.synsets[r];
-        row[s] += ws;
-        // Gloss words, in columns after the synsets, carry relatedness that
-        // the pointer graph misses ("tall" and "long" share "great").
-        for (int32_t g : wn.synsets_[s].gloss) row[gloss_base + g] += ws * kGlossWeight;
-        for (const auto& [cls, t] : wn.synsets_[s].pointers) {
-          float f = cls == 'h' ? 0.6f : cls == 's' ? 0.8f : cls == 'g' ? 0.8f : cls == 'a' ? 0.5f : 0.4f;
-          row[t] += ws * f;
-          if (cls == 'h' || cls == 's') {
-            for (const auto& [cls2, t2] : wn.synsets_[t].pointers) {
-              if (cls2 == 'h') row[t2] += ws * f * 0.4f;
-            }
+  using Profile = std::unordered_map<int64_t, float>;
+  auto add_senses = [&](const WordNet::Senses& senses, float pos_weight, Profile* row) {
+    // Earlier (more frequent) senses weigh more.
+    for (size_t r = 0; r < senses.synsets.size(); ++r) {
+      float ws = pos_weight / std::pow(static_cast<float>(r + 1), kRankDecay);
+      int32_t s = senses.synsets[r];
+      (*row)[s] += ws;
+      // Gloss words, in columns after the synsets, carry relatedness that
+      // the pointer graph misses ("tall" and "long" share "great").
+      for (int32_t g : wn.synsets_[s].gloss) (*row)[gloss_base + g] += ws * kGlossWeight;
+      for (const auto& [cls, t] : wn.synsets_[s].pointers) {
+        float f = cls == 'h' ? 0.6f : cls == 's' ? 0.8f : cls == 'g' ? 0.8f : cls == 'a' ? 0.5f : 0.4f;
+        (*row)[t] += ws * f;
+        if (cls == 'h' || cls == 's') {
+          for (const auto& [cls2, t2] : wn.synsets_[t].pointers) {
+            if (cls2 == 'h') (*row)[t2] += ws * f * 0.4f;
           }
         }
       }
     }
-    for (const auto& [col, v] : row) ++df[col];
-    rows[w] = row;
+  };
+  std::vector<Profile> rows(vocab.size());
+  std::vector<std::string> names = vocab;
+  std::vector<float> lengths(vocab.size(), 1.0f);
+  std::vector<int> df(static_cast<size_t>(n_cols), 0);
+  for (size_t w = 0; w < vocab.size(); ++w) {
+    const auto& all_senses = wn.lemmas_[vocab[w]];
+    size_t total = 0;
+    for (const auto& senses : all_senses) total += senses.synsets.size();
+    // A part of speech weighs by its share of the word's senses ("take" is
+    // mostly a verb).
+    for (const auto& senses : all_senses) {
+      add_senses(senses, static_cast<float>(senses.synsets.size()) / static_cast<float>(total), &rows[w]);
+    }
+    for (const auto& [col, v] : rows[w]) ++df[static_cast<size_t>(col)];
+  }
+  if (options.sense_rows) {
+    for (size_t w = 0; w < vocab.size(); ++w) {
+      const auto& all_senses = wn.lemmas_[vocab[w]];
+      if (all_senses.size() < 2) continue;
+      // Prior of a part of speech: its share of the word's tagged uses,
+      // smoothed by one use spread over the parts by their sense counts (a
+      // word seen four times as a verb is not a noun one time in six).
+      const auto& counts = wn.tag_counts_[vocab[w]];
+      auto count_of = [&](char pos) {
+        auto it = counts.find(pos);
+        return it == counts.end() ? 0.0 : static_cast<double>(it->second);
+      };
+      double sum = 1.0, senses_total = 0;
+      for (const auto& senses : all_senses) {
+        sum += count_of(senses.pos);
+        senses_total += static_cast<double>(senses.synsets.size());
+      }
+      for (const auto& senses : all_senses) {
+        double prior = (count_of(senses.pos) + static_cast<double>(senses.synsets.size()) / senses_total) / sum;
+        if (prior < options.min_sense_prior) continue;
+        Profile p;
+        add_senses(senses, 1.0f, &p);
+        rows.push_back(std::move(p));
+        names.push_back(vocab[w] + "|" + FileName(senses.pos));
+        lengths.push_back(static_cast<float>(prior));
+      }
+    }
   }
   const double n_words = static_cast<double>(vocab.size());
-  for (size_t w = 0; w < vocab.size(); ++w) {
+  std::vector<Eigen::Triplet<float>> triplets;
+  for (size_t w = 0; w < rows.size(); ++w) {
     double norm = 0;
     for (auto& [col, v] : rows[w]) {
-      v *= static_cast<float>(std::log(1.0 + n_words / df[col]));
+      v *= static_cast<float>(std::log(1.0 + n_words / std::max(1, df[static_cast<size_t>(col)])));
       norm += static_cast<double>(v) * v;
     }
     float inv = norm > 0 ? static_cast<float>(1.0 / std::sqrt(norm)) : 0.0f;
     for (const auto& [col, v] : rows[w]) triplets.emplace_back(static_cast<int>(w), static_cast<int>(col), v * inv);
   }
-  Eigen::SparseMatrix<float> x(static_cast<Eigen::Index>(vocab.size()), static_cast<Eigen::Index>(n_cols));
+  // Sense rows are fitted with the words: projecting them into the words'
+  // components afterwards placed them worse.
+  Eigen::SparseMatrix<float> x(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(n_cols));
   x.setFromTriplets(triplets.begin(), triplets.end());
 
   // Randomized SVD (Halko et al. 2011): range of X by X * Omega with power
@@ -255,11 +330,16 @@ Result<WordVectors> BuildWordNetVectors(const std::string& dir, const WordNetVec
   Eigen::VectorXf sigma = eig.eigenvalues().tail(options.dim).cwiseMax(0.0f).cwiseSqrt();
   Eigen::MatrixXf emb = q * ub * sigma.asDiagonal();
 
-  std::vector<std::vector<float>> out_rows(vocab.size(), std::vector<float>(static_cast<size_t>(options.dim)));
-  for (size_t w = 0; w < vocab.size(); ++w) {
-    for (int d = 0; d < options.dim; ++d) out_rows[w][static_cast<size_t>(d)] = emb(static_cast<Eigen::Index>(w), options.dim - 1 - d);
+  // Rows are unit length but for sense rows, whose length is their prior.
+  std::vector<std::vector<float>> out_rows(rows.size(), std::vector<float>(static_cast<size_t>(options.dim)));
+  for (size_t w = 0; w < rows.size(); ++w) {
+    float norm = emb.row(static_cast<Eigen::Index>(w)).norm();
+    float scale = norm > 0 ? lengths[w] / norm : 0.0f;
+    for (int d = 0; d < options.dim; ++d) {
+      out_rows[w][static_cast<size_t>(d)] = scale * emb(static_cast<Eigen::Index>(w), options.dim - 1 - d);
+    }
   }
-  return WordVectors::FromRows(std::move(vocab), out_rows);
+  return WordVectors::FromRows(std::move(names), out_rows);
 }
 
 Result<WordVectors> LoadDefaultWordVectors(const std::string& data_dir) {

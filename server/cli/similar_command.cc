@@ -39,10 +39,15 @@ class SimilarCommand : public Command {
       std::cerr << "gda similar: no vector for '" << word_ << "'\n";
       return 1;
     }
-    std::cout << "nearest lexicon words (similarity = (1 + cos) / 2):\n";
-    for (const auto& n : index.Nearest(word_, k_)) std::printf("  %-14s %.3f\n", n.word.c_str(), n.similarity);
-    std::cout << "nearest vocabulary words:\n";
-    for (const auto& n : index.NearestInVocabulary(word_, k_)) std::printf("  %-14s %.3f\n", n.word.c_str(), n.similarity);
+    // "(as a verb)": the two words met through that part of speech.
+    auto print = [](const parser::Neighbour& n) {
+      std::string sense = n.sense.empty() ? "" : "  (as " + std::string(n.sense == "adj" || n.sense == "adv" ? "an " : "a ") + n.sense + ")";
+      std::printf("  %-14s %.3f%s\n", n.word.c_str(), n.similarity, sense.c_str());
+    };
+    std::cout << "nearest lexicon words, whose entries an unknown word borrows (similarity = (1 + cos) / 2):\n";
+    for (const auto& n : index.Nearest(word_, k_)) print(n);
+    std::cout << "nearest vocabulary words (rarer words and senses need more similarity):\n";
+    for (const auto& n : index.NearestInVocabulary(word_, k_)) print(n);
     return 0;
   }
 

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -65,13 +66,114 @@ class DefaultVectors : public ::testing::Test {
 };
 std::shared_ptr<const WordVectors> DefaultVectors::vectors_;
 
-TEST_F(DefaultVectors, PlaceSynonymsNearEachOther) {
-  EXPECT_TRUE(Near("grab", "take", 60));
-  EXPECT_TRUE(Near("take", "fetch", 10));
-  EXPECT_TRUE(Near("fetch", "bring", 10));
+// Where a word's row is length 1 but for sense rows ("w|pos"), whose length is
+// their prior.
+std::shared_ptr<const WordVectors> Table(const std::vector<std::pair<std::string, std::vector<float>>>& rows) {
+  std::vector<std::string> words;
+  std::vector<std::vector<float>> values;
+  for (const auto& [w, v] : rows) {
+    words.push_back(w);
+    values.push_back(v);
+  }
+  auto t = WordVectors::FromRows(words, values);
+  EXPECT_TRUE(t.ok()) << t.status().message();
+  return std::make_shared<WordVectors>(std::move(*t));
+}
+
+TEST(WordVectors, KeepsRowLengthsThroughBinaryFiles) {
+  auto v = WordVectors::FromRows({"head", "head|verb"}, {{3, 4}, {0.06f, 0.08f}});
+  ASSERT_TRUE(v.ok());
+  EXPECT_FLOAT_EQ(v->Length(1), 0.1f);
+  EXPECT_FLOAT_EQ(v->Cosine(0, 1), 1.0f);
+  ASSERT_TRUE(v->SaveWord2VecBinary(Temp("len.bin")).ok());
+  auto back = WordVectors::Load(Temp("len.bin"));
+  ASSERT_TRUE(back.ok());
+  EXPECT_FLOAT_EQ(back->Length(0), 5.0f);
+  EXPECT_FLOAT_EQ(back->Length(1), 0.1f);
+}
+
+TEST(SimilarityIndex, SenseRowsLetAWordMeetNeighboursOfItsRarerPart) {
+  // "head" is mostly a noun near "top"; as a verb it is near "go".
+  std::vector<std::pair<std::string, std::vector<float>>> rows = {
+      {"head", {1, 0.1f, 0}}, {"top", {1, 0, 0.2f}}, {"go", {0, 1, 0}}, {"head|verb", {0.05f, 0.2f, 0}}};
+  SimilarityIndex with_senses(Table(rows), {"top", "go"});
+  auto n = with_senses.Nearest("head", 2);
+  ASSERT_EQ(n.size(), 2u);
+  EXPECT_EQ(n[1].word, "go");
+  EXPECT_EQ(n[1].sense, "verb");
+  EXPECT_EQ(n[0].sense, "");
+  // Borrowing takes the sense as it is: cos("head|verb", "go") = 0.970.
+  EXPECT_NEAR(n[1].similarity, (1 + 0.9701f) / 2, 1e-3);
+  // Lists for people discount it by its prior, 0.206, so a part of speech
+  // seen once in ten thousand uses brings little.
+  auto shown = with_senses.NearestInVocabulary("head", 3);
+  ASSERT_EQ(shown.size(), 2u);
+  EXPECT_EQ(shown[1].word, "go");
+  const float go_rank_term = -SimilarityIndex::kFrequencyWeight * std::log(3.0f);  // "go" is the third word
+  EXPECT_NEAR(shown[1].similarity,
+              (1 + 0.9701f + SimilarityIndex::kPriorWeight * std::log(0.2062f) + go_rank_term) / 2, 1e-3);
+  rows[3].second = {0.00005f, 0.0002f, 0};
+  SimilarityIndex rare(Table(rows), {"top", "go"});
+  EXPECT_LT(rare.NearestInVocabulary("head", 3)[1].similarity, shown[1].similarity - 0.15f);
+  // Sense rows are not words of their own.
+  for (const Neighbour& x : with_senses.NearestInVocabulary("go", 5)) EXPECT_EQ(x.word.find('|'), std::string::npos);
+  // Without sense rows it is plain cosine.
+  rows.pop_back();
+  SimilarityIndex plain(Table(rows), {"top", "go"});
+  EXPECT_NEAR(plain.Nearest("head", 2)[1].similarity, (1 + 0.0995f) / 2, 1e-3);
+}
+
+TEST(SimilarityIndex, VocabularyListsFavourCommonWordsLexiconListsDoNot) {
+  // Frequency order: "small" is common, "bantam" rare and a hair nearer "tiny".
+  std::vector<std::pair<std::string, std::vector<float>>> rows = {{"small", {1, 0.12f}}, {"a", {0, 1}}, {"b", {0, 1}},
+                                                                  {"c", {0, 1}},        {"d", {0, 1}}, {"e", {0, 1}},
+                                                                  {"tiny", {1, 0.1f}},  {"bantam", {1, 0.1001f}}};
+  SimilarityIndex index(Table(rows), {"small", "bantam"});
+  EXPECT_EQ(index.NearestInVocabulary("tiny", 1)[0].word, "small");
+  EXPECT_EQ(index.Nearest("tiny", 1)[0].word, "bantam");
+}
+
+bool Contains(const std::vector<Neighbour>& list, const std::string& word) {
+  for (const Neighbour& n : list) {
+    if (n.word == word) return true;
+  }
+  return false;
+}
+
+// The issue's examples of what `gda similar` should show, on the built-in
+// WordNet vectors: lexicon words among the lexicon list when the expected word
+// is one, else among the vocabulary list.
+TEST_F(DefaultVectors, IssueExamplesAreAmongTheTenNearest) {
+  auto model = ParserModel::LoadSeed(GDA_TEST_DATA_DIR);
+  ASSERT_TRUE(model.ok());
+  SimilarityIndex lexicon(vectors_, model->lexicon->Words());
+  EXPECT_TRUE(Contains(lexicon.Nearest("grab", 3), "take"));
+  EXPECT_TRUE(Contains(lexicon.Nearest("fetch", 3), "bring"));
+  EXPECT_TRUE(Contains(lexicon.Nearest("deliver", 10), "bring"));
+  EXPECT_TRUE(Contains(lexicon.Nearest("walk", 3), "go"));
+  EXPECT_TRUE(Contains(lexicon.Nearest("head", 10), "go"));
+  EXPECT_TRUE(Contains(lexicon.Nearest("tall", 3), "long"));
+  EXPECT_TRUE(Near("tiny", "small", 10));
+  EXPECT_TRUE(Near("small", "tiny", 10));
+  EXPECT_TRUE(Near("crimson", "red", 3));
   EXPECT_TRUE(Near("red", "crimson", 10));
-  EXPECT_TRUE(Near("small", "tiny", 40));
+  EXPECT_TRUE(Near("fetch", "bring", 10));
+  EXPECT_TRUE(Near("grab", "take", 10));
   EXPECT_FALSE(Near("red", "walk", 100));
+}
+
+TEST_F(DefaultVectors, HeadMeetsGoAsAVerb) {
+  auto model = ParserModel::LoadSeed(GDA_TEST_DATA_DIR);
+  SimilarityIndex lexicon(vectors_, model->lexicon->Words());
+  bool met = false;
+  for (const Neighbour& n : lexicon.Nearest("head", 10)) {
+    if (n.word != "go") continue;
+    met = true;
+    EXPECT_EQ(n.sense, "verb");
+  }
+  EXPECT_TRUE(met);
+  EXPECT_TRUE(vectors_->Find("head|verb").has_value());
+  EXPECT_FALSE(vectors_->Find("go|noun").has_value());  // "go" is hardly ever a noun
 }
 
 TEST_F(DefaultVectors, UnknownWordsBorrowEntriesOfSimilarLexiconWords) {
@@ -79,7 +181,7 @@ TEST_F(DefaultVectors, UnknownWordsBorrowEntriesOfSimilarLexiconWords) {
   SimilarityIndex sim(vectors_, model->lexicon->Words());
   auto nearest = sim.Nearest("fetch", 3);
   ASSERT_FALSE(nearest.empty());
-  EXPECT_EQ(nearest[0].word, "take");
+  EXPECT_TRUE(nearest[0].word == "take" || nearest[0].word == "bring") << nearest[0].word;
   CkyParser parser(model->lexicon.get(), &model->weights, &sim);
   auto r = parser.Parse("fetch the can to mallory");
   ASSERT_TRUE(r.ok());
@@ -90,6 +192,19 @@ TEST_F(DefaultVectors, UnknownWordsBorrowEntriesOfSimilarLexiconWords) {
   CkyParser plain(model->lexicon.get(), &model->weights);
   auto p = plain.Parse("fetch the can to mallory");
   EXPECT_TRUE((*p)->empty() || (*p)->CategoryString((*p)->parses()[0]) != "M");
+}
+
+// "side" is about as near "top" (north) as "center" (middle): borrowing either
+// would be a guess, so the word is skipped as it would be without vectors.
+TEST_F(DefaultVectors, ContestedBorrowingLosesToSkipping) {
+  auto model = ParserModel::LoadSeed(GDA_TEST_DATA_DIR);
+  SimilarityIndex sim(vectors_, model->lexicon->Words());
+  CkyParser parser(model->lexicon.get(), &model->weights, &sim);
+  auto r = parser.Parse("go to the middle pod on the west side");
+  ASSERT_TRUE(r.ok());
+  ASSERT_FALSE((*r)->empty());
+  EXPECT_EQ((*r)->FormString((*r)->parses()[0]), "walk(a_l(lambda x:l.(and(middle(x), and(pod(x), west(x))))))");
+  EXPECT_EQ((*r)->DerivationString((*r)->parses()[0]).find("(borrowed side"), std::string::npos);
 }
 
 }  // namespace
