@@ -63,7 +63,7 @@ Status AgentModel::Finish(bool word_vectors) {
     auto vectors = parser::LoadDefaultWordVectors(world_->paths().data_dir);
     if (vectors.ok()) {
       auto shared = std::make_shared<const parser::WordVectors>(std::move(*vectors));
-      similarity_ = std::make_unique<parser::SimilarityIndex>(shared, lexicon().Words());
+      similarity_ = std::make_unique<parser::SimilarityIndex>(shared, lexicon().BorrowableWords());
     } else {
       spdlog::warn("no word vectors, unknown words will not borrow entries: {}", vectors.status().message());
     }

@@ -63,6 +63,10 @@ class Lexicon {
   bool HasWord(const std::string& token) const { return EntriesStartingWith(token) != nullptr; }
   // Distinct single-word surfaces, in first-seen order.
   std::vector<std::string> Words() const;
+  // The words an unknown word may borrow entries from: all but names, whose
+  // every one-word entry means one entity ("david :- NP : d"). WordNet's
+  // David is a king; no unknown word means the office's David by similarity.
+  std::vector<std::string> BorrowableWords() const;
   size_t CountSource(EntrySource s) const;
 
   semantics::Ontology& ontology() { return *ontology_; }

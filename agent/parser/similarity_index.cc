@@ -58,10 +58,12 @@ std::vector<Neighbour> SimilarityIndex::Search(size_t query, const std::vector<s
     if (word == query) continue;
     Scored best{-2.0f, word, {}};
     const float commonness = for_display ? -kFrequencyWeight * log_rank_.at(word) : 0.0f;
-    const float prior_weight = for_display ? kPriorWeight : 0.0f;
+    // An unknown word may be meant in any of its senses (the parser's context
+    // decides), but a lexicon word lends entries written for its usual ones.
+    const float query_prior_weight = for_display ? kPriorWeight : 0.0f;
     auto consider = [&](const Row& other) {
       for (const Row& q : query_rows) {
-        float s = vectors_->Cosine(q.row, other.row) + prior_weight * (q.log_prior + other.log_prior) + commonness;
+        float s = vectors_->Cosine(q.row, other.row) + query_prior_weight * q.log_prior + kPriorWeight * other.log_prior + commonness;
         if (s > best.score) best = Scored{s, word, q.sense.empty() ? other.sense : q.sense};
       }
     };

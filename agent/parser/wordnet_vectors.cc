@@ -281,7 +281,8 @@ Result<WordVectors> BuildWordNetVectors(const std::string& dir, const WordNetVec
       }
       for (const auto& senses : all_senses) {
         double prior = (count_of(senses.pos) + static_cast<double>(senses.synsets.size()) / senses_total) / sum;
-        if (prior < options.min_sense_prior) continue;
+        // Only parts SemCor saw: WordNet lists "peach" as a verb, nobody uses it.
+        if (count_of(senses.pos) < 1 || prior < options.min_sense_prior) continue;
         Profile p;
         add_senses(senses, 1.0f, &p);
         rows.push_back(std::move(p));

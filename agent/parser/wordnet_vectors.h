@@ -28,8 +28,9 @@ struct WordNetVectorOptions {
   // Vocabulary: single-word lemmas with a tagged sense, every verb and
   // adjective, and these words (e.g. the lexicon's) when WordNet has them.
   std::vector<std::string> extra_words;
-  // Sense rows ("head|v"; see SimilarityIndex) for each part of speech of a
-  // word with several whose prior share of tagged uses is at least this.
+  // Sense rows ("head|verb"; see SimilarityIndex) for each part of speech of
+  // a word with several that was tagged at least once and whose prior share
+  // of tagged uses is at least this.
   bool sense_rows = true;
   double min_sense_prior = 0.1;
 };

@@ -53,7 +53,7 @@ struct Trained {
 Trained Train(const std::vector<TrainingPair>& pairs, int epochs) {
   Trained t;
   t.model = ParserModel::LoadSeed(g_data).value();
-  if (g_vectors) t.sim = std::make_unique<SimilarityIndex>(g_vectors, t.model.lexicon->Words());
+  if (g_vectors) t.sim = std::make_unique<SimilarityIndex>(g_vectors, t.model.lexicon->BorrowableWords());
   t.parser = std::make_unique<CkyParser>(t.model.lexicon.get(), &t.model.weights, t.sim.get());
   TrainOptions opt;
   opt.epochs = epochs;

@@ -61,7 +61,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "gda_similarity_bench: %s\n", (!v.ok() ? v.status() : model.status()).message().c_str());
     return 1;
   }
-  std::vector<std::string> lexicon_words = model->lexicon->Words();
+  std::vector<std::string> lexicon_words = model->lexicon->BorrowableWords();
   SimilarityIndex index(std::make_shared<gda::parser::WordVectors>(std::move(*v)), lexicon_words);
   std::ifstream in(pairs_path);
   if (!in) {

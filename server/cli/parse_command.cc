@@ -45,7 +45,7 @@ class ParseCommand : public Command {
         return 1;
       }
       sim = std::make_unique<parser::SimilarityIndex>(std::make_shared<parser::WordVectors>(std::move(*v)),
-                                                      model->lexicon->Words());
+                                                      model->lexicon->BorrowableWords());
     }
     parser::CkyParser p(model->lexicon.get(), &model->weights, sim.get());
     parser::ParseOptions opt;

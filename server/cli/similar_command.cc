@@ -34,7 +34,7 @@ class SimilarCommand : public Command {
       std::cerr << "gda similar: " << v.status().message() << "\n";
       return 1;
     }
-    parser::SimilarityIndex index(std::make_shared<parser::WordVectors>(std::move(*v)), model->lexicon->Words());
+    parser::SimilarityIndex index(std::make_shared<parser::WordVectors>(std::move(*v)), model->lexicon->BorrowableWords());
     if (!index.HasVector(word_)) {
       std::cerr << "gda similar: no vector for '" << word_ << "'\n";
       return 1;

@@ -19,7 +19,7 @@ class TrainParserCommand : public Command {
  public:
   std::string Name() const override { return "train-parser"; }
   std::string Synopsis() const override {
-    return "gda train-parser --pairs FILE --out DIR [--epochs N] [--model DIR] [--no-vectors]";
+    return "gda train-parser --pairs FILE --out DIR [--epochs N] [--model DIR] [--borrow]";
   }
   std::string Summary() const override { return "train the semantic parser from utterance / logical-form pairs"; }
   void DefineFlags(FlagSet& flags) override {
@@ -28,7 +28,9 @@ class TrainParserCommand : public Command {
     flags.Add("epochs", &epochs_, "training epochs");
     flags.Add("model", &model_dir_, "start from this model directory instead of the seed model");
     flags.Add("data-dir", &data_dir_, "the built-in data directory");
-    flags.Add("no-vectors", &no_vectors_, "train without borrowing entries of similar words");
+    flags.Add("borrow", &borrow_,
+              "let unknown training words borrow entries of similar words (off: borrowing is for parse time, and "
+              "training without it induces cleaner entries)");
   }
   int Run() override {
     if (pairs_.empty() || out_.empty()) {
@@ -46,11 +48,11 @@ class TrainParserCommand : public Command {
       return 1;
     }
     std::unique_ptr<parser::SimilarityIndex> sim;
-    if (!no_vectors_) {
+    if (borrow_) {
       auto v = parser::LoadDefaultWordVectors(data_dir_);
       if (v.ok()) {
         sim = std::make_unique<parser::SimilarityIndex>(std::make_shared<parser::WordVectors>(std::move(*v)),
-                                                        model->lexicon->Words());
+                                                        model->lexicon->BorrowableWords());
       }
     }
     parser::CkyParser p(model->lexicon.get(), &model->weights, sim.get());
@@ -82,7 +84,7 @@ class TrainParserCommand : public Command {
   std::string pairs_, out_, model_dir_;
   std::string data_dir_ = GDA_SOURCE_DIR "/data";
   int epochs_ = 10;
-  bool no_vectors_ = false;
+  bool borrow_ = false;
 };
 
 GDA_DEFINE_COMMAND_FACTORY(TrainParserCommand)

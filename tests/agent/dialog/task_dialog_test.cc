@@ -67,9 +67,8 @@ TEST(TaskDialog, ActiveLearningSubDialog) {
 
 TEST(TaskDialog, NewWordSubDialog) {
   TaskDialog d(&SeedAgent(), NoConceptQuestions());
-  // Colours are all about equally near "golden"; the worker says which one.
-  std::string t = RunScript(d, {"bring the golden can to bob", "yes", "no", "yes", "the golden can", "a can",
-                                "choice:oidx_11", "yes"});
+  std::string t = RunScript(d, {"bring the golden can to bob", "yes", "yes", "the golden can", "a can", "choice:oidx_11",
+                                "yes"});
   ExpectGolden("new_word.txt", t);
 }
 

@@ -28,11 +28,13 @@ std::string Render() {
   auto vectors = LoadDefaultWordVectors(GDA_TEST_DATA_DIR);
   EXPECT_TRUE(vectors.ok());
   auto shared = std::make_shared<WordVectors>(std::move(*vectors));
-  SimilarityIndex sim(shared, model->lexicon->Words());
-  CkyParser parser(model->lexicon.get(), &model->weights, &sim);
+  // Trained as the Initial agent is: borrowing is for parse time only.
+  CkyParser parser(model->lexicon.get(), &model->weights);
   auto pairs = LoadTrainingPairs(GDA_TEST_DATA_DIR "/parsing/parser_init_commands.txt");
   PerceptronTrainer trainer(&parser, TrainOptions());
   EXPECT_TRUE(trainer.Train(*pairs, &model->weights).ok());
+  SimilarityIndex sim(shared, model->lexicon->BorrowableWords());
+  parser.set_similarity(&sim);
   std::ifstream in(kFixtures + "golden_commands.jsonl");
   std::string line, out;
   ParseOptions opt;

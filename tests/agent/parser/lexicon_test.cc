@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <fstream>
 #include <sstream>
 
@@ -46,6 +48,19 @@ TEST(Lexicon, LoadsTheOriginalsQuirks) {
   EXPECT_TRUE(bottom_m);
   EXPECT_TRUE(lex->HasWord("'s"));
   EXPECT_FALSE(lex->HasWord("mal"));
+}
+
+TEST(Lexicon, NamesLendNoEntriesToUnknownWords) {
+  Result<Lexicon> lex = Lexicon::LoadSeed(kData + "ont.lex", kData + "lex_bare_nouns.txt");
+  ASSERT_TRUE(lex.ok()) << lex.status().message();
+  std::vector<std::string> words = lex->BorrowableWords();
+  auto has = [&](const std::string& w) { return std::find(words.begin(), words.end(), w) != words.end(); };
+  EXPECT_TRUE(lex->HasWord("david"));
+  EXPECT_FALSE(has("david"));   // david :- NP : d
+  EXPECT_TRUE(has("center"));   // center :- N : middle, a predicate
+  EXPECT_TRUE(has("go"));
+  EXPECT_TRUE(has("the"));
+  EXPECT_LT(words.size(), lex->Words().size());
 }
 
 TEST(Lexicon, ErrorsNameFileAndLine) {

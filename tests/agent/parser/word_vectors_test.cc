@@ -146,7 +146,7 @@ bool Contains(const std::vector<Neighbour>& list, const std::string& word) {
 TEST_F(DefaultVectors, IssueExamplesAreAmongTheTenNearest) {
   auto model = ParserModel::LoadSeed(GDA_TEST_DATA_DIR);
   ASSERT_TRUE(model.ok());
-  SimilarityIndex lexicon(vectors_, model->lexicon->Words());
+  SimilarityIndex lexicon(vectors_, model->lexicon->BorrowableWords());
   EXPECT_TRUE(Contains(lexicon.Nearest("grab", 3), "take"));
   EXPECT_TRUE(Contains(lexicon.Nearest("fetch", 3), "bring"));
   EXPECT_TRUE(Contains(lexicon.Nearest("deliver", 10), "bring"));
@@ -164,7 +164,7 @@ TEST_F(DefaultVectors, IssueExamplesAreAmongTheTenNearest) {
 
 TEST_F(DefaultVectors, HeadMeetsGoAsAVerb) {
   auto model = ParserModel::LoadSeed(GDA_TEST_DATA_DIR);
-  SimilarityIndex lexicon(vectors_, model->lexicon->Words());
+  SimilarityIndex lexicon(vectors_, model->lexicon->BorrowableWords());
   bool met = false;
   for (const Neighbour& n : lexicon.Nearest("head", 10)) {
     if (n.word != "go") continue;
@@ -178,7 +178,7 @@ TEST_F(DefaultVectors, HeadMeetsGoAsAVerb) {
 
 TEST_F(DefaultVectors, UnknownWordsBorrowEntriesOfSimilarLexiconWords) {
   auto model = ParserModel::LoadSeed(GDA_TEST_DATA_DIR);
-  SimilarityIndex sim(vectors_, model->lexicon->Words());
+  SimilarityIndex sim(vectors_, model->lexicon->BorrowableWords());
   auto nearest = sim.Nearest("fetch", 3);
   ASSERT_FALSE(nearest.empty());
   EXPECT_TRUE(nearest[0].word == "take" || nearest[0].word == "bring") << nearest[0].word;
@@ -198,7 +198,7 @@ TEST_F(DefaultVectors, UnknownWordsBorrowEntriesOfSimilarLexiconWords) {
 // would be a guess, so the word is skipped as it would be without vectors.
 TEST_F(DefaultVectors, ContestedBorrowingLosesToSkipping) {
   auto model = ParserModel::LoadSeed(GDA_TEST_DATA_DIR);
-  SimilarityIndex sim(vectors_, model->lexicon->Words());
+  SimilarityIndex sim(vectors_, model->lexicon->BorrowableWords());
   CkyParser parser(model->lexicon.get(), &model->weights, &sim);
   auto r = parser.Parse("go to the middle pod on the west side");
   ASSERT_TRUE(r.ok());
