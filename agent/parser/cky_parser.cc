@@ -151,7 +151,7 @@ class ChartBuilder {
     };
     std::vector<Lent> lent;
     size_t n = 0;
-    for (const Neighbour& nb : sim_->Nearest(tok, opt_.max_neighbours)) {
+    for (const Neighbour& nb : sim_->NearestPerSense(tok, opt_.max_neighbours)) {
       if (nb.similarity < opt_.min_similarity) continue;
       const std::vector<size_t>* ids = lex_->EntriesStartingWith(nb.word);
       if (ids == nullptr) continue;

@@ -29,7 +29,8 @@ struct ParseOptions {
   double max_millis = 500;    // wall-clock bound per utterance
   int max_tokens = 40;        // longer input is refused with InvalidArgument
   // Unknown tokens borrow the entries of up to this many similar lexicon words
-  // whose similarity is at least min_similarity.
+  // (as a whole, and again through each sense; SimilarityIndex::
+  // NearestPerSense) whose similarity is at least min_similarity.
   int max_neighbours = 3;
   float min_similarity = 0.75f;
   // When set (sorted), items whose meaning mentions another constant are

@@ -44,9 +44,8 @@ std::vector<SimilarityIndex::Row> SimilarityIndex::RowsOf(size_t word_row) const
   return rows;
 }
 
-std::vector<Neighbour> SimilarityIndex::Search(size_t query, const std::vector<size_t>& pool, int k,
-                                               bool for_display) const {
-  const std::vector<Row> query_rows = RowsOf(query);
+std::vector<Neighbour> SimilarityIndex::Search(size_t query, const std::vector<Row>& query_rows,
+                                               const std::vector<size_t>& pool, int k, bool for_display) const {
   struct Scored {
     float score;
     size_t row;
@@ -87,13 +86,29 @@ std::vector<Neighbour> SimilarityIndex::Search(size_t query, const std::vector<s
 std::vector<Neighbour> SimilarityIndex::Nearest(std::string_view word, int k) const {
   auto q = vectors_->Find(word);
   if (!q) return {};
-  return Search(*q, candidates_, k, /*for_display=*/false);
+  return Search(*q, RowsOf(*q), candidates_, k, /*for_display=*/false);
+}
+
+std::vector<Neighbour> SimilarityIndex::NearestPerSense(std::string_view word, int k) const {
+  auto q = vectors_->Find(word);
+  if (!q) return {};
+  std::vector<Neighbour> out = Search(*q, RowsOf(*q), candidates_, k, /*for_display=*/false);
+  if (auto it = sense_rows_.find(*q); it != sense_rows_.end()) {
+    for (const Row& sense : it->second) {
+      for (Neighbour& n : Search(*q, {sense}, candidates_, k, /*for_display=*/false)) {
+        auto same = std::find_if(out.begin(), out.end(), [&](const Neighbour& o) { return o.word == n.word; });
+        if (same == out.end()) out.push_back(std::move(n));
+      }
+    }
+  }
+  std::stable_sort(out.begin(), out.end(), [](const Neighbour& a, const Neighbour& b) { return a.similarity > b.similarity; });
+  return out;
 }
 
 std::vector<Neighbour> SimilarityIndex::NearestInVocabulary(std::string_view word, int k) const {
   auto q = vectors_->Find(word);
   if (!q) return {};
-  return Search(*q, all_, k, /*for_display=*/true);
+  return Search(*q, RowsOf(*q), all_, k, /*for_display=*/true);
 }
 
 }  // namespace gda::parser

@@ -47,6 +47,11 @@ class SimilarityIndex {
   // The k candidates nearest to `word` (never `word` itself), best first;
   // empty when `word` has no vector.
   std::vector<Neighbour> Nearest(std::string_view word, int k) const;
+  // The k candidates nearest to `word` as a whole and, beside them, the k
+  // nearest through each of its sense rows, best first: what an unknown word
+  // borrows from, so "head" lends "go" (through "head|verb") though eight
+  // nouns are nearer to it as a whole.
+  std::vector<Neighbour> NearestPerSense(std::string_view word, int k) const;
   // The k vocabulary words nearest to `word`, best first.
   std::vector<Neighbour> NearestInVocabulary(std::string_view word, int k) const;
   bool HasVector(std::string_view word) const { return vectors_->Find(word).has_value(); }
@@ -62,7 +67,8 @@ class SimilarityIndex {
   // ln(1 + rank) of each whole word in the table's (frequency) order.
   std::unordered_map<size_t, float> log_rank_;
   std::vector<Row> RowsOf(size_t word_row) const;
-  std::vector<Neighbour> Search(size_t query, const std::vector<size_t>& pool, int k, bool for_display) const;
+  std::vector<Neighbour> Search(size_t query, const std::vector<Row>& query_rows, const std::vector<size_t>& pool,
+                                int k, bool for_display) const;
 
   std::shared_ptr<const WordVectors> vectors_;
   std::vector<size_t> candidates_;  // rows of candidate words that have vectors

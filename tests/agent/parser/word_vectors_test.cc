@@ -115,6 +115,13 @@ TEST(SimilarityIndex, SenseRowsLetAWordMeetNeighboursOfItsRarerPart) {
   rows[3].second = {0.00005f, 0.0002f, 0};
   SimilarityIndex rare(Table(rows), {"top", "go"});
   EXPECT_LT(rare.NearestInVocabulary("head", 3)[1].similarity, shown[1].similarity - 0.15f);
+  // Borrowing looks through each sense: the nearest as a whole is "top", and
+  // "go" comes through "head|verb".
+  auto lenders = with_senses.NearestPerSense("head", 1);
+  ASSERT_EQ(lenders.size(), 2u);
+  EXPECT_EQ(lenders[0].word, "top");
+  EXPECT_EQ(lenders[1].word, "go");
+  EXPECT_EQ(with_senses.Nearest("head", 1).size(), 1u);
   // Sense rows are not words of their own.
   for (const Neighbour& x : with_senses.NearestInVocabulary("go", 5)) EXPECT_EQ(x.word.find('|'), std::string::npos);
   // Without sense rows it is plain cosine.
@@ -192,6 +199,19 @@ TEST_F(DefaultVectors, UnknownWordsBorrowEntriesOfSimilarLexiconWords) {
   CkyParser plain(model->lexicon.get(), &model->weights);
   auto p = plain.Parse("fetch the can to mallory");
   EXPECT_TRUE((*p)->empty() || (*p)->CategoryString((*p)->parses()[0]) != "M");
+}
+
+// "head" is nearest to nouns as a whole, but as a verb it lends "go".
+TEST_F(DefaultVectors, UnknownVerbBorrowsThroughItsVerbSense) {
+  auto model = ParserModel::LoadSeed(GDA_TEST_DATA_DIR);
+  SimilarityIndex sim(vectors_, model->lexicon->BorrowableWords());
+  CkyParser parser(model->lexicon.get(), &model->weights, &sim);
+  auto r = parser.Parse("head to the kitchen");
+  ASSERT_TRUE(r.ok());
+  ASSERT_FALSE((*r)->empty());
+  EXPECT_EQ((*r)->FormString((*r)->parses()[0]), "walk(a_l(lambda x:l.(kitchen(x))))");
+  EXPECT_NE((*r)->DerivationString((*r)->parses()[0]).find("(borrowed head M/PP)"), std::string::npos)
+      << (*r)->DerivationString((*r)->parses()[0]);
 }
 
 // "side" is about as near "top" (north) as "center" (middle): borrowing either
