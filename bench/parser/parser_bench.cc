@@ -53,8 +53,8 @@ struct Trained {
 Trained Train(const std::vector<TrainingPair>& pairs, int epochs) {
   Trained t;
   t.model = ParserModel::LoadSeed(g_data).value();
-  if (g_vectors) t.sim = std::make_unique<SimilarityIndex>(g_vectors, t.model.lexicon->BorrowableWords());
-  t.parser = std::make_unique<CkyParser>(t.model.lexicon.get(), &t.model.weights, t.sim.get());
+  // As the Initial agent: training sees only known words, parsing borrows.
+  t.parser = std::make_unique<CkyParser>(t.model.lexicon.get(), &t.model.weights);
   TrainOptions opt;
   opt.epochs = epochs;
   PerceptronTrainer trainer(t.parser.get(), opt);
@@ -65,6 +65,10 @@ Trained Train(const std::vector<TrainingPair>& pairs, int epochs) {
   }
   t.stats = *stats;
   t.parser->set_weights(&t.model.weights);
+  if (g_vectors) {
+    t.sim = std::make_unique<SimilarityIndex>(g_vectors, t.model.lexicon->BorrowableWords());
+    t.parser->set_similarity(t.sim.get());
+  }
   return t;
 }
 
