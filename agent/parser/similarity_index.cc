@@ -62,7 +62,8 @@ std::vector<Neighbour> SimilarityIndex::Search(size_t query, const std::vector<R
     const float query_prior_weight = for_display ? kPriorWeight : 0.0f;
     auto consider = [&](const Row& other) {
       for (const Row& q : query_rows) {
-        float s = vectors_->Cosine(q.row, other.row) + query_prior_weight * q.log_prior + kPriorWeight * other.log_prior + commonness;
+        float s = vectors_->Cosine(q.row, other.row) + query_prior_weight * q.log_prior +
+                  kPriorWeight * other.log_prior + commonness;
         if (s > best.score) best = Scored{s, word, q.sense.empty() ? other.sense : q.sense};
       }
     };
@@ -74,7 +75,9 @@ std::vector<Neighbour> SimilarityIndex::Search(size_t query, const std::vector<R
   }
   size_t keep = std::min(scored.size(), static_cast<size_t>(std::max(0, k)));
   std::partial_sort(scored.begin(), scored.begin() + static_cast<long>(keep), scored.end(),
-                    [](const Scored& a, const Scored& b) { return a.score != b.score ? a.score > b.score : a.row < b.row; });
+                    [](const Scored& a, const Scored& b) {
+                      return a.score != b.score ? a.score > b.score : a.row < b.row;
+                    });
   std::vector<Neighbour> out;
   for (size_t i = 0; i < keep; ++i) {
     float sim = std::clamp((1.0f + scored[i].score) / 2.0f, 0.0f, 1.0f);
@@ -101,7 +104,8 @@ std::vector<Neighbour> SimilarityIndex::NearestPerSense(std::string_view word, i
       }
     }
   }
-  std::stable_sort(out.begin(), out.end(), [](const Neighbour& a, const Neighbour& b) { return a.similarity > b.similarity; });
+  std::stable_sort(out.begin(), out.end(),
+                   [](const Neighbour& a, const Neighbour& b) { return a.similarity > b.similarity; });
   return out;
 }
 

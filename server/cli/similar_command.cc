@@ -34,14 +34,16 @@ class SimilarCommand : public Command {
       std::cerr << "gda similar: " << v.status().message() << "\n";
       return 1;
     }
-    parser::SimilarityIndex index(std::make_shared<parser::WordVectors>(std::move(*v)), model->lexicon->BorrowableWords());
+    parser::SimilarityIndex index(std::make_shared<parser::WordVectors>(std::move(*v)),
+                                  model->lexicon->BorrowableWords());
     if (!index.HasVector(word_)) {
       std::cerr << "gda similar: no vector for '" << word_ << "'\n";
       return 1;
     }
     // "(as a verb)": the two words met through that part of speech.
     auto print = [](const parser::Neighbour& n) {
-      std::string sense = n.sense.empty() ? "" : "  (as " + std::string(n.sense == "adj" || n.sense == "adv" ? "an " : "a ") + n.sense + ")";
+      const char* article = n.sense == "adj" || n.sense == "adv" ? "an " : "a ";
+      std::string sense = n.sense.empty() ? "" : "  (as " + std::string(article) + n.sense + ")";
       std::printf("  %-14s %.3f%s\n", n.word.c_str(), n.similarity, sense.c_str());
     };
     std::cout << "nearest lexicon words, whose entries an unknown word borrows (similarity = (1 + cos) / 2):\n";
