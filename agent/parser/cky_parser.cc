@@ -160,13 +160,19 @@ class ChartBuilder {
       }
       ++n;
     }
+    // One leaf per category and meaning (go, move and walk all lend
+    // "M/PP : walk(x)"): the nearest lender's, which scores best.
+    std::vector<std::pair<CategoryId, TermId>> added;
     for (const Lent& a : lent) {
       const LexicalEntry& e = lex_->entry(a.id);
+      const TermId meaning = pool_.Canonical(e.term);
+      if (std::find(added.begin(), added.end(), std::make_pair(e.category, meaning)) != added.end()) continue;
+      added.emplace_back(e.category, meaning);
       std::vector<size_t> rivals;
       for (const Lent& b : lent) {
         const LexicalEntry& o = lex_->entry(b.id);
         if (b.neighbour == a.neighbour || o.category != e.category) continue;
-        if (pool_.Canonical(o.term) == pool_.Canonical(e.term)) continue;
+        if (pool_.Canonical(o.term) == meaning) continue;
         if (std::find(rivals.begin(), rivals.end(), b.neighbour) == rivals.end()) rivals.push_back(b.neighbour);
       }
       AddLeaf(i, i + 1, e, static_cast<int32_t>(a.id), Rule::kBorrowed, a.similarity, static_cast<int>(rivals.size()));
