@@ -29,7 +29,14 @@ TermPool::TermPool(const TermPool* base)
       base_(base),
       base_size_(static_cast<TermId>(base->size())),
       base_vars_(static_cast<VarId>(base->base_vars_ + base->var_names_.size())),
-      fresh_counter_(base->fresh_counter_) {}
+      fresh_counter_(base->fresh_counter_) {
+  // A parse interns hundreds to thousands of terms: grow once, not by rehashes.
+  nodes_.reserve(1024);
+  kids_.reserve(2048);
+  index_.reserve(1024);
+  apply_memo_.reserve(1024);
+  canonical_memo_.reserve(512);
+}
 
 const TermNode& TermPool::node(TermId t) const {
   if (t < base_size_) return base_->node(t);
