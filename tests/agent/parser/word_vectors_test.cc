@@ -201,30 +201,31 @@ TEST_F(DefaultVectors, UnknownWordsBorrowEntriesOfSimilarLexiconWords) {
   EXPECT_TRUE((*p)->empty() || (*p)->CategoryString((*p)->parses()[0]) != "M");
 }
 
+// The top parse of `utterance` by the seed parser borrowing with the default
+// vectors: its form and its derivation.
+std::pair<std::string, std::string> TopParse(const std::shared_ptr<const WordVectors>& vectors,
+                                             const std::string& utterance) {
+  auto model = ParserModel::LoadSeed(GDA_TEST_DATA_DIR);
+  SimilarityIndex sim(vectors, model->lexicon->BorrowableWords());
+  CkyParser parser(model->lexicon.get(), &model->weights, &sim);
+  auto r = parser.Parse(utterance);
+  if (!r.ok() || (*r)->empty()) return {"(no parse)", ""};
+  return {(*r)->FormString((*r)->parses()[0]), (*r)->DerivationString((*r)->parses()[0])};
+}
+
 // "head" is nearest to nouns as a whole, but as a verb it lends "go".
 TEST_F(DefaultVectors, UnknownVerbBorrowsThroughItsVerbSense) {
-  auto model = ParserModel::LoadSeed(GDA_TEST_DATA_DIR);
-  SimilarityIndex sim(vectors_, model->lexicon->BorrowableWords());
-  CkyParser parser(model->lexicon.get(), &model->weights, &sim);
-  auto r = parser.Parse("head to the kitchen");
-  ASSERT_TRUE(r.ok());
-  ASSERT_FALSE((*r)->empty());
-  EXPECT_EQ((*r)->FormString((*r)->parses()[0]), "walk(a_l(lambda x:l.(kitchen(x))))");
-  EXPECT_NE((*r)->DerivationString((*r)->parses()[0]).find("(borrowed head M/PP)"), std::string::npos)
-      << (*r)->DerivationString((*r)->parses()[0]);
+  auto [form, derivation] = TopParse(vectors_, "head to the kitchen");
+  EXPECT_EQ(form, "walk(a_l(lambda x:l.(kitchen(x))))");
+  EXPECT_NE(derivation.find("(borrowed head M/PP)"), std::string::npos) << derivation;
 }
 
 // "side" is about as near "top" (north) as "center" (middle): borrowing either
 // would be a guess, so the word is skipped as it would be without vectors.
 TEST_F(DefaultVectors, ContestedBorrowingLosesToSkipping) {
-  auto model = ParserModel::LoadSeed(GDA_TEST_DATA_DIR);
-  SimilarityIndex sim(vectors_, model->lexicon->BorrowableWords());
-  CkyParser parser(model->lexicon.get(), &model->weights, &sim);
-  auto r = parser.Parse("go to the middle pod on the west side");
-  ASSERT_TRUE(r.ok());
-  ASSERT_FALSE((*r)->empty());
-  EXPECT_EQ((*r)->FormString((*r)->parses()[0]), "walk(a_l(lambda x:l.(and(middle(x), and(pod(x), west(x))))))");
-  EXPECT_EQ((*r)->DerivationString((*r)->parses()[0]).find("(borrowed side"), std::string::npos);
+  auto [form, derivation] = TopParse(vectors_, "go to the middle pod on the west side");
+  EXPECT_EQ(form, "walk(a_l(lambda x:l.(and(middle(x), and(pod(x), west(x))))))");
+  EXPECT_EQ(derivation.find("(borrowed side"), std::string::npos) << derivation;
 }
 
 }  // namespace
