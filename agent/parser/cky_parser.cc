@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <unordered_map>
+#include <unordered_set>
 
 #include "agent/parser/similarity_index.h"
 #include "agent/parser/tokenizer.h"
@@ -237,12 +238,10 @@ class ChartBuilder {
           default: break;
         }
         if (t == kNoTerm) continue;
-        TermId canonical = pool_.Canonical(t);
-        if (canonical == kNoTerm || !Allowed(canonical)) continue;
         ChartItem it;
         it.category = result;
         it.term = t;
-        it.canonical = canonical;
+        it.canonical = kNoTerm;  // computed in Prune, only for items that may be kept
         it.score = l.score + r.score + rule_score;
         it.left = chart_.item_at(a);
         it.right = chart_.item_at(b);
@@ -339,30 +338,33 @@ class ChartBuilder {
 
   void Prune(std::vector<ChartItem>* cands) {
     std::vector<ChartItem>& c = *cands;
-    // Best derivation per (category, meaning): spurious ambiguity collapses.
-    std::unordered_map<uint64_t, size_t> best;
-    best.reserve(c.size() * 2);
-    for (size_t k = 0; k < c.size(); ++k) {
+    auto by_score = [&](size_t a, size_t b) { return c[a].score != c[b].score ? c[a].score > c[b].score : a < b; };
+    std::vector<size_t> order(c.size());
+    for (size_t k = 0; k < c.size(); ++k) order[k] = k;
+    std::sort(order.begin(), order.end(), by_score);
+    // Best first, the best derivation per (category, meaning), so spurious
+    // ambiguity collapses. Canonical forms cost most of a parse: they are
+    // computed here, best first, and not at all below the beam.
+    std::unordered_set<uint64_t> seen;
+    seen.reserve(static_cast<size_t>(opt_.cell_beam) * 2);
+    std::vector<size_t> keep;
+    for (size_t k : order) {
+      if (keep.size() >= static_cast<size_t>(opt_.cell_beam)) break;
+      if (c[k].canonical == kNoTerm) {
+        c[k].canonical = pool_.Canonical(c[k].term);
+        if (c[k].canonical == kNoTerm || !Allowed(c[k].canonical)) continue;
+      }
       uint64_t key = (static_cast<uint64_t>(static_cast<uint32_t>(c[k].category)) << 32) |
                      static_cast<uint32_t>(c[k].canonical);
-      auto [it, inserted] = best.emplace(key, k);
-      if (!inserted && c[k].score > c[it->second].score) it->second = k;
-    }
-    std::vector<size_t> order;
-    order.reserve(best.size());
-    for (const auto& [key, k] : best) order.push_back(k);
-    auto by_score = [&](size_t a, size_t b) { return c[a].score != c[b].score ? c[a].score > c[b].score : a < b; };
-    if (order.size() > static_cast<size_t>(opt_.cell_beam)) {
-      std::nth_element(order.begin(), order.begin() + opt_.cell_beam, order.end(), by_score);
-      order.resize(static_cast<size_t>(opt_.cell_beam));
+      if (seen.insert(key).second) keep.push_back(k);
     }
     // Commit groups by category; within a group, best first.
-    std::sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+    std::sort(keep.begin(), keep.end(), [&](size_t a, size_t b) {
       return c[a].category != c[b].category ? c[a].category < c[b].category : by_score(a, b);
     });
     std::vector<ChartItem> kept;
-    kept.reserve(order.size());
-    for (size_t k : order) kept.push_back(c[k]);
+    kept.reserve(keep.size());
+    for (size_t k : keep) kept.push_back(c[k]);
     cands->swap(kept);
   }
 

@@ -137,7 +137,8 @@ TermId TermPool::Intern(TermKind kind, TypeId type, int32_t sym, TypeId aux, con
   kids_.insert(kids_.end(), kids, kids + n);
   // Free variables: a variable is its own; a lambda removes its binder;
   // applications and conjunctions take the union of their children's.
-  std::vector<uint32_t> fv;
+  std::vector<uint32_t>& fv = fv_scratch_;  // reused: no allocation per term
+  fv.clear();
   if (kind == TermKind::kVariable) {
     fv.push_back(static_cast<uint32_t>(sym));
   } else {

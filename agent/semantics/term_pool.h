@@ -134,6 +134,7 @@ class TermPool {
   std::unordered_map<uint64_t, TermId> apply_memo_;
   std::unordered_map<TermId, TermId> canonical_memo_;
   std::vector<VarId> canonical_vars_;
+  std::vector<uint32_t> fv_scratch_;  // Intern's free-variable buffer
 };
 
 }  // namespace gda::semantics
