@@ -32,7 +32,7 @@ struct ParseOptions {
   // (as a whole, and again through each sense; SimilarityIndex::
   // NearestPerSense) whose similarity is at least min_similarity.
   int max_neighbours = 3;
-  float min_similarity = 0.75f;
+  float min_similarity = 0.65f;
   // When set (sorted), items whose meaning mentions another constant are
   // dropped: training uses the gold form's constants to find its derivation.
   const std::vector<semantics::ConstId>* allowed_constants = nullptr;

@@ -129,8 +129,9 @@ TEST(CommandGrounding, FixtureCommandsGroundNormalised) {
   EXPECT_EQ(all.n, 60);
   // Floors a little under what the Initial agent does today (see the printed
   // report), so a regression in parsing or grounding shows here.
-  // Today: 46 of 60 ground, 3 of 20 walks exact (0 deliveries and relocations:
-  // with no concept labels every object ties), role F1 0.27, 16 of 182 answers.
+  // Today: 43 of 60 ground, 3 of 20 walks exact (0 deliveries and relocations:
+  // with no concept labels every object ties), action 35%, role F1 0.29, 16 of
+  // 182 answers.
   EXPECT_GE(all.parsed, 42);
   EXPECT_GE(eval.Commands("walk").exact, 3);
   EXPECT_GE(all.roles.F1(), 0.22);
