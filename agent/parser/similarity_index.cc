@@ -18,6 +18,7 @@ std::pair<std::string_view, std::string_view> SplitSenseRow(std::string_view w) 
 
 SimilarityIndex::SimilarityIndex(std::shared_ptr<const WordVectors> vectors, const std::vector<std::string>& candidates)
     : vectors_(std::move(vectors)) {
+  log_rank_.assign(vectors_->size(), 0.0f);
   for (size_t i = 0; i < vectors_->size(); ++i) {
     auto [base, sense] = SplitSenseRow(vectors_->word(i));
     auto base_row = sense.empty() ? std::nullopt : vectors_->Find(base);
@@ -56,7 +57,7 @@ std::vector<Neighbour> SimilarityIndex::Search(size_t query, const std::vector<R
   for (size_t word : pool) {
     if (word == query) continue;
     Scored best{-2.0f, word, {}};
-    const float commonness = for_display ? -kFrequencyWeight * log_rank_.at(word) : 0.0f;
+    const float commonness = for_display ? -kFrequencyWeight * log_rank_[word] : 0.0f;
     // An unknown word may be meant in any of its senses (the parser's context
     // decides), but a lexicon word lends entries written for its usual ones.
     const float query_prior_weight = for_display ? kPriorWeight : 0.0f;

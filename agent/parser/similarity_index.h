@@ -64,8 +64,8 @@ class SimilarityIndex {
     float log_prior;  // 0 for a whole-word row
     std::string_view sense;  // empty for a whole-word row
   };
-  // ln(1 + rank) of each whole word in the table's (frequency) order.
-  std::unordered_map<size_t, float> log_rank_;
+  // By row: ln(1 + rank) of each whole word in the table's (frequency) order.
+  std::vector<float> log_rank_;
   std::vector<Row> RowsOf(size_t word_row) const;
   std::vector<Neighbour> Search(size_t query, const std::vector<Row>& query_rows, const std::vector<size_t>& pool,
                                 int k, bool for_display) const;

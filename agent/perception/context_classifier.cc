@@ -38,6 +38,25 @@ Eigen::VectorXd SolveKernelRidge(const Eigen::MatrixXd& k, const std::vector<int
   return c.llt().solve(target);
 }
 
+// Each training object's score from a model fitted without it:
+// fit_predict(rest_objects, rest_labels, held_object).
+template <typename FitPredict>
+std::vector<double> LeaveOneOutScores(const std::vector<int>& train, const std::vector<int>& y,
+                                      FitPredict fit_predict) {
+  const int n = static_cast<int>(train.size());
+  std::vector<double> scores(n);
+  std::vector<int> rest_objects(n - 1), rest_y(n - 1);
+  for (int held = 0; held < n; ++held) {
+    for (int i = 0, r = 0; i < n; ++i) {
+      if (i == held) continue;
+      rest_objects[r] = train[i];
+      rest_y[r++] = y[i];
+    }
+    scores[held] = fit_predict(rest_objects, rest_y, train[held]);
+  }
+  return scores;
+}
+
 double Predict(const Eigen::MatrixXd& k, const std::vector<int>& train, const Eigen::VectorXd& alpha, int object) {
   double f = 0;
   for (size_t i = 0; i < train.size(); ++i) f += alpha(static_cast<Eigen::Index>(i)) * (k(train[i], object) + 1.0);
@@ -59,17 +78,10 @@ ContextFit FitKernelRidgeOn(const Eigen::MatrixXd& k, const std::vector<int>& tr
   // shortcut: the shortcut keeps the class weights of the full set, so leaving a
   // positive out tilts the bias against it and an uninformative context scores
   // an AUC far below 0.5. Re-balancing every fold removes that artefact.
-  fit.loo_scores.resize(n);
-  std::vector<int> rest_objects(n - 1), rest_y(n - 1);
-  for (int held = 0; held < n; ++held) {
-    for (int i = 0, r = 0; i < n; ++i) {
-      if (i == held) continue;
-      rest_objects[r] = train[i];
-      rest_y[r++] = y[i];
-    }
-    Eigen::VectorXd alpha = SolveKernelRidge(k, rest_objects, rest_y, options);
-    fit.loo_scores[held] = Predict(k, rest_objects, alpha, train[held]);
-  }
+  using Objects = std::vector<int>;
+  fit.loo_scores = LeaveOneOutScores(train, y, [&](const Objects& rest, const Objects& rest_y, int held) {
+    return Predict(k, rest, SolveKernelRidge(k, rest, rest_y, options), held);
+  });
   if (options.weighting == ContextWeighting::kPairBoost) {
     // n+ * n- refits of an (n-2)-object ridge: ~150 x 22^3 flops with 24 objects.
     std::vector<int> pair_objects(n - 2), pair_y(n - 2);
@@ -132,18 +144,11 @@ double PredictTrials(const ContextFeatures& ctx, const std::vector<int>& train, 
 
 ContextFit FitTrialRidge(const ContextFeatures& ctx, const std::vector<int>& train, const std::vector<int>& y,
                          const ConceptModelOptions& options) {
-  const int n = static_cast<int>(train.size());
   ContextFit fit;
-  fit.loo_scores.resize(n);
-  std::vector<int> rest_objects(n - 1), rest_y(n - 1);
-  for (int held = 0; held < n; ++held) {
-    for (int i = 0, r = 0; i < n; ++i) {
-      if (i == held) continue;
-      rest_objects[r] = train[i];
-      rest_y[r++] = y[i];
-    }
-    fit.loo_scores[held] = PredictTrials(ctx, rest_objects, SolveTrialRidge(ctx, rest_objects, rest_y, options), train[held]);
-  }
+  using Objects = std::vector<int>;
+  fit.loo_scores = LeaveOneOutScores(train, y, [&](const Objects& rest, const Objects& rest_y, int held) {
+    return PredictTrials(ctx, rest, SolveTrialRidge(ctx, rest, rest_y, options), held);
+  });
   Eigen::VectorXd alpha = SolveTrialRidge(ctx, train, y, options);
   const int all = static_cast<int>(ctx.object_means.rows());
   fit.scores.resize(all);
