@@ -11,6 +11,7 @@ packages=(
   clang                                  # libFuzzer targets
   libboost-dev libboost-system-dev       # Beast and Asio (header-only)
   nlohmann-json3-dev libsqlite3-dev sqlite3 libeigen3-dev
+  libssl-dev                             # libcrypto: HMAC-SHA256, random bytes, content ids
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libopencv-ml-dev
   libspdlog-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev

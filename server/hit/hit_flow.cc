@@ -189,8 +189,12 @@ void HitService::HandleInitAnswer(const ConnPtr& conn, const std::shared_ptr<Liv
   store::DialogRow* d = live->current();
   if (!d || live->phase.shape != "init")
     return Error(conn, "out_of_order", "init_answer is only valid in an initialization phase's task");
-  std::string command = msg.value("command", ""), rephrasing = msg.value("rephrasing", "");
-  if (!msg.value("command", Json()).is_string() || !msg.value("rephrasing", Json()).is_string() || command.empty() ||
+  auto text = [&msg](const char* key) {
+    auto it = msg.find(key);
+    return it != msg.end() && it->is_string() ? it->get<std::string>() : std::string();
+  };
+  const std::string command = text("command"), rephrasing = text("rephrasing");
+  if (command.empty() ||
       rephrasing.empty() || command.size() > 2000 || rephrasing.size() > 2000)
     return Error(conn, "bad_input", "init_answer needs \"command\" and \"rephrasing\", each 1 to 2000 bytes");
   const int64_t id = d->id;

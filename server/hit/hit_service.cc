@@ -101,7 +101,9 @@ void HitService::OnMessage(const ConnPtr& conn, std::string text) {
   Json msg;
   try {
     msg = Json::parse(text);
-  } catch (const Json::parse_error& e) {
+  } catch (const Json::exception& e) {
+    // parse_error for bad syntax, out_of_range for numbers beyond double (1e400):
+    // both are the client's fault and must not reach the process boundary.
     return Error(conn, "malformed_json", std::string("message is not valid JSON: ") + e.what());
   }
   if (!msg.is_object() || !msg.contains("type") || !msg["type"].is_string())
@@ -124,14 +126,21 @@ void HitService::OnMessage(const ConnPtr& conn, std::string text) {
       return Error(conn, "out_of_order", "send hello first and wait for the state message before \"" + type + "\"");
     }
   }
-  if (type == "hello") return pool_.Post([this, conn, msg] { HandleHello(conn, msg); });
   std::shared_ptr<Live> live = c->live;
   pool_.Post([this, conn, live, type, msg] {
-    if (type == "begin") HandleBegin(conn, live);
-    else if (type == "say") HandleSay(conn, live, msg);
-    else if (type == "init_answer") HandleInitAnswer(conn, live, msg);
-    else if (type == "next") HandleNext(conn, live);
-    else HandleSurvey(conn, live, msg);
+    // The barrier: anything a handler did not expect becomes an `internal`
+    // error to this client; the details go to the log, never to the worker.
+    try {
+      if (type == "hello") HandleHello(conn, msg);
+      else if (type == "begin") HandleBegin(conn, live);
+      else if (type == "say") HandleSay(conn, live, msg);
+      else if (type == "init_answer") HandleInitAnswer(conn, live, msg);
+      else if (type == "next") HandleNext(conn, live);
+      else HandleSurvey(conn, live, msg);
+    } catch (const std::exception& e) {
+      spdlog::error("{} handler failed (assignment {}): {}", type, live ? live->row.assignment_id : "-", e.what());
+      Error(conn, "internal", "the server could not handle this message; please try again");
+    }
   });
 }
 

@@ -41,6 +41,13 @@ try {
   assert.equal((await c.next('error')).code, 'malformed_json');
   c.send('[1,2]');
   assert.equal((await c.next('error')).code, 'bad_message');
+  // Regression: a number beyond double range once aborted the process (nlohmann out_of_range).
+  for (const raw of ['{"type":"ping","x":1e400}', '[1e999]', '-1e309']) {
+    c.send(raw);
+    const e = await c.next('error');
+    assert.equal(e.code, 'malformed_json');
+    assert.match(e.message, /number overflow/);
+  }
   c.send({ type: 'dance' });
   const unknown = await c.next('error');
   assert.equal(unknown.code, 'unknown_type');
