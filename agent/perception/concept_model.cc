@@ -34,41 +34,99 @@ void ConceptModel::SetVotes(int oidx, LabelVotes votes) {
   else labels_[oidx] = votes;
 }
 
+namespace {
+
+// Mid-ranks of `v` scaled to [0, 1] (ties share their mean rank).
+Eigen::VectorXd Ranks(const Eigen::VectorXd& v) {
+  const Eigen::Index n = v.size();
+  std::vector<Eigen::Index> order(n);
+  for (Eigen::Index i = 0; i < n; ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](Eigen::Index a, Eigen::Index b) { return v(a) < v(b); });
+  Eigen::VectorXd r(n);
+  for (Eigen::Index i = 0; i < n;) {
+    Eigen::Index j = i;
+    while (j + 1 < n && v(order[j + 1]) == v(order[i])) ++j;
+    for (Eigen::Index k = i; k <= j; ++k) r(order[k]) = 0.5 * (i + j);
+    i = j + 1;
+  }
+  return n > 1 ? Eigen::VectorXd(r / static_cast<double>(n - 1)) : Eigen::VectorXd::Constant(n, 0.5);
+}
+
+double Logistic(double x) { return 1.0 / (1.0 + std::exp(-x)); }
+
+}  // namespace
+
+TrainingSet ConceptModel::MakeTrainingSet(const ContextCache& cache, const std::map<int, LabelVotes>& labels,
+                                          VoteTarget mode) {
+  TrainingSet set;
+  const bool relative = mode == VoteTarget::kRelative || mode == VoteTarget::kRelativeSoft;
+  double pos = 0, all = 0;
+  for (const auto& [oidx, votes] : labels)
+    if (cache.Index(oidx) >= 0) pos += votes.positive, all += votes.total();
+  const double base = all > 0 ? pos / all : 0.5;
+  double max_dev = 0;
+  for (const auto& [oidx, votes] : labels) {
+    int dense = cache.Index(oidx);
+    if (dense < 0 || votes.total() == 0) continue;
+    if (relative) {
+      const double dev = (votes.positive + 2.0 * base) / (votes.total() + 2.0) - base;
+      if (dev == 0) continue;  // no evidence either way
+      set.objects.push_back(dense);
+      set.y.push_back(dev > 0 ? 1 : -1);
+      set.target.push_back(mode == VoteTarget::kRelativeSoft ? dev : (dev > 0 ? 1.0 : -1.0));
+      set.weight.push_back(1.0);
+      max_dev = std::max(max_dev, std::abs(dev));
+      continue;
+    }
+    if (votes.Majority() == 0) continue;  // a tie: no class to learn
+    const double margin = static_cast<double>(votes.positive - votes.negative) / votes.total();
+    set.objects.push_back(dense);
+    set.y.push_back(votes.Majority());
+    set.target.push_back(mode == VoteTarget::kSoft ? margin : votes.Majority());
+    set.weight.push_back(mode == VoteTarget::kMargin ? std::abs(margin) : 1.0);
+  }
+  if (mode == VoteTarget::kRelativeSoft && max_dev > 0)
+    for (double& t : set.target) t /= max_dev;
+  return set;
+}
+
 void ConceptModel::Train(const ContextCache& cache, const ConceptModelOptions& options) {
   trained_ = false;
   context_names_.clear();
   context_weights_.clear();
   classifier_confidence_.clear();
-  std::vector<int> train, y;
-  int pos = 0;
-  for (const auto& [oidx, votes] : labels_) {
-    int dense = cache.Index(oidx);
-    if (dense < 0 || votes.Majority() == 0) continue;  // unknown object or a tie: no class to learn
-    train.push_back(dense);
-    y.push_back(votes.Majority());
-    pos += votes.Majority() > 0;
-  }
-  if (pos == 0 || pos == static_cast<int>(train.size())) return;
+  const TrainingSet set = MakeTrainingSet(cache, labels_, options.vote_target);
+  const int pos = set.positives();
+  if (pos == 0 || pos == set.size()) return;
 
-  std::vector<bool> truth(y.size());
-  for (size_t i = 0; i < y.size(); ++i) truth[i] = y[i] > 0;
+  std::vector<bool> truth(set.size());
+  for (int i = 0; i < set.size(); ++i) truth[i] = set.y[i] > 0;
   const int n_ctx = cache.num_contexts();
+  const bool uniform = options.weighting == ContextWeighting::kUniform ||
+                       (options.weighting == ContextWeighting::kPairBoost && options.boost_gain == 0);
+  FitNeeds needs;
+  needs.pair_auc = !uniform && options.weighting == ContextWeighting::kPairBoost &&
+                   options.classifier == Classifier::kKernelRidge;
+  needs.loo = !uniform && !needs.pair_auc;
   std::vector<Eigen::VectorXd> scores(n_ctx);
   std::vector<double> weights(n_ctx, 0.0);
   for (int c = 0; c < n_ctx; ++c) {
     const ContextFeatures& ctx = cache.contexts()[c];
-    ContextFit fit = options.classifier == Classifier::kLinearSvm    ? FitLinearSvm(ctx, train, y, options)
-                     : options.classifier == Classifier::kTrialRidge ? FitTrialRidge(ctx, train, y, options)
-                                                                     : FitKernelRidge(ctx, train, y, options);
-    double agreement = 0;
-    if (options.weighting == ContextWeighting::kKappa) {
+    const bool want_scores = options.combination != Combination::kSumKernels || needs.loo || needs.pair_auc;
+    ContextFit fit;
+    if (want_scores)
+      fit = options.classifier == Classifier::kLinearSvm    ? FitLinearSvm(ctx, set, options, needs)
+            : options.classifier == Classifier::kTrialRidge ? FitTrialRidge(ctx, set, options, needs)
+                                                            : FitKernelRidge(ctx, set, options, needs);
+    double agreement = 1.0;
+    if (uniform) {
+      agreement = 1.0;
+    } else if (options.weighting == ContextWeighting::kKappa) {
       std::vector<bool> decisions(fit.loo_scores.size());
       for (size_t i = 0; i < decisions.size(); ++i) decisions[i] = fit.loo_scores[i] > 0;
       agreement = CohenKappa(decisions, truth);
-    } else if (options.weighting == ContextWeighting::kUniform) {
-      agreement = 1.0;
     } else if (options.weighting == ContextWeighting::kCorrelation) {
-      agreement = Correlation(fit.loo_scores, y);
+      agreement = Correlation(fit.loo_scores, set.y);
     } else if (options.weighting == ContextWeighting::kPairBoost) {
       double a = fit.pair_auc >= 0 ? fit.pair_auc : RocAuc(fit.loo_scores, truth);
       agreement = 1.0 / n_ctx + options.boost_gain * std::max(0.0, a - options.boost_threshold);
@@ -85,19 +143,34 @@ void ConceptModel::Train(const ContextCache& cache, const ConceptModelOptions& o
   // rather than answer 0.5 for every object.
   for (double& w : weights) w = total > 0 ? w / total : 1.0 / n_ctx;
   context_weights_ = weights;
+  const int n = cache.num_objects();
   if (options.combination == Combination::kSumKernels && options.classifier == Classifier::kKernelRidge) {
-    Eigen::MatrixXd k = Eigen::MatrixXd::Zero(cache.num_objects(), cache.num_objects());
+    Eigen::MatrixXd k = Eigen::MatrixXd::Zero(n, n);
     for (int c = 0; c < n_ctx; ++c) k += weights[c] * cache.contexts()[c].KernelOf(options.kernel);
-    ContextFit fit = FitKernelRidgeOn(k, train, y, options);
-    for (int j = 0; j < cache.num_objects(); ++j)
-      classifier_confidence_[cache.oidx()[j]] = 1.0 / (1.0 + std::exp(-options.score_scale * fit.scores(j)));
+    ContextFit fit = FitKernelRidgeOn(k, set, options, FitNeeds{});
+    for (int j = 0; j < n; ++j) classifier_confidence_[cache.oidx()[j]] = Logistic(options.score_scale * fit.scores(j));
     trained_ = true;
     return;
   }
-  for (int j = 0; j < cache.num_objects(); ++j) {
+  if (options.combination == Combination::kAverageRanks) {
+    Eigen::VectorXd mean_rank = Eigen::VectorXd::Zero(n);
+    for (int c = 0; c < n_ctx; ++c) mean_rank += weights[c] * Ranks(scores[c]);
+    // Predict as many positives among all objects as the training objects have.
+    std::vector<double> sorted(mean_rank.data(), mean_rank.data() + n);
+    std::sort(sorted.begin(), sorted.end());
+    const double rate = static_cast<double>(pos) / set.size();
+    const int first = std::clamp(static_cast<int>(std::floor((1.0 - rate) * n)), 1, n - 1);
+    const double cut = 0.5 * (sorted[first - 1] + sorted[first]);  // below the lowest predicted positive
+    // Ranks span 1 where clamped scores span 2: twice the scale.
+    for (int j = 0; j < n; ++j)
+      classifier_confidence_[cache.oidx()[j]] = Logistic(2.0 * options.score_scale * (mean_rank(j) - cut));
+    trained_ = true;
+    return;
+  }
+  for (int j = 0; j < n; ++j) {
     double s = 0;
     for (int c = 0; c < n_ctx; ++c) s += weights[c] * std::clamp(scores[c](j), -1.0, 1.0);
-    classifier_confidence_[cache.oidx()[j]] = 1.0 / (1.0 + std::exp(-options.score_scale * s));
+    classifier_confidence_[cache.oidx()[j]] = Logistic(options.score_scale * s);
   }
   trained_ = true;
 }

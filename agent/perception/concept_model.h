@@ -36,8 +36,28 @@ enum class ContextWeighting {
 };
 
 enum class Combination {
-  kAverageScores,  // confidence from the kappa-weighted mean of the contexts' scores (the paper)
-  kSumKernels,     // one kernel ridge on the kappa-weighted sum of the contexts' kernels
+  kAverageScores,  // confidence from the weighted mean of the contexts' scores, each clamped to [-1, 1] (the paper)
+  kSumKernels,     // one kernel ridge on the weighted sum of the contexts' kernels
+  // The weighted mean of each context's ranking of all objects of the cache
+  // (rank / (N - 1), in [0, 1]); scale-free, so no context dominates by the size
+  // of its scores. The decision threshold is the quantile of the mean rank
+  // that predicts the training objects' rate of positives.
+  kAverageRanks,
+};
+
+// How the votes for one object become a training target.
+enum class VoteTarget {
+  kMajority,  // the majority class, weight 1; ties left out (the paper; gold labels are one vote each)
+  kMargin,    // the majority class, weight |pos - neg| / (pos + neg); ties left out
+  kSoft,      // target (pos - neg) / (pos + neg) in [-1, 1], weight 1; ties left out
+  // Relative to the predicate's base rate b (all its positive votes / all its
+  // votes): an object is positive when its smoothed rate of positive votes
+  // (pos + 2b) / (n + 2) exceeds b. Workers answer "which of these are X?" with
+  // a few objects or "none", so even objects that are X collect more no's than
+  // yes's; their rate is still above the base rate. One vote each: the majority.
+  kRelative,
+  // kRelative's class, target (rate - b) / max over objects |rate - b|.
+  kRelativeSoft,
 };
 
 struct ConceptModelOptions {
@@ -51,6 +71,10 @@ struct ConceptModelOptions {
   double score_scale = 3.0;   // confidence = logistic(score_scale * ensemble score in [-1, 1])
   double boost_gain = 2.0;       // kPairBoost: extra weight per unit of pair AUC above the threshold (0 = uniform)
   double boost_threshold = 0.8;  // kPairBoost: pair AUC in [0.5, 1] a context must exceed to be boosted
+  // Non-empty: each context's score is the mean of kernel ridge fits at these
+  // ridge values (an ensemble instead of one tuned ridge); `ridge` is unused.
+  std::vector<double> ridges;
+  VoteTarget vote_target = VoteTarget::kMajority;
 };
 
 // Votes for one object: how many times people said the word applies / does not.
@@ -61,6 +85,8 @@ struct LabelVotes {
   // The object's class for training: +1, -1, or 0 on a tie.
   int Majority() const { return positive > negative ? 1 : (negative > positive ? -1 : 0); }
 };
+
+struct TrainingSet;  // context_classifier.h
 
 class ConceptModel {
  public:
@@ -91,6 +117,10 @@ class ConceptModel {
   // Normalised per-context weights after training (sum 1), in cache order.
   const std::vector<double>& context_weights() const { return context_weights_; }
   const std::vector<std::string>& context_names() const { return context_names_; }
+
+  // The classifiers' view of `labels` on `cache`'s objects under `mode`.
+  static TrainingSet MakeTrainingSet(const ContextCache& cache, const std::map<int, LabelVotes>& labels,
+                                     VoteTarget mode);
 
   // State for saving and loading (ConceptStore's file format).
   const std::map<int, double>& classifier_confidence() const { return classifier_confidence_; }

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cctype>
+#include <atomic>
 #include <set>
+#include <thread>
 
 namespace gda::perception {
 namespace {
@@ -115,8 +117,53 @@ Status ConceptStore::Train(const std::string& word) {
   return Status::Ok();
 }
 
-void ConceptStore::TrainAll() {
-  for (auto& [word, model] : models_) model.Train(*cache_, options_);
+void ConceptStore::TrainMany(const std::vector<ConceptModel*>& models, int threads) {
+  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  threads = std::min<int>(threads, static_cast<int>(models.size()));
+  // Models are independent and read only the shared, immutable cache.
+  std::atomic<size_t> next{0};
+  auto work = [&] {
+    for (size_t i; (i = next++) < models.size();) models[i]->Train(*cache_, options_);
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(work);
+  work();
+  for (std::thread& t : pool) t.join();
+}
+
+void ConceptStore::TrainAll(int threads) {
+  std::vector<ConceptModel*> all;
+  for (auto& [word, model] : models_) all.push_back(&model);
+  TrainMany(all, threads);
+}
+
+Status ConceptStore::SetVotes(const LabelSet& votes, int threads) {
+  // Check everything first, so that an error leaves the store as it was.
+  std::map<std::string, std::map<int, LabelVotes>> merged;  // canonical predicate -> votes
+  std::set<std::string> fresh;
+  for (const auto& [word, objects] : votes.votes) {
+    if (!ValidWord(word)) return Status::InvalidArgument("predicate '" + word + "' must be lower-case letters, '_' or '-'");
+    for (const auto& [oidx, v] : objects)
+      if (cache_->Index(oidx) < 0) return Status::InvalidArgument("unknown object " + std::to_string(oidx));
+    std::string target = Has(word) ? Canonical(word) : word;
+    if (!Has(word)) fresh.insert(word);
+    auto& sum = merged[target];
+    for (const auto& [oidx, v] : objects) {
+      LabelVotes& s = sum[oidx];
+      s.positive += v.positive, s.negative += v.negative;
+    }
+  }
+  std::vector<ConceptModel*> touched;
+  for (auto& [word, objects] : merged) {
+    ConceptModel& model = models_[word];  // creates the fresh ones
+    std::vector<int> old;
+    for (const auto& [oidx, v] : model.labels()) old.push_back(oidx);
+    for (int oidx : old) model.SetVotes(oidx, {});
+    for (const auto& [oidx, v] : objects) model.SetVotes(oidx, v);
+    touched.push_back(&model);
+  }
+  TrainMany(touched, threads);
+  return Status::Ok();
 }
 
 double ConceptStore::Confidence(const std::string& word, int oidx) const {

@@ -23,7 +23,7 @@ class ConceptStore {
  public:
   // File format written by Save(); Load() rejects files of a newer version.
   static constexpr const char* kMagic = "gda-concepts";
-  static constexpr int kVersion = 2;  // 2: pair_boost weighting; reads 1
+  static constexpr int kVersion = 3;  // 2: pair_boost weighting; 3: ridges, vote_target, average_ranks; reads 1, 2
 
   explicit ConceptStore(std::shared_ptr<const ContextCache> cache, ConceptModelOptions options = {});
 
@@ -55,9 +55,18 @@ class ConceptStore {
   // Adds every vote of `labels` (creating predicates as needed) and retrains
   // the predicates they touch.
   Status AddLabels(const LabelSet& labels);
-  // Retrains one predicate / all predicates from their labels.
+  // The retrain job's call: for every predicate of `votes` (creating it if
+  // new; a synonym's votes go to its predicate, summed with the predicate's
+  // own), the store's votes become exactly `votes`' (objects absent there lose
+  // their labels), then those predicates are retrained on `threads` threads
+  // (0 = one per core). Predicates not in `votes` keep their labels and models.
+  // All-or-nothing: on an error (invalid word, unknown object) nothing changes. About 0.1 s for 80 predicates from
+  // 24 objects' votes on 2 cores.
+  Status SetVotes(const LabelSet& votes, int threads = 0);
+  // Retrains one predicate / all predicates from their labels (all on
+  // `threads` threads, 0 = one per core).
   Status Train(const std::string& word);
-  void TrainAll();
+  void TrainAll(int threads = 0);
 
   // --- queries ---
   // Confidence in [0, 1] that `word` applies to `oidx` (see ConceptModel);
@@ -80,6 +89,7 @@ class ConceptStore {
 
  private:
   ConceptModel* MutableFind(const std::string& word);
+  void TrainMany(const std::vector<ConceptModel*>& models, int threads);
 
   std::shared_ptr<const ContextCache> cache_;
   ConceptModelOptions options_;
@@ -93,6 +103,7 @@ std::string ToString(Kernel k);
 std::string ToString(Classifier c);
 std::string ToString(ContextWeighting w);
 std::string ToString(Combination c);
+std::string ToString(VoteTarget v);
 
 }  // namespace gda::perception
 

@@ -1,8 +1,10 @@
 // ConceptStore's model file: JSON, so a snapshot can be read and diffed.
 // Version 2 added the weighting "pair_boost" and the options boost_gain and
-// boost_threshold; a version-1 file reads the same (absent options take their
-// defaults, which version 1 never used).
-// {"magic": "gda-concepts", "version": 2, "options": {...}, "contexts": [...],
+// boost_threshold; version 3 the combination "average_ranks", the classifier
+// "trial_ridge" and the options ridges and vote_target. Older files read the
+// same: an absent option takes the value the older version always used, not
+// today's default.
+// {"magic": "gda-concepts", "version": 3, "options": {...}, "contexts": [...],
 //  "predicates": {"yellow": {"labels": [[oidx, pos, neg], ...], "trained": true,
 //                 "weights": [...], "confidence": [[oidx, c], ...]}, ...},
 //  "synonyms": {"word": "predicate", ...}}
@@ -32,25 +34,36 @@ json OptionsToJson(const ConceptModelOptions& o) {
           {"weighting", ToString(o.weighting)},   {"combination", ToString(o.combination)},
           {"weight_power", o.weight_power},       {"ridge", o.ridge},
           {"class_balanced", o.class_balanced},   {"score_scale", o.score_scale},
-          {"boost_gain", o.boost_gain},           {"boost_threshold", o.boost_threshold}};
+          {"boost_gain", o.boost_gain},           {"boost_threshold", o.boost_threshold},
+          {"ridges", o.ridges},                   {"vote_target", ToString(o.vote_target)}};
 }
 
-Result<ConceptModelOptions> OptionsFromJson(const json& j) {
+// `version` picks the values of absent options: those that file version wrote
+// implicitly (version 1 and 2: one ridge, majority votes).
+Result<ConceptModelOptions> OptionsFromJson(const json& j, int version) {
   ConceptModelOptions o;
-  auto classifier = ParseEnum(j, "classifier", {Classifier::kKernelRidge, Classifier::kLinearSvm});
+  if (version < 3) o.ridges.clear(), o.vote_target = VoteTarget::kMajority;
+  auto classifier = ParseEnum(j, "classifier", {Classifier::kKernelRidge, Classifier::kLinearSvm, Classifier::kTrialRidge});
   auto kernel = ParseEnum(j, "kernel", {Kernel::kLinear, Kernel::kRbf});
   auto weighting = ParseEnum(j, "weighting", {ContextWeighting::kCorrelation, ContextWeighting::kKappa,
                                               ContextWeighting::kAuc, ContextWeighting::kUniform,
                                               ContextWeighting::kPairBoost});
-  auto combination = ParseEnum(j, "combination", {Combination::kAverageScores, Combination::kSumKernels});
+  auto combination = ParseEnum(j, "combination", {Combination::kAverageScores, Combination::kSumKernels,
+                                                  Combination::kAverageRanks});
+  auto vote_target = ParseEnum(j, "vote_target", {o.vote_target, VoteTarget::kMajority, VoteTarget::kMargin,
+                                                  VoteTarget::kSoft, VoteTarget::kRelative,
+                                                  VoteTarget::kRelativeSoft});
   if (!classifier.ok()) return classifier.status();
   if (!kernel.ok()) return kernel.status();
   if (!weighting.ok()) return weighting.status();
   if (!combination.ok()) return combination.status();
+  if (!vote_target.ok()) return vote_target.status();
   o.classifier = *classifier;
   o.kernel = *kernel;
   o.weighting = *weighting;
   o.combination = *combination;
+  o.vote_target = *vote_target;
+  if (j.contains("ridges")) o.ridges = j.at("ridges").get<std::vector<double>>();
   o.weight_power = j.value("weight_power", o.weight_power);
   o.ridge = j.value("ridge", o.ridge);
   o.class_balanced = j.value("class_balanced", o.class_balanced);
@@ -63,7 +76,14 @@ Result<ConceptModelOptions> OptionsFromJson(const json& j) {
 }  // namespace
 
 std::string ToString(Kernel k) { return k == Kernel::kLinear ? "linear" : "rbf"; }
-std::string ToString(Classifier c) { return c == Classifier::kKernelRidge ? "kernel_ridge" : "linear_svm"; }
+std::string ToString(Classifier c) {
+  switch (c) {
+    case Classifier::kKernelRidge: return "kernel_ridge";
+    case Classifier::kTrialRidge: return "trial_ridge";
+    case Classifier::kLinearSvm: return "linear_svm";
+  }
+  return "kernel_ridge";
+}
 std::string ToString(ContextWeighting w) {
   switch (w) {
     case ContextWeighting::kKappa: return "kappa";
@@ -74,7 +94,24 @@ std::string ToString(ContextWeighting w) {
   }
   return "correlation";
 }
-std::string ToString(Combination c) { return c == Combination::kAverageScores ? "average_scores" : "sum_kernels"; }
+std::string ToString(Combination c) {
+  switch (c) {
+    case Combination::kAverageScores: return "average_scores";
+    case Combination::kSumKernels: return "sum_kernels";
+    case Combination::kAverageRanks: return "average_ranks";
+  }
+  return "average_scores";
+}
+std::string ToString(VoteTarget v) {
+  switch (v) {
+    case VoteTarget::kMajority: return "majority";
+    case VoteTarget::kMargin: return "margin";
+    case VoteTarget::kSoft: return "soft";
+    case VoteTarget::kRelative: return "relative";
+    case VoteTarget::kRelativeSoft: return "relative_soft";
+  }
+  return "majority";
+}
 
 Status ConceptStore::Save(const std::string& path) const {
   json contexts = json::array();
@@ -117,7 +154,7 @@ Result<ConceptStore> ConceptStore::Load(const std::string& path, std::shared_ptr
     return Status::Unsupported(path + ": concept-model file version " + std::to_string(version) +
                                " is newer than this build reads (up to " + std::to_string(kVersion) + ")");
   try {
-    auto options = OptionsFromJson(doc.value("options", json::object()));
+    auto options = OptionsFromJson(doc.value("options", json::object()), version);
     if (!options.ok()) return Status::Corruption(path + ": " + options.status().message());
     ConceptStore store(std::move(cache), *options);
     std::vector<std::string> contexts = doc.at("contexts").get<std::vector<std::string>>();

@@ -5,154 +5,175 @@
 #include <opencv2/ml.hpp>
 
 namespace gda::perception {
+
+TrainingSet TrainingSet::Hard(std::vector<int> objects, std::vector<int> y) {
+  TrainingSet s;
+  s.objects = std::move(objects);
+  s.target.assign(y.begin(), y.end());
+  s.weight.assign(y.size(), 1.0);
+  s.y = std::move(y);
+  return s;
+}
+
+int TrainingSet::positives() const { return static_cast<int>(std::count(y.begin(), y.end(), 1)); }
+
+TrainingSet TrainingSet::Without(std::initializer_list<int> skip) const {
+  TrainingSet s;
+  const size_t n = objects.size() - skip.size();
+  s.objects.reserve(n), s.y.reserve(n), s.target.reserve(n), s.weight.reserve(n);
+  auto next = skip.begin();
+  for (int i = 0; i < size(); ++i) {
+    if (next != skip.end() && *next == i) {
+      ++next;
+      continue;
+    }
+    s.objects.push_back(objects[i]);
+    s.y.push_back(y[i]);
+    s.target.push_back(target[i]);
+    s.weight.push_back(weight[i]);
+  }
+  return s;
+}
+
 namespace {
 
-// Per-sample weights that give both classes the same total (mean weight 1).
-std::vector<double> ClassWeights(const std::vector<int>& y, bool balanced) {
-  int pos = 0;
-  for (int v : y) pos += v > 0;
-  const double n = static_cast<double>(y.size());
-  std::vector<double> w(y.size(), 1.0);
-  if (!balanced || pos == 0 || pos == static_cast<int>(y.size())) return w;
-  for (size_t i = 0; i < y.size(); ++i) w[i] = y[i] > 0 ? n / (2.0 * pos) : n / (2.0 * (n - pos));
+// Per-sample weights: `set.weight`, rescaled so that both classes have the same
+// total when `balanced` (mean weight 1 either way).
+std::vector<double> SampleWeights(const TrainingSet& set, bool balanced) {
+  double pos = 0, neg = 0;
+  for (int i = 0; i < set.size(); ++i) (set.y[i] > 0 ? pos : neg) += set.weight[i];
+  std::vector<double> w(set.weight);
+  const double total = pos + neg;
+  if (!balanced || pos <= 0 || neg <= 0) {
+    for (double& v : w) v *= set.size() / total;
+    return w;
+  }
+  for (int i = 0; i < set.size(); ++i) w[i] *= set.size() / (2.0 * (set.y[i] > 0 ? pos : neg));
   return w;
 }
 
-}  // namespace
-
-namespace {
-
-// Dual coefficients of class-balanced kernel ridge on the objects `train`
-// (dense indices) with classes `y`; the constant 1 added to the kernel is the bias.
-Eigen::VectorXd SolveKernelRidge(const Eigen::MatrixXd& k, const std::vector<int>& train, const std::vector<int>& y,
-                                 const ConceptModelOptions& options) {
-  const int n = static_cast<int>(train.size());
-  std::vector<double> w = ClassWeights(y, options.class_balanced);
+// Scores of every object of `k` from class-balanced weighted kernel ridge on
+// `set` at one ridge value; the constant 1 added to the kernel is the bias.
+Eigen::VectorXd KernelRidgeScores(const Eigen::MatrixXd& k, const TrainingSet& set, double ridge, bool balanced) {
+  const int n = set.size();
+  std::vector<double> w = SampleWeights(set, balanced);
   Eigen::MatrixXd c(n, n);
   Eigen::VectorXd target(n);
   for (int i = 0; i < n; ++i) {
-    target(i) = y[i];
-    for (int j = 0; j < n; ++j) c(i, j) = k(train[i], train[j]) + 1.0;
-    c(i, i) += options.ridge / w[i];
+    target(i) = set.target[i];
+    for (int j = 0; j < n; ++j) c(i, j) = k(set.objects[i], set.objects[j]) + 1.0;
+    c(i, i) += ridge / w[i];
   }
-  return c.llt().solve(target);
-}
-
-// Each training object's score from a model fitted without it:
-// fit_predict(rest_objects, rest_labels, held_object).
-template <typename FitPredict>
-std::vector<double> LeaveOneOutScores(const std::vector<int>& train, const std::vector<int>& y,
-                                      FitPredict fit_predict) {
-  const int n = static_cast<int>(train.size());
-  std::vector<double> scores(n);
-  std::vector<int> rest_objects(n - 1), rest_y(n - 1);
-  for (int held = 0; held < n; ++held) {
-    for (int i = 0, r = 0; i < n; ++i) {
-      if (i == held) continue;
-      rest_objects[r] = train[i];
-      rest_y[r++] = y[i];
-    }
-    scores[held] = fit_predict(rest_objects, rest_y, train[held]);
-  }
+  Eigen::VectorXd alpha = c.llt().solve(target);
+  Eigen::VectorXd scores = Eigen::VectorXd::Constant(k.rows(), alpha.sum());
+  for (int i = 0; i < n; ++i) scores += alpha(i) * k.col(set.objects[i]);
   return scores;
 }
 
-double Predict(const Eigen::MatrixXd& k, const std::vector<int>& train, const Eigen::VectorXd& alpha, int object) {
-  double f = 0;
-  for (size_t i = 0; i < train.size(); ++i) f += alpha(static_cast<Eigen::Index>(i)) * (k(train[i], object) + 1.0);
-  return f;
+// The mean over options.ridges (or options.ridge alone).
+Eigen::VectorXd EnsembleScores(const Eigen::MatrixXd& k, const TrainingSet& set, const ConceptModelOptions& options) {
+  if (options.ridges.empty()) return KernelRidgeScores(k, set, options.ridge, options.class_balanced);
+  Eigen::VectorXd sum = Eigen::VectorXd::Zero(k.rows());
+  for (double r : options.ridges) sum += KernelRidgeScores(k, set, r, options.class_balanced);
+  return sum / static_cast<double>(options.ridges.size());
 }
 
-}  // namespace
-
-ContextFit FitKernelRidge(const ContextFeatures& ctx, const std::vector<int>& train, const std::vector<int>& y,
-                          const ConceptModelOptions& options) {
-  return FitKernelRidgeOn(ctx.KernelOf(options.kernel), train, y, options);
+bool BothClasses(const TrainingSet& s) {
+  int pos = s.positives();
+  return pos > 0 && pos < s.size();
 }
 
-ContextFit FitKernelRidgeOn(const Eigen::MatrixXd& k, const std::vector<int>& train, const std::vector<int>& y,
-                            const ConceptModelOptions& options) {
-  const int n = static_cast<int>(train.size());
-  ContextFit fit;
-  // Leave-one-object-out by refitting, not by the closed-form hat-matrix
-  // shortcut: the shortcut keeps the class weights of the full set, so leaving a
-  // positive out tilts the bias against it and an uninformative context scores
-  // an AUC far below 0.5. Re-balancing every fold removes that artefact.
-  using Objects = std::vector<int>;
-  fit.loo_scores = LeaveOneOutScores(train, y, [&](const Objects& rest, const Objects& rest_y, int held) {
-    return Predict(k, rest, SolveKernelRidge(k, rest, rest_y, options), held);
-  });
-  if (options.weighting == ContextWeighting::kPairBoost) {
-    // n+ * n- refits of an (n-2)-object ridge: ~150 x 22^3 flops with 24 objects.
-    std::vector<int> pair_objects(n - 2), pair_y(n - 2);
+// Leave-one-object-out scores and leave-pair-out AUC of any fit
+// `scores_of(subset)` -> scores of every object. Every fold is refitted (not the
+// closed-form hat-matrix shortcut: that keeps the class weights of the full set,
+// so leaving a positive out tilts the bias against it and an uninformative
+// context scores an AUC far below 0.5; re-balancing every fold removes that).
+template <typename ScoresOf>
+void Resample(const TrainingSet& set, FitNeeds needs, ScoresOf scores_of, ContextFit* fit) {
+  const int n = set.size();
+  if (needs.loo) {
+    fit->loo_scores.resize(n);
+    for (int held = 0; held < n; ++held) {
+      TrainingSet rest = set.Without({held});
+      fit->loo_scores[held] = BothClasses(rest) ? scores_of(rest)(set.objects[held]) : (rest.y[0] > 0 ? 1.0 : -1.0);
+    }
+  }
+  if (needs.pair_auc) {
+    // n+ * n- refits of an (n-2)-object fit: ~150 x 22^3 flops with 24 objects.
     double wins = 0;
     int pairs = 0;
     for (int p = 0; p < n; ++p) {
-      if (y[p] <= 0) continue;
+      if (set.y[p] <= 0) continue;
       for (int q = 0; q < n; ++q) {
-        if (y[q] > 0) continue;
-        for (int i = 0, r = 0; i < n; ++i) {
-          if (i == p || i == q) continue;
-          pair_objects[r] = train[i];
-          pair_y[r++] = y[i];
-        }
-        bool both = std::count(pair_y.begin(), pair_y.end(), 1) > 0 && std::count(pair_y.begin(), pair_y.end(), -1) > 0;
-        if (!both) continue;
-        Eigen::VectorXd a = SolveKernelRidge(k, pair_objects, pair_y, options);
-        double fp = Predict(k, pair_objects, a, train[p]), fq = Predict(k, pair_objects, a, train[q]);
+        if (set.y[q] > 0) continue;
+        TrainingSet rest = set.Without({std::min(p, q), std::max(p, q)});
+        if (!BothClasses(rest)) continue;
+        Eigen::VectorXd s = scores_of(rest);
+        double fp = s(set.objects[p]), fq = s(set.objects[q]);
         wins += fp > fq ? 1.0 : (fp == fq ? 0.5 : 0.0);
         ++pairs;
       }
     }
-    fit.pair_auc = pairs > 0 ? wins / pairs : 0.5;
+    fit->pair_auc = pairs > 0 ? wins / pairs : 0.5;
   }
-  Eigen::VectorXd alpha = SolveKernelRidge(k, train, y, options);
-  fit.scores.resize(k.rows());
-  for (int j = 0; j < k.rows(); ++j) fit.scores(j) = Predict(k, train, alpha, j);
+}
+
+}  // namespace
+
+ContextFit FitKernelRidge(const ContextFeatures& ctx, const TrainingSet& set, const ConceptModelOptions& options,
+                          FitNeeds needs) {
+  return FitKernelRidgeOn(ctx.KernelOf(options.kernel), set, options, needs);
+}
+
+ContextFit FitKernelRidgeOn(const Eigen::MatrixXd& k, const TrainingSet& set, const ConceptModelOptions& options,
+                            FitNeeds needs) {
+  ContextFit fit;
+  auto scores_of = [&](const TrainingSet& s) { return EnsembleScores(k, s, options); };
+  Resample(set, needs, scores_of, &fit);
+  fit.scores = scores_of(set);
   return fit;
 }
 
 namespace {
 
-// Dual coefficients over the trials of `train`, class-balanced per object.
-Eigen::VectorXd SolveTrialRidge(const ContextFeatures& ctx, const std::vector<int>& train, const std::vector<int>& y,
-                                const ConceptModelOptions& options) {
+// Scores of every object (the mean over its trials) from linear kernel ridge
+// over the trials of `set`, each object's trials together weighing as one object.
+Eigen::VectorXd TrialRidgeScores(const ContextFeatures& ctx, const TrainingSet& set, double ridge, bool balanced) {
   const int t = ctx.trials;
-  const int n = static_cast<int>(train.size()) * t;
-  std::vector<double> w = ClassWeights(y, options.class_balanced);
+  const int n = set.size() * t;
+  std::vector<double> w = SampleWeights(set, balanced);
   Eigen::MatrixXd c(n, n);
   Eigen::VectorXd target(n);
+  std::vector<int> rows(n);
+  for (int i = 0; i < n; ++i) rows[i] = set.objects[i / t] * t + i % t;
   for (int i = 0; i < n; ++i) {
-    target(i) = y[i / t];
-    int ri = train[i / t] * t + i % t;
-    for (int j = 0; j < n; ++j) c(i, j) = ctx.trial_linear_kernel(ri, train[j / t] * t + j % t) + 1.0;
-    c(i, i) += options.ridge * t / w[i / t];  // each object's trials together weigh as one object
+    target(i) = set.target[i / t];
+    for (int j = 0; j < n; ++j) c(i, j) = ctx.trial_linear_kernel(rows[i], rows[j]) + 1.0;
+    c(i, i) += ridge * t / w[i / t];
   }
-  return c.llt().solve(target);
-}
-
-double PredictTrials(const ContextFeatures& ctx, const std::vector<int>& train, const Eigen::VectorXd& alpha, int object) {
-  const int t = ctx.trials;
-  double f = 0;
-  for (int r = 0; r < t; ++r)
-    for (Eigen::Index i = 0; i < alpha.size(); ++i)
-      f += alpha(i) * (ctx.trial_linear_kernel(object * t + r, train[i / t] * t + i % t) + 1.0);
-  return f / t;
+  Eigen::VectorXd alpha = c.llt().solve(target);
+  const int all = static_cast<int>(ctx.object_means.rows());
+  Eigen::VectorXd trial_scores = Eigen::VectorXd::Constant(ctx.trial_linear_kernel.rows(), alpha.sum());
+  for (int i = 0; i < n; ++i) trial_scores += alpha(i) * ctx.trial_linear_kernel.col(rows[i]);
+  Eigen::VectorXd scores(all);
+  for (int j = 0; j < all; ++j) scores(j) = trial_scores.segment(static_cast<Eigen::Index>(j) * t, t).mean();
+  return scores;
 }
 
 }  // namespace
 
-ContextFit FitTrialRidge(const ContextFeatures& ctx, const std::vector<int>& train, const std::vector<int>& y,
-                         const ConceptModelOptions& options) {
+ContextFit FitTrialRidge(const ContextFeatures& ctx, const TrainingSet& set, const ConceptModelOptions& options,
+                         FitNeeds needs) {
   ContextFit fit;
-  using Objects = std::vector<int>;
-  fit.loo_scores = LeaveOneOutScores(train, y, [&](const Objects& rest, const Objects& rest_y, int held) {
-    return PredictTrials(ctx, rest, SolveTrialRidge(ctx, rest, rest_y, options), held);
-  });
-  Eigen::VectorXd alpha = SolveTrialRidge(ctx, train, y, options);
-  const int all = static_cast<int>(ctx.object_means.rows());
-  fit.scores.resize(all);
-  for (int j = 0; j < all; ++j) fit.scores(j) = PredictTrials(ctx, train, alpha, j);
+  auto scores_of = [&](const TrainingSet& s) {
+    if (options.ridges.empty()) return TrialRidgeScores(ctx, s, options.ridge, options.class_balanced);
+    Eigen::VectorXd sum = Eigen::VectorXd::Zero(ctx.object_means.rows());
+    for (double r : options.ridges) sum += TrialRidgeScores(ctx, s, r, options.class_balanced);
+    return Eigen::VectorXd(sum / static_cast<double>(options.ridges.size()));
+  };
+  needs.pair_auc = false;
+  Resample(set, needs, scores_of, &fit);
+  fit.scores = scores_of(set);
   return fit;
 }
 
@@ -202,28 +223,24 @@ double SvmScore(const cv::ml::SVM& svm, const ContextFeatures& ctx, int object) 
 
 }  // namespace
 
-ContextFit FitLinearSvm(const ContextFeatures& ctx, const std::vector<int>& train, const std::vector<int>& y,
-                        const ConceptModelOptions& options) {
-  const int n = static_cast<int>(train.size());
+ContextFit FitLinearSvm(const ContextFeatures& ctx, const TrainingSet& set, const ConceptModelOptions& options,
+                        FitNeeds needs) {
+  const int n = set.size();
   ContextFit fit;
-  fit.loo_scores.assign(n, 0.0);
-  for (int held = 0; held < n; ++held) {
-    std::vector<int> objects, classes;
-    int pos = 0;
-    for (int i = 0; i < n; ++i) {
-      if (i == held) continue;
-      objects.push_back(train[i]);
-      classes.push_back(y[i]);
-      pos += y[i] > 0;
+  if (needs.loo) {
+    fit.loo_scores.assign(n, 0.0);
+    for (int held = 0; held < n; ++held) {
+      TrainingSet rest = set.Without({held});
+      int pos = rest.positives();
+      if (pos == 0 || pos == n - 1) {  // one class left: predict it
+        fit.loo_scores[held] = pos == 0 ? -1.0 : 1.0;
+        continue;
+      }
+      auto svm = TrainSvm(ctx, rest.objects, rest.y, options.class_balanced);
+      fit.loo_scores[held] = SvmScore(*svm, ctx, set.objects[held]);
     }
-    if (pos == 0 || pos == n - 1) {  // one class left: predict it
-      fit.loo_scores[held] = pos == 0 ? -1.0 : 1.0;
-      continue;
-    }
-    auto svm = TrainSvm(ctx, objects, classes, options.class_balanced);
-    fit.loo_scores[held] = SvmScore(*svm, ctx, train[held]);
   }
-  auto svm = TrainSvm(ctx, train, y, options.class_balanced);
+  auto svm = TrainSvm(ctx, set.objects, set.y, options.class_balanced);
   const int all = static_cast<int>(ctx.object_means.rows());
   fit.scores.resize(all);
   for (int j = 0; j < all; ++j) fit.scores(j) = SvmScore(*svm, ctx, j);

@@ -1,7 +1,12 @@
 // Scores concept models on objects they were not trained on: one train/test
-// split (what `gda eval-perception` prints) or leave-objects-out
-// cross-validation over one label set. A predicate counts when its training
-// objects hold >= 3 majority positives and >= 3 majority negatives and its test
+// split (what `gda eval-perception --test-labels` prints), or cross-validation
+// over objects (whole objects held out: k-fold, random splits of a fixed test
+// size, leave-one-object-out), optionally nested (each outer fold picks its
+// method among candidates by an inner cross-validation over its own training
+// objects only). Training labels may differ from the labels scored (e.g. train
+// on workers' conversation votes, score against the gold annotations). A
+// predicate counts in a fold when the fold's training objects hold
+// >= min_train_per_class majority positives and as many negatives and its test
 // objects hold both classes. Pure functions; thread-safe.
 #ifndef GDA_AGENT_PERCEPTION_EVALUATION_H_
 #define GDA_AGENT_PERCEPTION_EVALUATION_H_
@@ -11,6 +16,7 @@
 #include <vector>
 
 #include "agent/perception/concept_model.h"
+#include "agent/perception/concept_store.h"
 #include "agent/perception/context_cache.h"
 #include "agent/perception/label_set.h"
 
@@ -20,12 +26,12 @@ namespace gda::perception {
 struct Method {
   ConceptModelOptions model;
   ContextCacheOptions cache;
-  // Ours: kernel ridge on standardised, square-rooted features, modalities pooled.
+  // Ours: the defaults of ConceptModelOptions and ContextCacheOptions (see README).
   static Method Ours() { return {}; }
   // The paper's: a linear SVM per context on every trial, Cohen's-kappa weights,
   // no class balancing, all 17 contexts; standardised features (as in the re-run).
   static Method Paper();
-  // "ours" or "paper"; nullopt-like failure as an InvalidArgument.
+  // "ours" or "paper"; otherwise InvalidArgument.
   static Result<Method> Named(const std::string& name);
 };
 
@@ -41,46 +47,80 @@ struct EvaluationReport {
   std::vector<PredicateScore> predicates;  // by name
   double mean_auc = 0, mean_f1 = 0, mean_kappa = 0;
   int counted = 0;
-  std::vector<int> chosen;  // nested CV: how many outer folds chose each candidate
+  // Cross-validation: each repeat's mean AUC over its counted predicates, and
+  // their standard deviation (how much the estimate moves with the partition).
+  std::vector<double> repeat_auc;
+  double repeat_auc_sd = 0;
+  // Nested: how many outer folds chose each candidate, and the mean over outer
+  // folds of the chosen candidate's inner-CV AUC (what selection saw).
+  std::vector<int> chosen;
+  double inner_auc = 0;
+  double optimism() const { return inner_auc - mean_auc; }
   // "mean_auc=0.712 mean_f1=0.541 mean_kappa=0.301 predicates=43"
   std::string SummaryLine() const;
   // One line per predicate: name, class counts, F1, kappa, AUC (counted ones; all with `all`).
   std::string Table(bool all = false) const;
 };
 
-// Trains every predicate of `train` on its objects and scores the objects of `test`.
+// Trains every predicate of `train` on its objects and scores the objects of
+// `test` (rule: >= min_train_per_class of each class in training).
 EvaluationReport EvaluateSplit(const ContextCache& cache, const LabelSet& train, const LabelSet& test,
-                               const ConceptModelOptions& options);
+                               const ConceptModelOptions& options, int min_train_per_class = 3);
+
+// Scores a store's own models, as they are (no retraining), on the objects of
+// `test`: every predicate with a trained model and both classes in `test`
+// counts. Train counts in the report are the model's majority classes.
+EvaluationReport EvaluateStore(const ConceptStore& store, const LabelSet& test);
 
 struct CrossValidationOptions {
   int folds = 3;         // k of k-fold over objects; 0 = leave-one-object-out, pooled
-  int repeats = 10;      // random partitions for k-fold (ignored for LOO)
+  int repeats = 10;      // random partitions (ignored for LOO)
   uint64_t seed = 2019;  // partitions are a deterministic function of the seed
-  // Nested selection (k-fold only): when non-empty, each outer fold trains with
-  // the candidate whose mean AUC is highest by an inner `inner_folds`-fold x
-  // `inner_repeats` CV over that fold's training objects alone (first on ties);
-  // the `options` argument is then unused.
+  // > 0: each repeat is one random split that holds out this many objects
+  // (train on the rest; the real test trains on 24 and scores 8); folds unused.
+  int test_objects = 0;
+  int min_train_per_class = 3;
+  // Nested selection: when non-empty, each outer fold trains with the candidate
+  // whose mean AUC is highest by an inner `inner_folds`-fold x `inner_repeats`
+  // CV over that fold's training objects alone (first on ties); the `options`
+  // argument is then unused.
   std::vector<ConceptModelOptions> candidates;
   int inner_folds = 3;
   int inner_repeats = 2;
+  int threads = 1;  // outer folds run in parallel on this many threads (results do not depend on it)
 };
 
-// The candidates `gda eval-perception --nested` selects among: kPairBoost with
-// gain 0 (uniform weights), 2, 5 and 20, thresholds 0.8 and 0.9.
-std::vector<ConceptModelOptions> PairBoostCandidates(const ConceptModelOptions& base);
-// The candidate with the best mean AUC by `cv` (k-fold) over `labels`; index into `candidates`.
-int SelectByCrossValidation(const ContextCache& cache, const LabelSet& labels,
-                            const std::vector<ConceptModelOptions>& candidates, const CrossValidationOptions& cv);
-
-// k-fold: each repeat shuffles the labelled objects and splits them into k folds;
-// every (predicate, fold) that meets the rule is scored on the fold's objects;
-// a predicate's figure is the mean over its scored folds, the report's the mean
+// k-fold / random splits: each repeat partitions the objects of `test_labels`;
+// every (predicate, fold) that meets the rule is trained on `train_labels` of the
+// fold's training objects and scored on `test_labels` of its test objects; a
+// predicate's figure is the mean over its scored folds, the report's the mean
 // over predicates. LOO (folds = 0): each object is scored by models trained on
 // all the others, and a predicate's AUC/F1/kappa are computed once over the
-// pooled held-out confidences of all objects; it counts when all its labelled
-// objects hold >= 3 of each class.
+// pooled held-out confidences of all objects.
+EvaluationReport CrossValidate(const ContextCache& cache, const LabelSet& train_labels, const LabelSet& test_labels,
+                               const ConceptModelOptions& options, const CrossValidationOptions& cv);
+// Training and scored labels the same (gold annotations).
 EvaluationReport CrossValidate(const ContextCache& cache, const LabelSet& labels, const ConceptModelOptions& options,
                                const CrossValidationOptions& cv);
+
+// A candidate of the nested selection and a short name for reports.
+struct Candidate {
+  std::string name;
+  ConceptModelOptions options;
+};
+// What `gda eval-perception --nested` selects among: context weighting
+// (uniform or leave-pair-out boost), combination (clamped scores or ranks), one
+// ridge or an ensemble over ridges, and how votes become targets.
+std::vector<Candidate> SelectionCandidates(const ConceptModelOptions& base);
+// The old grid: kPairBoost with gain 0 (uniform weights), 2, 5 and 20, thresholds 0.8 and 0.9.
+std::vector<ConceptModelOptions> PairBoostCandidates(const ConceptModelOptions& base);
+// The candidate with the best mean AUC by `cv` over the objects of
+// `test_labels`; index into `candidates`; its AUC in *auc when non-null.
+int SelectByCrossValidation(const ContextCache& cache, const LabelSet& train_labels, const LabelSet& test_labels,
+                            const std::vector<ConceptModelOptions>& candidates, const CrossValidationOptions& cv,
+                            double* auc = nullptr);
+int SelectByCrossValidation(const ContextCache& cache, const LabelSet& labels,
+                            const std::vector<ConceptModelOptions>& candidates, const CrossValidationOptions& cv);
 
 }  // namespace gda::perception
 
