@@ -18,6 +18,7 @@ std::vector<std::unique_ptr<Command>> AllCommands() {
   GDA_REGISTER(SimulateCommand);
   GDA_REGISTER(PhaseCommand);
   GDA_REGISTER(ExportCommand);
+  GDA_REGISTER(ImportStudyCommand);
   GDA_REGISTER(EvalPerceptionCommand);
   GDA_REGISTER(EvalParserCommand);
   GDA_REGISTER(ParseCommand);

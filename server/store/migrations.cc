@@ -43,10 +43,13 @@ Status ApplyMigrations(Database& db, const std::vector<Migration>& migrations, i
   GDA_RETURN_IF_ERROR(db.Exec(
       "CREATE TABLE IF NOT EXISTS schema_migrations (version INTEGER PRIMARY KEY, name TEXT NOT NULL, "
       "applied_at TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ','now')))"));
-  auto current = db.Prepare("SELECT COALESCE(MAX(version), 0) FROM schema_migrations");
-  if (!current.ok()) return current.status();
-  current->Step();
-  const int have = static_cast<int>(current->ColumnInt(0));
+  int have = 0;
+  {  // finalized before any migration runs: an open read makes DROP TABLE fail ("database table is locked")
+    auto current = db.Prepare("SELECT COALESCE(MAX(version), 0) FROM schema_migrations");
+    if (!current.ok()) return current.status();
+    current->Step();
+    have = static_cast<int>(current->ColumnInt(0));
+  }
   const int known = migrations.empty() ? 0 : migrations.back().version;
   if (have > known) {
     return Status::Unsupported(db.path() + ": the database has schema version " + std::to_string(have) +
