@@ -1,7 +1,7 @@
 // ConceptStore's model file: JSON, so a snapshot can be read and diffed.
 // Version 2 added the weighting "pair_boost" and the options boost_gain and
 // boost_threshold; version 3 the combination "average_ranks", the classifier
-// "trial_ridge" and the options ridges and vote_target. Older files read the
+// "trial_ridge", the kernel "mixed" and the options ridges and vote_target. Older files read the
 // same: an absent option takes the value the older version always used, not
 // today's default.
 // {"magic": "gda-concepts", "version": 3, "options": {...}, "contexts": [...],
@@ -44,7 +44,7 @@ Result<ConceptModelOptions> OptionsFromJson(const json& j, int version) {
   ConceptModelOptions o;
   if (version < 3) o.ridges.clear(), o.vote_target = VoteTarget::kMajority;
   auto classifier = ParseEnum(j, "classifier", {Classifier::kKernelRidge, Classifier::kLinearSvm, Classifier::kTrialRidge});
-  auto kernel = ParseEnum(j, "kernel", {Kernel::kLinear, Kernel::kRbf});
+  auto kernel = ParseEnum(j, "kernel", {Kernel::kLinear, Kernel::kRbf, Kernel::kMixed});
   auto weighting = ParseEnum(j, "weighting", {ContextWeighting::kCorrelation, ContextWeighting::kKappa,
                                               ContextWeighting::kAuc, ContextWeighting::kUniform,
                                               ContextWeighting::kPairBoost});
@@ -75,7 +75,7 @@ Result<ConceptModelOptions> OptionsFromJson(const json& j, int version) {
 
 }  // namespace
 
-std::string ToString(Kernel k) { return k == Kernel::kLinear ? "linear" : "rbf"; }
+std::string ToString(Kernel k) { return k == Kernel::kLinear ? "linear" : k == Kernel::kRbf ? "rbf" : "mixed"; }
 std::string ToString(Classifier c) {
   switch (c) {
     case Classifier::kKernelRidge: return "kernel_ridge";

@@ -66,6 +66,7 @@ ContextFeatures BuildContext(const world::FeatureContext& src, const std::vector
     median = std::max(off[off.size() / 2] * options.rbf_scale, 1e-12);
   }
   ctx.rbf_kernel = (-d2 / median).array().exp();
+  ctx.mixed_kernel = 0.5 * (ctx.linear_kernel + ctx.rbf_kernel);
   return ctx;
 }
 
@@ -80,6 +81,7 @@ ContextFeatures Pool(const std::string& name, const std::vector<ContextFeatures>
   pooled.object_means.resize(n, pooled.dim);
   pooled.linear_kernel = Eigen::MatrixXd::Zero(n, n);
   pooled.rbf_kernel = Eigen::MatrixXd::Zero(n, n);
+  pooled.mixed_kernel = Eigen::MatrixXd::Zero(n, n);
   pooled.trial_linear_kernel = Eigen::MatrixXd::Zero(members[0].trial_linear_kernel.rows(), members[0].trial_linear_kernel.cols());
   int col = 0;
   for (const ContextFeatures& m : members) {
@@ -90,6 +92,7 @@ ContextFeatures Pool(const std::string& name, const std::vector<ContextFeatures>
     col += m.dim;
     pooled.linear_kernel += m.linear_kernel / members.size();
     pooled.rbf_kernel += m.rbf_kernel / members.size();
+    pooled.mixed_kernel += m.mixed_kernel / members.size();
     pooled.trial_linear_kernel += m.trial_linear_kernel / members.size();
   }
   return pooled;

@@ -16,7 +16,11 @@
 
 namespace gda::perception {
 
-enum class Kernel { kLinear, kRbf };
+enum class Kernel {
+  kLinear,
+  kRbf,
+  kMixed,  // (linear + RBF) / 2: both have a mean diagonal of 1
+};
 
 // Applied to every raw value before standardising.
 enum class FeatureTransform {
@@ -52,10 +56,13 @@ struct ContextFeatures {
   Eigen::MatrixXd object_means;    // objects x dim: mean of the object's standardised trials
   Eigen::MatrixXd linear_kernel;   // objects x objects: <m_i, m_j> / dim
   Eigen::MatrixXd rbf_kernel;      // objects x objects: exp(-|m_i - m_j|^2 / median distance^2)
+  Eigen::MatrixXd mixed_kernel;    // (linear_kernel + rbf_kernel) / 2
 
   Eigen::MatrixXd trial_linear_kernel;  // (objects*trials)^2: <x_r, x_s> / dim between single trials
 
-  const Eigen::MatrixXd& KernelOf(Kernel k) const { return k == Kernel::kLinear ? linear_kernel : rbf_kernel; }
+  const Eigen::MatrixXd& KernelOf(Kernel k) const {
+    return k == Kernel::kLinear ? linear_kernel : k == Kernel::kRbf ? rbf_kernel : mixed_kernel;
+  }
 };
 
 class ContextCache {

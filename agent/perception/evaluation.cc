@@ -374,7 +374,7 @@ std::vector<Candidate> SelectionCandidates(const ConceptModelOptions& base) {
     else c.options.ridge = ridge == 0 ? 0.3 : ridge == 1 ? 1.0 : 3.0;
     char buf[160];
     std::snprintf(buf, sizeof buf, "%s%s%s %s %s", comb == Combination::kAverageRanks ? "ranks" : "scores",
-                  kernel == Kernel::kRbf ? " rbf" : "", classifier == Classifier::kTrialRidge ? " trials" : "",
+                  kernel == Kernel::kRbf ? " rbf" : kernel == Kernel::kMixed ? " mixed" : "", classifier == Classifier::kTrialRidge ? " trials" : "",
                   gain == 0 ? "uniform" : ("boost" + std::to_string(static_cast<int>(gain)) + "/0.8").c_str(),
                   ridge == 3 ? "ridges{0.3,1,3,10}" : (ridge == 0 ? "ridge0.3" : ridge == 1 ? "ridge1" : "ridge3"));
     c.name = buf;
@@ -386,6 +386,8 @@ std::vector<Candidate> SelectionCandidates(const ConceptModelOptions& base) {
   for (double gain : {0.0, 2.0}) {
     add(Combination::kAverageRanks, Kernel::kLinear, krr, gain, 1);
     add(Combination::kAverageScores, Kernel::kRbf, krr, gain, 1);
+    add(Combination::kAverageScores, Kernel::kMixed, krr, gain, 1);
+    add(Combination::kAverageScores, Kernel::kMixed, krr, gain, 3);
   }
   add(Combination::kAverageScores, Kernel::kLinear, Classifier::kTrialRidge, 0.0, 1);
   return out;

@@ -13,6 +13,17 @@ void LabelSet::Add(const std::string& predicate, int oidx, bool applies) {
   (applies ? v.positive : v.negative) += 1;
 }
 
+void LabelSet::Set(const std::string& predicate, int oidx, int positive, int negative) {
+  if (positive + negative == 0) {
+    auto it = votes.find(predicate);
+    if (it == votes.end()) return;
+    it->second.erase(oidx);
+    if (it->second.empty()) votes.erase(it);
+    return;
+  }
+  votes[predicate][oidx] = {positive, negative};
+}
+
 LabelSet LabelSet::Restrict(const std::set<int>& keep) const {
   LabelSet out;
   for (const auto& [predicate, objects] : votes)

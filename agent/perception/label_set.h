@@ -21,6 +21,9 @@ struct LabelSet {
   std::map<std::string, std::map<int, LabelVotes>> votes;  // predicate -> oidx -> votes
 
   void Add(const std::string& predicate, int oidx, bool applies);
+  // Sets the vote counts of one (predicate, object), e.g. from the store's
+  // per-(predicate, object) counts; 0 and 0 removes the entry.
+  void Set(const std::string& predicate, int oidx, int positive, int negative);
   // The labels of the objects in `keep` only.
   LabelSet Restrict(const std::set<int>& keep) const;
   // Objects with a label for any predicate, ascending.

@@ -9,7 +9,9 @@
 //                   [--protocols kfold,split,loo] [--no-candidates] [--no-nested] [--paper]
 // --votes FILE trains on those votes (e.g. conversation_votes_icra2019.csv)
 // and scores against the gold annotations of the held-out objects.
+#include <atomic>
 #include <chrono>
+#include <thread>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -25,13 +27,30 @@
 using namespace gda;
 using namespace gda::perception;
 
+namespace {
+
+template <typename Job>
+void Parallel(int n, int threads, Job job) {
+  std::atomic<int> next{0};
+  auto work = [&] {
+    for (int i; (i = next++) < n;) job(i);
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(work);
+  work();
+  for (std::thread& t : pool) t.join();
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   int repeats = 10, splits = 30, threads = 2, min_train = 3;
   std::string votes_path, grid_filter;
   std::vector<VoteTarget> vote_targets = {VoteTarget::kMajority, VoteTarget::kMargin, VoteTarget::kSoft,
                                           VoteTarget::kRelative, VoteTarget::kRelativeSoft};
   std::vector<std::string> protocols = {"kfold", "split", "loo"};
-  bool candidates_table = true, nested = true, paper = false, table = false;
+  bool candidates_table = true, nested = true, paper = false, table = false, final_pick = false;
+  int inner_repeats = 2;
   std::vector<std::string> only;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
@@ -45,7 +64,9 @@ int main(int argc, char** argv) {
     else if (a == "--no-candidates") candidates_table = false;
     else if (a == "--no-nested") nested = false;
     else if (a == "--paper") paper = true;
-    else if (a == "--table") table = true;  // per-predicate AUC of every candidate
+    else if (a == "--table") table = true;
+    else if (a == "--final") final_pick = true;  // run the inner selection on all objects: what the defaults are
+    else if (a == "--inner-repeats") inner_repeats = std::atoi(next().c_str());  // per-predicate AUC of every candidate
     else if (a == "--predicates") only = Split(next(), ',');  // train on these predicates only
     else if (a == "--grid") grid_filter = next();  // keep the candidates whose name contains this
     else if (a == "--targets") {
@@ -97,6 +118,26 @@ int main(int argc, char** argv) {
   for (const Candidate& c : grid) options.push_back(c.options);
   std::printf("train labels: %s; scored: gold annotations; %zu candidates; rule >= %d of each class in training\n",
               votes_path.empty() ? "gold annotations" : votes_path.c_str(), grid.size(), min_train);
+  if (final_pick) {
+    // The selection the nested estimate measures, run once on every labelled
+    // object: its pick is what Method::Ours() should be.
+    CrossValidationOptions inner;
+    inner.folds = 3;
+    inner.repeats = inner_repeats;
+    inner.min_train_per_class = min_train;
+    inner.seed = 77;
+    std::printf("\n== selection on all objects: inner 3-fold x %d ==\n", inner_repeats);
+    std::vector<double> scores(grid.size());
+    Parallel(static_cast<int>(grid.size()), threads, [&](int i) {
+      scores[i] = CrossValidate(*cache, train, gold, grid[i].options, inner).mean_auc;
+    });
+    size_t best = 0;
+    for (size_t i = 0; i < grid.size(); ++i) {
+      std::printf("%-44s inner auc %.4f\n", grid[i].name.c_str(), scores[i]);
+      if (scores[i] > scores[best] + 1e-12) best = i;
+    }
+    std::printf("PICK %s (%.4f)\n", grid[best].name.c_str(), scores[best]);
+  }
   for (const std::string& proto : protocols) {
     CrossValidationOptions cv;
     cv.threads = threads;
@@ -130,6 +171,7 @@ int main(int argc, char** argv) {
     }
     if (nested) {
       cv.candidates = options;
+      cv.inner_repeats = inner_repeats;
       EvaluationReport r = CrossValidate(*cache, train, gold, Method::Ours().model, cv);
       std::printf("NESTED outer auc %.4f sd %.4f f1 %.3f kappa %.3f n=%d | inner (selected) %.4f | optimism %+.4f\n",
                   r.mean_auc, r.repeat_auc_sd, r.mean_f1, r.mean_kappa, r.counted, r.inner_auc, r.optimism());
