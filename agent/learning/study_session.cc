@@ -102,23 +102,48 @@ struct Slot {
   int room;
 };
 
-// Attaches `items` in order to the slots whose word matches, each slot taking
-// at most its room; the rest go to the last turn of the dialog where matching
-// stopped (or are returned when the session has no turn at all).
-template <typename Item, typename Matches, typename Push>
+// Whether a concept answer could have given `l`: the object pointed at (or
+// asked about) and the label its answer implies; a shake of the head labels
+// every nearby object. Words may differ: the agent stored a known synonym's
+// predicate ('box' asked, 'container' labelled).
+bool ConceptFits(const StudyTurn& t, const ConceptLabel& l) {
+  using dialog::InputKind;
+  if (t.question.kind == QuestionKind::kConceptShow) {
+    const bool positive = !t.negative;
+    if (t.input.kind == InputKind::kObject) return t.input.oidx == l.oidx && l.label == positive;
+    return l.label != positive;  // none of them: the word fits none (or, negated, all)
+  }
+  if (t.input.kind == InputKind::kYes || t.input.kind == InputKind::kNo)
+    return t.question.oidx == l.oidx && l.label == (t.input.kind == InputKind::kYes);
+  return t.question.oidx == l.oidx;  // an answer in words: the original read it
+}
+
+// Attaches `items` in order: each to the first slot with room that fits, from
+// where the last one went (then from the start), preferring one whose word
+// matches too; else to the last turn of the dialog where the last one went.
+// With no turn at all to hold it, an item is returned.
+template <typename Item, typename Fits, typename SameWord, typename Push>
 std::vector<Item> Attach(const std::vector<Item>& items, std::vector<Slot> slots, std::vector<StudyDialog>& dialogs,
-                         Matches matches, Push push) {
+                         Fits fits, SameWord same_word, Push push) {
   std::vector<Item> unattached;
   size_t at = 0;
   StudyDialog* last_dialog = nullptr;
   for (const Item& item : items) {
-    size_t i = at;
-    while (i < slots.size() && !(slots[i].room > 0 && matches(*slots[i].turn, item))) ++i;
-    if (i < slots.size()) {
-      push(*slots[i].turn, item);
-      --slots[i].room;
-      at = i;
-      last_dialog = slots[i].dialog;
+    size_t found = slots.size();
+    for (int pass = 0; pass < 4 && found == slots.size(); ++pass) {
+      const size_t from = pass < 2 ? at : 0;
+      const bool word = pass % 2 == 0;
+      for (size_t i = from; i < slots.size(); ++i)
+        if (slots[i].room > 0 && fits(*slots[i].turn, item) && (!word || same_word(*slots[i].turn, item))) {
+          found = i;
+          break;
+        }
+    }
+    if (found < slots.size()) {
+      push(*slots[found].turn, item);
+      --slots[found].room;
+      at = found;
+      last_dialog = slots[found].dialog;
       continue;
     }
     StudyDialog* d = last_dialog;
@@ -143,11 +168,15 @@ void AttachJson(StudySession& s, const JsonData& data) {
         synonym_slots.push_back({&t, &d, 1});
     }
   s.labels_unattached = Attach(
-      data.labels, concept_slots, s.dialogs,
+      data.labels, concept_slots, s.dialogs, ConceptFits,
       [](const StudyTurn& t, const ConceptLabel& l) { return t.question.word == l.predicate; },
       [](StudyTurn& t, const ConceptLabel& l) { t.labels.push_back(l); });
   s.synonymy_unattached = Attach(
       data.synonymy, synonym_slots, s.dialogs,
+      [](const StudyTurn& t, const SynonymyAnswer& a) {
+        using dialog::InputKind;
+        return t.input.kind == InputKind::kText || a.answer == (t.input.kind == InputKind::kYes);
+      },
       [](const StudyTurn& t, const SynonymyAnswer& a) {
         return t.question.word == a.new_word && t.question.neighbour == a.neighbor;
       },

@@ -17,7 +17,7 @@
 namespace gda::cli {
 namespace {
 
-constexpr int kMaxFolders = 12;  // FlagSet positionals are declared one by one
+constexpr int kMaxFolders = 8;  // FlagSet positionals are declared one by one
 
 void ProgressBar(size_t done, size_t total) {
   static const bool tty = isatty(STDERR_FILENO);
@@ -44,7 +44,7 @@ class ImportStudyCommand : public Command {
     folders_.resize(kMaxFolders);
     flags.AddPositional("DIR", &folders_[0], "a condition folder with logs/ and user_data/, e.g. study/icra2019/fold0/train");
     for (int i = 1; i < kMaxFolders; ++i)
-      flags.AddPositional("DIR", &folders_[i], "another condition folder (up to " + std::to_string(kMaxFolders) + ")",
+      flags.AddPositional("DIR", &folders_[i], "more condition folders, up to " + std::to_string(kMaxFolders) + " in all",
                           /*required=*/false);
     flags.Add("phase", &options_.phase, "the phase the conversations join; created if missing");
     flags.Add("condition", &options_.condition, "the agent condition the workers are recorded under");
