@@ -340,20 +340,15 @@ class LogBuilder {
     }
     turn.question = *q;
     turn.input = in;
-    CloseSegment();
+    CloseSegment(*q);
     current_->turns.push_back(std::move(turn));
     last_question_ = current_->turns.back();
     return Status::Ok();
   }
 
-  // The words said since the last input become the previous turn's output (or the opening).
-  void CloseSegment() {
-    if (!current_) return;
-    std::optional<Question> next;
-    for (auto it = says_.rbegin(); it != says_.rend() && !next; ++it) {
-      bool negative = false;
-      next = ClassifyQuestion(it->text, it->referents, &negative);
-    }
+  // The words said since the last input become the previous turn's output (or
+  // the opening); `next` is the question they asked, as the input showed it.
+  void CloseSegment(const Question& next) {
     if (current_->turns.empty()) {
       if (!says_.empty()) current_->opening = Render(says_, next, std::nullopt);
     } else {

@@ -21,7 +21,11 @@ constexpr int kMaxFolders = 8;  // FlagSet positionals are declared one by one
 
 void ProgressBar(size_t done, size_t total) {
   static const bool tty = isatty(STDERR_FILENO);
+  static size_t last_percent = 101;
   if (!tty || total == 0) return;
+  const size_t percent = 100 * done / total;
+  if (percent == last_percent && done != total) return;  // redrawn once per percent
+  last_percent = percent;
   const size_t width = 30, filled = width * done / total;
   std::fprintf(stderr, "\rimport-study [%s%s] %zu/%zu", std::string(filled, '#').c_str(),
                std::string(width - filled, '.').c_str(), done, total);

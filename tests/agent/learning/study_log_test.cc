@@ -233,6 +233,10 @@ TEST(StudySession, V2SessionWithEnumerationSynonymsAndYesNoConcepts) {
   EXPECT_EQ(pick.input.kind, InputKind::kChoice);
   EXPECT_EQ(pick.input.choice, "oidx_6");  // what the agent went on with
   EXPECT_EQ(pick.enum_index, 6);
+  // The output before it asked for the pick: it shows as a choice, not as the open question its words repeat.
+  EXPECT_EQ(d.turns[10].output.expects, dialog::Expects::kChoice);
+  EXPECT_EQ(d.turns[10].output.question.kind, "choose_role");
+  EXPECT_EQ(d.turns[10].output.text, "Sorry, I didn't understand that. What should I find to deliver?");
   ASSERT_EQ(d.turns[2].synonymy.size(), 1u);
   EXPECT_EQ(d.turns[2].synonymy[0].neighbor, "spices");
   EXPECT_TRUE(d.turns[2].synonymy[0].answer);
