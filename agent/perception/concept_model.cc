@@ -167,11 +167,26 @@ void ConceptModel::Train(const ContextCache& cache, const ConceptModelOptions& o
     trained_ = true;
     return;
   }
-  for (int j = 0; j < n; ++j) {
-    double s = 0;
-    for (int c = 0; c < n_ctx; ++c) s += weights[c] * std::clamp(scores[c](j), -1.0, 1.0);
-    classifier_confidence_[cache.oidx()[j]] = Logistic(options.score_scale * s);
+  Eigen::VectorXd ensemble = Eigen::VectorXd::Zero(n);
+  for (int c = 0; c < n_ctx; ++c) ensemble += weights[c] * scores[c].cwiseMax(-1.0).cwiseMin(1.0);
+  double cut = 0;
+  if (options.prior_threshold) {
+    // Among the objects it was not trained on, predict as many positives as the
+    // training objects' rate (a monotone shift: rankings and AUC unchanged).
+    std::vector<bool> trained_on(n, false);
+    for (int o : set.objects) trained_on[o] = true;
+    std::vector<double> unseen;
+    for (int j = 0; j < n; ++j)
+      if (!trained_on[j]) unseen.push_back(ensemble(j));
+    if (unseen.size() >= 2) {
+      std::sort(unseen.begin(), unseen.end());
+      const int m = static_cast<int>(unseen.size());
+      const double rate = static_cast<double>(pos) / set.size();
+      const int first = std::clamp(static_cast<int>(std::lround((1.0 - rate) * m)), 1, m - 1);
+      cut = 0.5 * (unseen[first - 1] + unseen[first]);
+    }
   }
+  for (int j = 0; j < n; ++j) classifier_confidence_[cache.oidx()[j]] = Logistic(options.score_scale * (ensemble(j) - cut));
   trained_ = true;
 }
 

@@ -63,7 +63,7 @@ enum class VoteTarget {
 struct ConceptModelOptions {
   Combination combination = Combination::kAverageScores;
   Classifier classifier = Classifier::kKernelRidge;
-  Kernel kernel = Kernel::kLinear;
+  Kernel kernel = Kernel::kMixed;
   ContextWeighting weighting = ContextWeighting::kPairBoost;
   double weight_power = 1.0;  // weights are raised to this power before normalising
   double ridge = 1.0;         // kernel ridge penalty, in units of the (unit-diagonal) kernel
@@ -74,7 +74,12 @@ struct ConceptModelOptions {
   // Non-empty: each context's score is the mean of kernel ridge fits at these
   // ridge values (an ensemble instead of one tuned ridge); `ridge` is unused.
   std::vector<double> ridges;
-  VoteTarget vote_target = VoteTarget::kMajority;
+  VoteTarget vote_target = VoteTarget::kSoft;
+  // kAverageScores: move the decision threshold (confidence 0.5) so that, among
+  // the objects the model was not trained on, the fraction decided positive is
+  // the training objects' rate of positives; a monotone shift per predicate, so
+  // rankings and AUC are unchanged; F1 and kappa change.
+  bool prior_threshold = true;
 };
 
 // Votes for one object: how many times people said the word applies / does not.

@@ -1,7 +1,8 @@
 // ConceptStore's model file: JSON, so a snapshot can be read and diffed.
 // Version 2 added the weighting "pair_boost" and the options boost_gain and
 // boost_threshold; version 3 the combination "average_ranks", the classifier
-// "trial_ridge", the kernel "mixed" and the options ridges and vote_target. Older files read the
+// "trial_ridge", the kernel "mixed" and the options ridges, vote_target and
+// prior_threshold. Older files read the
 // same: an absent option takes the value the older version always used, not
 // today's default.
 // {"magic": "gda-concepts", "version": 3, "options": {...}, "contexts": [...],
@@ -35,14 +36,15 @@ json OptionsToJson(const ConceptModelOptions& o) {
           {"weight_power", o.weight_power},       {"ridge", o.ridge},
           {"class_balanced", o.class_balanced},   {"score_scale", o.score_scale},
           {"boost_gain", o.boost_gain},           {"boost_threshold", o.boost_threshold},
-          {"ridges", o.ridges},                   {"vote_target", ToString(o.vote_target)}};
+          {"ridges", o.ridges},                   {"vote_target", ToString(o.vote_target)},
+          {"prior_threshold", o.prior_threshold}};
 }
 
 // `version` picks the values of absent options: those that file version wrote
 // implicitly (version 1 and 2: one ridge, majority votes).
 Result<ConceptModelOptions> OptionsFromJson(const json& j, int version) {
   ConceptModelOptions o;
-  if (version < 3) o.ridges.clear(), o.vote_target = VoteTarget::kMajority;
+  if (version < 3) o.ridges.clear(), o.vote_target = VoteTarget::kMajority, o.prior_threshold = false;
   auto classifier = ParseEnum(j, "classifier", {Classifier::kKernelRidge, Classifier::kLinearSvm, Classifier::kTrialRidge});
   auto kernel = ParseEnum(j, "kernel", {Kernel::kLinear, Kernel::kRbf, Kernel::kMixed});
   auto weighting = ParseEnum(j, "weighting", {ContextWeighting::kCorrelation, ContextWeighting::kKappa,
@@ -63,6 +65,7 @@ Result<ConceptModelOptions> OptionsFromJson(const json& j, int version) {
   o.weighting = *weighting;
   o.combination = *combination;
   o.vote_target = *vote_target;
+  o.prior_threshold = j.value("prior_threshold", o.prior_threshold);
   if (j.contains("ridges")) o.ridges = j.at("ridges").get<std::vector<double>>();
   o.weight_power = j.value("weight_power", o.weight_power);
   o.ridge = j.value("ridge", o.ridge);

@@ -143,6 +143,8 @@ Method Method::Paper() {
   m.model.class_balanced = false;
   m.model.ridges.clear();
   m.model.vote_target = VoteTarget::kMajority;
+  m.model.kernel = Kernel::kLinear;
+  m.model.prior_threshold = false;
   m.cache.transform = FeatureTransform::kNone;
   m.cache.standardize = Standardize::kPerDimension;
   m.cache.pool_modalities = false;

@@ -51,6 +51,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> protocols = {"kfold", "split", "loo"};
   bool candidates_table = true, nested = true, paper = false, table = false, final_pick = false;
   int inner_repeats = 2;
+  bool prior = false;
   std::vector<std::string> only;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
@@ -65,7 +66,8 @@ int main(int argc, char** argv) {
     else if (a == "--no-nested") nested = false;
     else if (a == "--paper") paper = true;
     else if (a == "--table") table = true;
-    else if (a == "--final") final_pick = true;  // run the inner selection on all objects: what the defaults are
+    else if (a == "--final") final_pick = true;
+    else if (a == "--prior-threshold") prior = true;  // every candidate with ConceptModelOptions::prior_threshold  // run the inner selection on all objects: what the defaults are
     else if (a == "--inner-repeats") inner_repeats = std::atoi(next().c_str());  // per-predicate AUC of every candidate
     else if (a == "--predicates") only = Split(next(), ',');  // train on these predicates only
     else if (a == "--grid") grid_filter = next();  // keep the candidates whose name contains this
@@ -114,6 +116,8 @@ int main(int argc, char** argv) {
       }
     grid = more;
   }
+  if (prior)
+    for (Candidate& c : grid) c.options.prior_threshold = true, c.name += " prior";
   std::vector<ConceptModelOptions> options;
   for (const Candidate& c : grid) options.push_back(c.options);
   std::printf("train labels: %s; scored: gold annotations; %zu candidates; rule >= %d of each class in training\n",
