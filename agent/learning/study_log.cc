@@ -379,15 +379,16 @@ class LogBuilder {
     // The init phase "performs" init_phase: the end of a task, not an action.
     std::optional<RoleValues> action = current_->performed;
     if (action && action->count("action") && action->at("action") == "init_phase") action.reset();
+    // Nothing answered the last words: what they asked is read from them alone.
+    std::optional<Question> next;
+    for (auto it = rest.rbegin(); it != rest.rend() && !next && !action; ++it) {
+      bool negative = false;
+      next = ClassifyQuestion(it->text, it->referents, &negative);
+    }
     if (current_->turns.empty()) {
-      if (!rest.empty() || action) current_->opening = Render(rest, std::nullopt, action);
+      if (!rest.empty() || action) current_->opening = Render(rest, next, action);
     } else {
       StudyTurn& last = current_->turns.back();
-      std::optional<Question> next;
-      for (auto it = rest.rbegin(); it != rest.rend() && !next && !action; ++it) {
-        bool negative = false;
-        next = ClassifyQuestion(it->text, it->referents, &negative);
-      }
       last.output = Render(rest, next, action);
       ResolveChoice(last, rest);
       if (action && last.question.kind == QuestionKind::kChooseRole && last.input.choice.empty()) {
@@ -463,6 +464,8 @@ Result<ParsedLog> ParseStudyLog(std::string_view text, const std::string& name) 
   int count = 0;
   for (const CleanLine& l : lines) {
     count = std::max(count, l.line);
+    // A cut-off input may hold a cut value ("get_oidx_from_user: 1" of 17): it is dropped.
+    if (l.unterminated && StartsWith(l.text, "get_")) continue;
     Status s = b.Line(l);
     if (!s.ok() && !l.unterminated) return s;  // a cut-off last line is dropped
   }

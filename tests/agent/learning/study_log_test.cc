@@ -149,6 +149,20 @@ TEST(StudyLog, SplicedNoiseIsCutOutAndTheLineRejoined) {
   EXPECT_EQ(d.turns[1].output.action->roles.count("patient"), 0u);
 }
 
+TEST(StudyLog, ACutOffInputOnTheLastLineIsDropped) {
+  auto parsed = ParseStudyLog(
+      "main: running command dialog...\n"
+      "say_to_user_with_referents: Among these nearby objects, could you show me one you would use the word 'red' "
+      "when describing, or shake your head if there are none? {}\n"
+      "get_oidx_from_user: 1",
+      "c.log");
+  ASSERT_TRUE(parsed.ok()) << parsed.status().message();
+  ASSERT_EQ(parsed->dialogs.size(), 1u);
+  EXPECT_TRUE(parsed->dialogs[0].turns.empty());
+  ASSERT_TRUE(parsed->dialogs[0].opening);
+  EXPECT_EQ(parsed->dialogs[0].opening->expects, dialog::Expects::kObject);
+}
+
 TEST(StudyLog, ABrokenLineIsReportedWithFileAndLine) {
   const std::string log =
       "main: running command dialog...\n"
