@@ -139,7 +139,30 @@ Result<std::unique_ptr<AgentModel>> AgentModel::Load(const std::string& dir, std
   return m;
 }
 
-Result<std::string> AgentModel::Save(const std::string& dir, const std::string& description) const {
+Result<std::unique_ptr<AgentModel>> AgentModel::FromParts(std::shared_ptr<const world::World> world,
+                                                          parser::ParserModel parser_model,
+                                                          perception::ConceptStore concepts, AgentConfig config,
+                                                          bool word_vectors) {
+  std::unique_ptr<AgentModel> m(new AgentModel());
+  m->world_ = std::move(world);
+  m->parser_model_ = std::move(parser_model);
+  m->concepts_ = std::make_unique<perception::ConceptStore>(std::move(concepts));
+  m->config_ = std::move(config);
+  GDA_RETURN_IF_ERROR(m->Finish(word_vectors));
+  return m;
+}
+
+Result<parser::ParserModel> AgentModel::CopyParserModel() const {
+  auto lexicon = parser_model_.lexicon->Clone();
+  if (!lexicon.ok()) return lexicon.status();
+  parser::ParserModel copy;
+  copy.lexicon = std::make_unique<parser::Lexicon>(std::move(*lexicon));
+  copy.weights = parser_model_.weights;
+  return copy;
+}
+
+Result<std::string> AgentModel::Save(const std::string& dir, const std::string& description,
+                                     const nlohmann::json& extra) const {
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) return Status::IoError(dir + ": " + ec.message());
@@ -157,6 +180,8 @@ Result<std::string> AgentModel::Save(const std::string& dir, const std::string& 
                              {"files", std::vector<std::string>(std::begin(kFiles), std::end(kFiles))},
                              {"lexical_entries", lexicon().entries().size()},
                              {"concept_predicates", concepts_->Predicates().size()}};
+  for (const auto& [key, value] : extra.items())
+    if (!manifest.contains(key)) manifest[key] = value;
   std::ofstream out(dir + "/manifest.json");
   out << manifest.dump(2) << "\n";
   if (!out) return Status::IoError(dir + "/manifest.json: cannot write");

@@ -9,6 +9,7 @@
 
 #include <memory>
 #include <mutex>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <string>
 
@@ -49,9 +50,23 @@ class AgentModel {
   // Loads a snapshot folder written by Save(); a newer format version is refused.
   static Result<std::unique_ptr<AgentModel>> Load(const std::string& dir, std::shared_ptr<const world::World> world,
                                                   bool word_vectors = true);
+  // An agent from trained parts (the retraining job's output): the parser
+  // model, the concept store and the configuration are taken over.
+  static Result<std::unique_ptr<AgentModel>> FromParts(std::shared_ptr<const world::World> world,
+                                                       parser::ParserModel parser_model,
+                                                       perception::ConceptStore concepts, AgentConfig config,
+                                                       bool word_vectors = true);
   // Writes the snapshot (manifest.json, parser/ as a ParserModel, concepts.json,
-  // config.json) to `dir` and returns its content id.
-  Result<std::string> Save(const std::string& dir, const std::string& description) const;
+  // config.json) to `dir` and returns its content id. `extra` keys (the
+  // retraining record: parent, phases, counts, validation) join the manifest.
+  Result<std::string> Save(const std::string& dir, const std::string& description,
+                           const nlohmann::json& extra = nlohmann::json::object()) const;
+  // A deep copy of the parser model (lexicon and weights), for retraining.
+  Result<parser::ParserModel> CopyParserModel() const;
+  // The word vectors unknown words borrow through, or null when none were loaded.
+  std::shared_ptr<const parser::WordVectors> word_vectors() const {
+    return similarity_ ? similarity_->shared_vectors() : nullptr;
+  }
 
   const std::string& id() const { return id_; }
   const world::World& world() const { return *world_; }

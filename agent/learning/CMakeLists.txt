@@ -1,8 +1,14 @@
-# Learning from finished conversations: reading the original studies' logs
-# (more to come: pair induction, retraining). One source per line; append.
+# Learning from finished conversations: reading the original studies' logs,
+# pair induction, the latent-parse search, validation by worker, retraining.
+# One source per line; append.
 add_library(gda_learning STATIC
+  conversation.cc
+  latent_search.cc
+  pair_induction.cc
   python_literal.cc
+  retrainer.cc
   study_log.cc
   study_session.cc
+  validation.cc
 )
-target_link_libraries(gda_learning PUBLIC gda_dialog gda_util nlohmann_json::nlohmann_json)
+target_link_libraries(gda_learning PUBLIC gda_dialog gda_util nlohmann_json::nlohmann_json spdlog::spdlog Threads::Threads)

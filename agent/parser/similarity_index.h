@@ -57,6 +57,7 @@ class SimilarityIndex {
   bool HasVector(std::string_view word) const { return vectors_->Find(word).has_value(); }
   size_t candidate_count() const { return candidates_.size(); }
   const WordVectors& vectors() const { return *vectors_; }
+  std::shared_ptr<const WordVectors> shared_vectors() const { return vectors_; }
 
  private:
   struct Row {

@@ -71,4 +71,13 @@ class Result {
     if (!gda_status_.ok()) return gda_status_; \
   } while (0)
 
+// `lhs = *rexpr;` when `rexpr` (a Result) holds a value, else returns its Status.
+#define GDA_ASSIGN_OR_RETURN(lhs, rexpr) GDA_ASSIGN_OR_RETURN_IMPL_(GDA_CONCAT_(gda_result_, __LINE__), lhs, rexpr)
+#define GDA_ASSIGN_OR_RETURN_IMPL_(tmp, lhs, rexpr) \
+  auto tmp = (rexpr);                               \
+  if (!tmp.ok()) return tmp.status();               \
+  lhs = std::move(*tmp)
+#define GDA_CONCAT_(a, b) GDA_CONCAT_INNER_(a, b)
+#define GDA_CONCAT_INNER_(a, b) a##b
+
 #endif  // GDA_AGENT_UTIL_STATUS_H_

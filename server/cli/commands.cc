@@ -24,6 +24,7 @@ std::vector<std::unique_ptr<Command>> AllCommands() {
   GDA_REGISTER(ParseCommand);
   GDA_REGISTER(SimilarCommand);
   GDA_REGISTER(TrainParserCommand);
+  GDA_REGISTER(RetrainCommand);
   return all;
 }
 

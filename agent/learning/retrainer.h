@@ -1,0 +1,74 @@
+// Retraining between phases: a new agent from a base agent and finished
+// conversations. Concept labels are summed as votes per (predicate, object),
+// synonymy answers decided by vote, new words become predicates with lexical
+// entries, and the concept models are retrained. Then (unless perception
+// only, the paper's Trained*) rounds alternate a latent-parse search over the
+// induced utterance / denotation pairs with one perceptron epoch (lexicon
+// induction on) over the seed pairs plus the pairs that found a parse; the
+// round kept is the one best on a validation slice held out by worker.
+#ifndef GDA_AGENT_LEARNING_RETRAINER_H_
+#define GDA_AGENT_LEARNING_RETRAINER_H_
+
+#include <functional>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "agent/dialog/agent_model.h"
+#include "agent/learning/conversation.h"
+#include "agent/learning/latent_search.h"
+#include "agent/learning/pair_induction.h"
+#include "agent/learning/validation.h"
+
+namespace gda::learning {
+
+struct RetrainOptions {
+  bool parser = true;             // false: concepts only, the parser untouched (Trained*)
+  int epochs = 10;                // rounds of search + one perceptron epoch
+  double validation_share = 0.2;  // of workers held out for choosing the round and for the gate
+  uint64_t seed = 1;              // the validation split and the example order
+  bool refit = true;              // after choosing the round, retrain on every worker for that many rounds
+  LatentSearchOptions search;
+  // Called as work advances: stage ("concepts", "search", "train", "validate"), done, total.
+  std::function<void(const std::string& stage, int done, int total)> progress;
+};
+
+struct RoundFigures {
+  int round = 0;
+  int pairs_found = 0;
+  int induced_entries = 0;  // lexicon entries added by that round's epoch
+  ValidationFigures validation;
+};
+
+struct RetrainReport {
+  int dialogs = 0, succeeded = 0, workers = 0, validation_workers = 0;
+  int pairs = 0, pairs_found = 0, contradictions = 0;
+  int label_votes = 0, labelled_predicates = 0, predicates = 0;
+  std::vector<std::string> new_words;                          // new concept predicates
+  std::vector<std::pair<std::string, std::string>> synonyms;   // new word -> neighbour
+  int lexical_entries_before = 0, lexical_entries_after = 0;
+  std::vector<RoundFigures> rounds;
+  int chosen_round = 0;  // 0: the base parser was best (or perception only)
+  ValidationFigures parent, validation;  // on the held-out workers
+  bool promotable = false;
+  double seconds = 0;
+  nlohmann::json ToJson() const;
+};
+
+// Builds the retrained agent; `report` receives the figures. `base` is not
+// changed. Errors: unreadable seed pairs, a lexicon that cannot be copied.
+Result<std::unique_ptr<dialog::AgentModel>> Retrain(const dialog::AgentModel& base,
+                                                    std::shared_ptr<const world::World> world,
+                                                    const Conversations& conversations, const RetrainOptions& options,
+                                                    RetrainReport* report);
+
+// The concept half on its own: votes into `concepts`, new words and synonyms
+// into `lexicon` (ontology constants and entries). Fills the label and
+// vocabulary counts of `report`.
+Status LearnConcepts(const Conversations& conversations, const world::Office& office, parser::Lexicon* lexicon,
+                     perception::ConceptStore* concepts, RetrainReport* report);
+
+}  // namespace gda::learning
+
+#endif  // GDA_AGENT_LEARNING_RETRAINER_H_

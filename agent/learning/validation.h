@@ -1,0 +1,58 @@
+// Validation of a retrained agent on conversations it did not learn from: the
+// first command of each held-out worker's finished dialog, parsed and grounded
+// as the first turn is, scored against the task the worker was shown (full
+// task, action, whether anything grounded); and the concept models' ranking of
+// objects against the held-out workers' majority labels. Workers, not dialogs,
+// are held out, so a worker's habits never help score that worker.
+#ifndef GDA_AGENT_LEARNING_VALIDATION_H_
+#define GDA_AGENT_LEARNING_VALIDATION_H_
+
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "agent/dialog/agent_model.h"
+#include "agent/learning/conversation.h"
+#include "agent/parser/similarity_index.h"
+#include "agent/perception/concept_store.h"
+
+namespace gda::learning {
+
+struct ValidationFigures {
+  int commands = 0;
+  double full_task = 0;  // share of first commands whose top grounded action is exactly the task
+  double action = 0;     // ... whose action is right
+  double parsed = 0;     // ... with any grounded reading
+  std::map<std::string, double> full_task_by_action;  // walk, bring, move
+  int concept_predicates = 0;  // predicates scored (both classes among the held-out labels)
+  double concept_auc = 0.5;    // mean ROC-AUC over them; 0.5 when none
+  nlohmann::json ToJson() const;
+  // True when `other` is better or equal on every figure measured in both.
+  bool NoWorseThan(const ValidationFigures& other) const;
+};
+
+// The workers held out: a stable hash of the worker id (not the order of the
+// data) puts about `share` of them in the validation slice.
+bool IsValidationWorker(const std::string& worker, double share, uint64_t seed);
+void SplitByWorker(const Conversations& all, double share, uint64_t seed, Conversations* train,
+                   Conversations* validation);
+
+// Scores parser + grounding (with `concepts` for perceptual words) on the first
+// command of each dialog in `dialogs` that the agent acted on. The parser's
+// lexicon is used, not copied: the caller must not parse with it concurrently.
+void ScoreCommands(const parser::Lexicon& lexicon, const parser::Weights& weights,
+                   const parser::SimilarityIndex* similarity, const world::Office& office,
+                   const std::vector<int>& items, const perception::ConceptStore& concepts,
+                   const std::vector<FinishedDialog>& dialogs, ValidationFigures* out);
+// Mean ROC-AUC of `concepts` on the majority labels of `votes` (ties left out),
+// over predicates with both classes; sets concept_predicates and concept_auc.
+void ScoreConcepts(const perception::ConceptStore& concepts, const std::vector<ConceptVote>& votes,
+                   ValidationFigures* out);
+// Both, for a whole agent.
+ValidationFigures Validate(const dialog::AgentModel& model, const Conversations& validation);
+
+}  // namespace gda::learning
+
+#endif  // GDA_AGENT_LEARNING_VALIDATION_H_
