@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include "tests/agent/perception/test_world.h"
 
@@ -115,6 +116,61 @@ TEST(ConceptStore, LoadsVersionOneFiles) {
   ASSERT_TRUE(loaded.ok()) << loaded.status().message();
   EXPECT_EQ(loaded->options().weighting, ContextWeighting::kCorrelation);
   EXPECT_TRUE(loaded->Find("yellow")->trained());  // contexts differ: retrained from the labels
+  std::remove(path.c_str());
+}
+
+// Version 2 files (no ridges, vote_target, prior_threshold; kernel written)
+// keep the options they were trained with, not today's defaults, and their
+// stored confidences.
+TEST(ConceptStore, LoadsVersionTwoFilesWithTheOptionsTheyWereTrainedWith) {
+  std::string contexts = "[";
+  for (const ContextFeatures& c : Cache()->contexts()) contexts += (contexts.size() > 1 ? ",\"" : "\"") + c.name + "\"";
+  contexts += "]";
+  std::string path = TempPath("v2.json");
+  std::ofstream(path) << R"({"magic": "gda-concepts", "version": 2,
+    "options": {"classifier": "kernel_ridge", "kernel": "linear", "weighting": "pair_boost",
+                "combination": "average_scores", "weight_power": 1.0, "ridge": 1.0, "class_balanced": true,
+                "score_scale": 3.0, "boost_gain": 2.0, "boost_threshold": 0.8},
+    "contexts": )" + contexts + R"(, "predicates": {"yellow": {"labels": [[4, 1, 0], [0, 0, 1], [5, 1, 0],
+    [3, 0, 1]], "trained": true, "weights": [0.2, 0.2, 0.2, 0.2, 0.2], "confidence": [[6, 0.25], [13, 0.75]]}},
+    "synonyms": {}})";
+  auto loaded = ConceptStore::Load(path, Cache());
+  ASSERT_TRUE(loaded.ok()) << loaded.status().message();
+  const ConceptModelOptions& o = loaded->options();
+  EXPECT_EQ(o.kernel, Kernel::kLinear);
+  EXPECT_TRUE(o.ridges.empty());
+  EXPECT_EQ(o.vote_target, VoteTarget::kMajority);
+  EXPECT_FALSE(o.prior_threshold);
+  EXPECT_EQ(loaded->Confidence("yellow", 13), 0.75);  // restored, not retrained
+  EXPECT_EQ(loaded->Confidence("yellow", 6), 0.25);
+  std::remove(path.c_str());
+}
+
+// Version 3 writes every option; they read back as written.
+TEST(ConceptStore, VersionThreeRoundTripsEveryOption) {
+  ConceptModelOptions o;
+  o.kernel = Kernel::kRbf;
+  o.combination = Combination::kAverageRanks;
+  o.classifier = Classifier::kTrialRidge;
+  o.ridges = {0.5, 2.0};
+  o.vote_target = VoteTarget::kRelativeSoft;
+  o.prior_threshold = false;
+  ConceptStore store(Cache(), o);
+  ASSERT_TRUE(store.AddPredicate("squeaky").ok());
+  const std::string path = TempPath("v3.json");
+  ASSERT_TRUE(store.Save(path).ok());
+  auto loaded = ConceptStore::Load(path, Cache());
+  ASSERT_TRUE(loaded.ok()) << loaded.status().message();
+  const ConceptModelOptions& l = loaded->options();
+  EXPECT_EQ(l.kernel, Kernel::kRbf);
+  EXPECT_EQ(l.combination, Combination::kAverageRanks);
+  EXPECT_EQ(l.classifier, Classifier::kTrialRidge);
+  EXPECT_EQ(l.ridges, o.ridges);
+  EXPECT_EQ(l.vote_target, VoteTarget::kRelativeSoft);
+  EXPECT_FALSE(l.prior_threshold);
+  std::ifstream in(path);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("\"version\":3"), std::string::npos);
   std::remove(path.c_str());
 }
 
