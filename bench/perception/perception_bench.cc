@@ -3,11 +3,11 @@
 // (for our method and the paper's), and the latency of adding one label and
 // retraining a predicate with 24 labelled objects.
 //   perception_bench [--folds K|loo] [--repeats R] [--classifier krr|svm]
-//                    [--kernel rbf|linear] [--weighting pair|corr|auc|kappa|uniform]
+//                    [--kernel mixed|rbf|linear] [--zero-threshold] [--weighting pair|corr|auc|kappa|uniform]
 //                    [--boost GAIN,THRESHOLD] [--power P] [--ridge L] [--unbalanced]
 //                    [--per-dimension] [--contexts a,b] [--table] [--latency-only]
 // The paper's method: --classifier svm --weighting kappa --unbalanced --no-pool
-// --transform none --per-dimension.
+// --transform none --per-dimension --zero-threshold.
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -37,7 +37,9 @@ int main(int argc, char** argv) {
     if (a == "--folds") { std::string v = next(); cv.folds = v == "loo" ? 0 : std::atoi(v.c_str()); }
     else if (a == "--repeats") cv.repeats = std::atoi(next().c_str());
     else if (a == "--classifier") { std::string v = next(); opt.classifier = v == "svm" ? Classifier::kLinearSvm : v == "trial" ? Classifier::kTrialRidge : Classifier::kKernelRidge; }
-    else if (a == "--kernel") opt.kernel = next() == "linear" ? Kernel::kLinear : Kernel::kRbf;
+    else if (a == "--kernel") { std::string v = next(); opt.kernel = v == "linear" ? Kernel::kLinear : v == "rbf" ? Kernel::kRbf : Kernel::kMixed; }
+    else if (a == "--votes-target") { std::string v = next(); opt.vote_target = v == "majority" ? VoteTarget::kMajority : v == "margin" ? VoteTarget::kMargin : VoteTarget::kSoft; }
+    else if (a == "--zero-threshold") opt.prior_threshold = false;
     else if (a == "--weighting") { std::string v = next(); opt.weighting = v == "kappa" ? ContextWeighting::kKappa : v == "uniform" ? ContextWeighting::kUniform : v == "corr" ? ContextWeighting::kCorrelation : v == "pair" ? ContextWeighting::kPairBoost : ContextWeighting::kAuc; }
     else if (a == "--boost") { auto v = Split(next(), ','); opt.boost_gain = std::atof(v.at(0).c_str()); opt.boost_threshold = std::atof(v.at(1).c_str()); }
     else if (a == "--per-dimension") cache_opt.standardize = Standardize::kPerDimension;
