@@ -38,7 +38,7 @@ class EvalPerceptionCommand : public Command {
                                     "(DIR/concepts.json) as they are, without retraining");
     flags.Add("contexts", &contexts_, "comma-separated contexts to use, e.g. look-fc7,lift-haptics (default all)");
     flags.Add("method", &method_, "ours (the defaults, Method::Ours) or paper (linear SVM per context)");
-    flags.Add("cv-folds", &cv_folds_, "instead of --test-labels: K-fold over the objects of --train-labels, "
+    flags.Add("cv-folds", &cv_folds_, "instead of --test-labels: K-fold over the objects of --train-labels (of --score-labels when given), "
                                       "or loo (leave-one-object-out, AUC over pooled held-out confidences)");
     flags.Add("cv-test-objects", &cv_test_objects_, "instead of --cv-folds: each repeat is one random split "
                                                     "holding out N objects (8: train 16, test 8)");
