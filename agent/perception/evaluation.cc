@@ -345,21 +345,6 @@ EvaluationReport CrossValidate(const ContextCache& cache, const LabelSet& train_
   return finished;
 }
 
-std::vector<ConceptModelOptions> PairBoostCandidates(const ConceptModelOptions& base) {
-  std::vector<ConceptModelOptions> out;
-  ConceptModelOptions o = base;
-  o.weighting = ContextWeighting::kPairBoost;
-  o.boost_gain = 0;
-  out.push_back(o);
-  for (double gain : {2.0, 5.0, 20.0})
-    for (double threshold : {0.8, 0.9}) {
-      o.boost_gain = gain;
-      o.boost_threshold = threshold;
-      out.push_back(o);
-    }
-  return out;
-}
-
 std::vector<Candidate> SelectionCandidates(const ConceptModelOptions& base) {
   std::vector<Candidate> out;
   auto add = [&](Combination comb, Kernel kernel, Classifier classifier, double gain, int ridge) {

@@ -112,8 +112,6 @@ struct Candidate {
 // (uniform or leave-pair-out boost), combination (clamped scores or ranks), one
 // ridge or an ensemble over ridges, and how votes become targets.
 std::vector<Candidate> SelectionCandidates(const ConceptModelOptions& base);
-// The old grid: kPairBoost with gain 0 (uniform weights), 2, 5 and 20, thresholds 0.8 and 0.9.
-std::vector<ConceptModelOptions> PairBoostCandidates(const ConceptModelOptions& base);
 // The candidate with the best mean AUC by `cv` over the objects of
 // `test_labels`; index into `candidates`; its AUC in *auc when non-null.
 int SelectByCrossValidation(const ContextCache& cache, const LabelSet& train_labels, const LabelSet& test_labels,
