@@ -106,7 +106,9 @@ Status ConceptStore::AddLabels(const LabelSet& labels) {
     }
     touched.insert(Canonical(word));
   }
-  for (const std::string& word : touched) models_[word].Train(*cache_, options_);
+  std::vector<ConceptModel*> models;
+  for (const std::string& word : touched) models.push_back(&models_[word]);
+  TrainMany(models, /*threads=*/0);
   return Status::Ok();
 }
 

@@ -52,8 +52,8 @@ class ConceptStore {
   // retrains that predicate (about 1 ms with 24 labelled objects). Errors: word
   // unknown (NotFound), object unknown (InvalidArgument).
   Status AddLabel(const std::string& word, int oidx, bool applies, bool retrain = true);
-  // Adds every vote of `labels` (creating predicates as needed) and retrains
-  // the predicates they touch.
+  // Adds every vote of `labels` to the store's (creating predicates as needed)
+  // and retrains the predicates they touch, one thread per core.
   Status AddLabels(const LabelSet& labels);
   // The retrain job's call: for every predicate of `votes` (creating it if
   // new; a synonym's votes go to its predicate, summed with the predicate's
