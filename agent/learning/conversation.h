@@ -33,6 +33,7 @@ struct ConceptVote {
   int oidx = -1;
   bool applies = false;
   std::string worker;
+  std::string phase;
 };
 
 struct SynonymyVote {
@@ -40,6 +41,7 @@ struct SynonymyVote {
   std::string neighbour;
   bool same = false;
   std::string worker;
+  std::string phase;
 };
 
 struct Conversations {

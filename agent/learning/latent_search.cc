@@ -89,7 +89,9 @@ class Searcher {
         break;
       }
     }
-    if (!best && o.construct) best = Construct(pair, pr, o);
+    using A = LatentSearchOptions::Assemble;
+    if (!best && (o.construct == A::kAll || (o.construct == A::kAnswers && pair.category == "NP")))
+      best = Construct(pair, pr, o);
     if (best && constructed) *constructed = !found_by_parse_;
     return best;
   }

@@ -32,7 +32,8 @@ struct LatentSearchOptions {
   // When no parse grounds to the denotation, assemble a gold form from it
   // (arguments from the chart's sub-spans, people's constants, rooms by owner
   // or type) and leave the words in between to lexicon induction.
-  bool construct = true;
+  enum class Assemble { kNone, kAnswers, kAll };  // for no pair, role answers only, or commands too
+  Assemble construct = Assemble::kAll;
 };
 
 struct LatentSearchStats {

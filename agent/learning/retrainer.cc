@@ -16,6 +16,24 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// English closed-class words (pronouns, determiners, prepositions, auxiliaries,
+// conjunctions, a few interjections): never names of properties of things,
+// whatever a hurried worker answered when asked whether 'your' means 'can'.
+bool ClosedClass(const std::string& w) {
+  static const std::set<std::string> kWords = {
+      "a", "an", "the", "this", "that", "these", "those", "it", "its", "i", "me", "my", "you", "your", "yours",
+      "he", "him", "his", "she", "her", "we", "us", "our", "they", "them", "their", "what", "which", "who", "whom",
+      "whose", "where", "when", "why", "how", "is", "are", "was", "were", "be", "been", "being", "am", "do", "does",
+      "did", "dont", "doesnt", "didnt", "have", "has", "had", "will", "would", "shall", "should", "could",
+      "may", "might", "must", "want", "wants", "wish", "going", "go", "get", "and", "or", "but", "nor", "so", "if",
+      "then", "than", "to", "of", "in", "on", "at", "by", "for", "from", "with", "into", "onto", "over", "under",
+      "beside", "near", "next", "about", "above", "below", "between", "through", "any", "anywhere", "some",
+      "another", "other", "all", "each", "every", "no", "not", "yes", "ok", "okay", "hi", "hello", "please",
+      "thanks", "looks", "look", "like", "immediately", "there", "here", "now", "just", "very", "also", "too",
+      "la", "x"};
+  return w.size() < 3 || kWords.count(w) > 0;
+}
+
 Result<parser::ParserModel> Copy(const parser::ParserModel& m) {
   auto lexicon = m.lexicon->Clone();
   if (!lexicon.ok()) return lexicon.status();
@@ -148,7 +166,8 @@ nlohmann::json RetrainReport::ToJson() const {
 }
 
 Status LearnConcepts(const Conversations& conversations, const world::Office& office, parser::Lexicon* lexicon,
-                     perception::ConceptStore* concepts, RetrainReport* report) {
+                     perception::ConceptStore* concepts, RetrainReport* report,
+                     const std::set<std::string>& skip_phases) {
   auto kb = grounding::KnowledgeBase::Build(office, lexicon->ontology());
   if (!kb.ok()) return kb.status();
   const std::set<std::string> names = dialog::NameWords(office);
@@ -161,11 +180,16 @@ Status LearnConcepts(const Conversations& conversations, const world::Office& of
     return Status::Ok();
   };
   // Synonymy by vote: more yes than no makes the new word share its neighbour's meaning.
-  std::map<std::pair<std::string, std::string>, int> margin;
-  for (const SynonymyVote& v : conversations.synonymy) margin[{v.new_word, v.neighbour}] += v.same ? 1 : -1;
-  for (const auto& [key, m] : margin) {
+  // One careless yes is common (workers agreed that 'green' means 'color'): two are needed.
+  std::map<std::pair<std::string, std::string>, std::pair<int, int>> votes;  // yes, no
+  for (const SynonymyVote& v : conversations.synonymy) {
+    if (skip_phases.count(v.phase)) continue;
+    auto& [yes, no] = votes[{v.new_word, v.neighbour}];
+    ++(v.same ? yes : no);
+  }
+  for (const auto& [key, count] : votes) {
     const auto& [word, neighbour] = key;
-    if (m <= 0 || concepts->Has(word) || names.count(word)) continue;
+    if (count.first < 2 || count.first <= count.second || concepts->Has(word) || names.count(word) || ClosedClass(word)) continue;
     const std::string of = concepts->Canonical(neighbour);
     if (of.empty() || !concepts->AddSynonym(word, of).ok()) continue;
     GDA_RETURN_IF_ERROR(add_lines(dialog::SynonymEntryLines(word, neighbour, *lexicon, *kb)));
@@ -176,7 +200,9 @@ Status LearnConcepts(const Conversations& conversations, const world::Office& of
   auto type = lexicon->ontology().types().Parse("<i,t>");
   if (!type.ok()) return type.status();
   for (const ConceptVote& v : conversations.labels) {
+    if (skip_phases.count(v.phase)) continue;
     if (!concepts->Has(v.predicate)) {
+      if (names.count(v.predicate) || ClosedClass(v.predicate)) continue;
       if (!lexicon->ontology().Find(v.predicate)) {
         auto added = lexicon->ontology().Add(v.predicate, *type, false);
         if (!added.ok()) continue;  // not a word the ontology can hold
@@ -221,8 +247,8 @@ Result<std::unique_ptr<dialog::AgentModel>> Retrain(const dialog::AgentModel& ba
     std::lock_guard<std::mutex> lock(base.parse_mutex());
     GDA_ASSIGN_OR_RETURN(held_out, base.CopyParserModel());
   }
-  RetrainReport scratch;
-  GDA_RETURN_IF_ERROR(LearnConcepts(train, world->office(), held_out.lexicon.get(), &held_out_concepts, &scratch));
+  GDA_RETURN_IF_ERROR(LearnConcepts(train, world->office(), held_out.lexicon.get(), &held_out_concepts, &r,
+                                    options.labels_already_learnt));
 
   RoundRunner runner;
   runner.world = world.get();
@@ -233,6 +259,10 @@ Result<std::unique_ptr<dialog::AgentModel>> Retrain(const dialog::AgentModel& ba
 
   PairInductionStats pair_stats;
   std::vector<GroundedPair> train_pairs = InducePairs(train.dialogs, &pair_stats);
+  r.dialogs = pair_stats.dialogs;
+  r.succeeded = pair_stats.succeeded;
+  r.pairs = pair_stats.pairs;
+  r.contradictions = pair_stats.contradictions;
   parser::ParserModel best;
   int best_round = 0, last_found = 0;
   if (options.parser) {
@@ -240,51 +270,45 @@ Result<std::unique_ptr<dialog::AgentModel>> Retrain(const dialog::AgentModel& ba
     GDA_RETURN_IF_ERROR(runner.Run(options.epochs, train_pairs, &validation.dialogs, &held_out, &r.rounds, &best,
                                    &best_round, &last_found));
     r.chosen_round = best_round;
+    r.pairs_found = best_round > 0 ? r.rounds[best_round].pairs_found : 0;
   } else {
     best = std::move(held_out);
   }
-  auto held_out_agent = dialog::AgentModel::FromParts(world, std::move(best), held_out_concepts, base.config(),
-                                                      runner.vectors != nullptr);
-  if (!held_out_agent.ok()) return held_out_agent.status();
-  r.validation = Validate(**held_out_agent, validation);
-  r.promotable = r.validation.NoWorseThan(r.parent);
-
-  // The snapshot: every worker's conversations, the chosen number of rounds.
-  if (options.progress) options.progress("concepts", 0, 1);
-  parser::ParserModel final_model;
-  perception::ConceptStore final_concepts = base.concepts();
-  {
-    std::lock_guard<std::mutex> lock(base.parse_mutex());
-    GDA_ASSIGN_OR_RETURN(final_model, base.CopyParserModel());
-  }
-  GDA_RETURN_IF_ERROR(LearnConcepts(conversations, world->office(), final_model.lexicon.get(), &final_concepts, &r));
-  PairInductionStats all_stats;
-  std::vector<GroundedPair> all_pairs = InducePairs(conversations.dialogs, &all_stats);
-  r.dialogs = all_stats.dialogs;
-  r.succeeded = all_stats.succeeded;
-  r.pairs = all_stats.pairs;
-  r.contradictions = all_stats.contradictions;
-  std::unique_ptr<dialog::AgentModel> out;
-  if (!options.parser || best_round == 0) {
-    r.pairs_found = options.parser ? (r.rounds.empty() ? 0 : r.rounds.front().pairs_found) : 0;
-  } else if (options.refit && options.validation_share > 0) {
-    runner.concepts = &final_concepts;
-    std::vector<RoundFigures> refit_rounds;
-    parser::ParserModel unused;
-    int unused_round = 0;
-    GDA_RETURN_IF_ERROR(runner.Run(best_round, all_pairs, nullptr, &final_model, &refit_rounds, &unused,
-                                   &unused_round, &last_found));
-    r.pairs_found = last_found;
-  } else {
-    // No refit: the held-out model's parser with every worker's concepts.
-    auto held = (*held_out_agent)->CopyParserModel();
-    if (!held.ok()) return held.status();
-    final_model = std::move(*held);
-    r.pairs_found = last_found;
-  }
-  auto agent = dialog::AgentModel::FromParts(world, std::move(final_model), std::move(final_concepts), base.config(),
+  auto agent = dialog::AgentModel::FromParts(world, std::move(best), held_out_concepts, base.config(),
                                              runner.vectors != nullptr);
   if (!agent.ok()) return agent.status();
+  r.validation = Validate(**agent, validation);
+  r.promotable = r.validation.NoWorseThan(r.parent);
+
+  if (options.refit && options.validation_share > 0) {
+    // Every worker's conversations, the chosen number of rounds; not validated.
+    RetrainReport all;
+    parser::ParserModel final_model;
+    perception::ConceptStore final_concepts = base.concepts();
+    {
+      std::lock_guard<std::mutex> lock(base.parse_mutex());
+      GDA_ASSIGN_OR_RETURN(final_model, base.CopyParserModel());
+    }
+    GDA_RETURN_IF_ERROR(LearnConcepts(conversations, world->office(), final_model.lexicon.get(), &final_concepts,
+                                      &all, options.labels_already_learnt));
+    if (options.parser && best_round > 0) {
+      runner.concepts = &final_concepts;
+      std::vector<RoundFigures> refit_rounds;
+      parser::ParserModel unused;
+      int unused_round = 0;
+      GDA_RETURN_IF_ERROR(runner.Run(best_round, InducePairs(conversations.dialogs, nullptr), nullptr, &final_model,
+                                     &refit_rounds, &unused, &unused_round, &last_found));
+    }
+    auto refit = dialog::AgentModel::FromParts(world, std::move(final_model), std::move(final_concepts),
+                                               base.config(), runner.vectors != nullptr);
+    if (!refit.ok()) return refit.status();
+    agent = std::move(refit);
+    r.label_votes = all.label_votes;
+    r.labelled_predicates = all.labelled_predicates;
+    r.predicates = all.predicates;
+    r.new_words = all.new_words;
+    r.synonyms = all.synonyms;
+  }
   r.lexical_entries_after = static_cast<int>((*agent)->lexicon().entries().size());
   r.seconds = std::chrono::duration<double>(Clock::now() - start).count();
   return std::move(*agent);

@@ -5,13 +5,16 @@
 // only, the paper's Trained*) rounds alternate a latent-parse search over the
 // induced utterance / denotation pairs with one perceptron epoch (lexicon
 // induction on) over the seed pairs plus the pairs that found a parse; the
-// round kept is the one best on a validation slice held out by worker.
+// round kept is the one best on a validation slice held out by worker. The
+// agent returned is the one validated (learnt from the other workers) unless
+// a refit on every worker is asked for.
 #ifndef GDA_AGENT_LEARNING_RETRAINER_H_
 #define GDA_AGENT_LEARNING_RETRAINER_H_
 
 #include <functional>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -28,7 +31,14 @@ struct RetrainOptions {
   int epochs = 10;                // rounds of search + one perceptron epoch
   double validation_share = 0.2;  // of workers held out for choosing the round and for the gate
   uint64_t seed = 1;              // the validation split and the example order
-  bool refit = true;              // after choosing the round, retrain on every worker for that many rounds
+  // After choosing the round, retrain on every worker for that many rounds.
+  // Off by default: a refit is never validated, and one perceptron epoch over
+  // other data can end far from the model that was.
+  bool refit = false;
+  // Phases whose concept votes the base snapshot already holds (its own
+  // ancestry): their votes are not counted twice; their dialogs still give
+  // parser pairs.
+  std::set<std::string> labels_already_learnt;
   LatentSearchOptions search;
   // Called as work advances: stage ("concepts", "search", "train", "validate"), done, total.
   std::function<void(const std::string& stage, int done, int total)> progress;
@@ -67,7 +77,8 @@ Result<std::unique_ptr<dialog::AgentModel>> Retrain(const dialog::AgentModel& ba
 // into `lexicon` (ontology constants and entries). Fills the label and
 // vocabulary counts of `report`.
 Status LearnConcepts(const Conversations& conversations, const world::Office& office, parser::Lexicon* lexicon,
-                     perception::ConceptStore* concepts, RetrainReport* report);
+                     perception::ConceptStore* concepts, RetrainReport* report,
+                     const std::set<std::string>& skip_phases = {});
 
 }  // namespace gda::learning
 

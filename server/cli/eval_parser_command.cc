@@ -5,7 +5,12 @@
 #include <chrono>
 #include <iostream>
 
+#include <sstream>
+
 #include "agent/dialog/command_eval.h"
+#include "agent/learning/validation.h"
+#include "server/cli/store_flags.h"
+#include "server/store/conversation_tables.h"
 #include "agent/dialog/understanding.h"
 #include "agent/perception/label_set.h"
 #include "server/cli/agent_flags.h"
@@ -18,11 +23,17 @@ class EvalParserCommand : public Command {
  public:
   std::string Name() const override { return "eval-parser"; }
   std::string Synopsis() const override {
-    return "gda eval-parser --pairs FILE.jsonl [--model DIR] [--labels FILE] [--k N] [--json]";
+    return "gda eval-parser (--pairs FILE.jsonl | --data-dir D --from PHASE[,...] [--held-out SHARE]) [--model DIR] "
+           "[--labels FILE] [--k N] [--json]";
   }
   std::string Summary() const override { return "score parse + ground of study commands against their tasks"; }
   void DefineFlags(FlagSet& flags) override {
     flags.Add("pairs", &pairs_path_, "study commands, one JSON object a line (task, command, role_answers)");
+    store_.Define(flags);
+    flags.Add("from", &from_, "instead of --pairs: the finished dialogs of these phases in the store (first commands)");
+    flags.Add("held-out", &held_out_,
+              "with --from: only the workers gda retrain holds out with this --validation-share (0: all workers)");
+    flags.Add("seed", &seed_, "with --held-out: the seed of the worker split (gda retrain --seed)");
     flags.Add("labels", &labels_path_, "oidx,predicate,label CSV the concept models are trained on first");
     flags.Add("k", &k_, "parses grounded per utterance");
     flags.Add("json", &json_, "print only the JSON summary (pretty)");
@@ -30,8 +41,9 @@ class EvalParserCommand : public Command {
     agent_.Define(flags);
   }
   int Run() override {
-    if (pairs_path_.empty()) return Fail(Status::InvalidArgument("give --pairs FILE.jsonl"));
-    auto pairs = dialog::LoadCommandPairs(pairs_path_);
+    if (pairs_path_.empty() == from_.empty())
+      return Fail(Status::InvalidArgument("give --pairs FILE.jsonl or --data-dir D --from PHASES"));
+    auto pairs = pairs_path_.empty() ? PairsFromStore() : dialog::LoadCommandPairs(pairs_path_);
     if (!pairs.ok()) return Fail(pairs.status());
     auto model = agent_.Load();
     if (!model.ok()) return 1;
@@ -63,7 +75,8 @@ class EvalParserCommand : public Command {
       }
     }
     nlohmann::json summary = eval.ToJson();
-    summary["pairs"] = pairs_path_;
+    summary["pairs"] = pairs_path_.empty() ? "store:" + from_ : pairs_path_;
+    if (!from_.empty()) summary["held_out"] = held_out_;
     summary["model"] = agent_.model_dir.empty() ? "initial" : agent_.model_dir;
     summary["labels"] = labels_path_;
     if (json_) {
@@ -75,6 +88,25 @@ class EvalParserCommand : public Command {
   }
 
  private:
+  // The first command (and the role answers) of each finished dialog of the
+  // phases, with the task the worker was shown as the truth.
+  Result<std::vector<dialog::CommandPair>> PairsFromStore() const {
+    std::vector<std::string> phases;
+    std::stringstream in(from_);
+    for (std::string p; std::getline(in, p, ',');)
+      if (!p.empty()) phases.push_back(p);
+    auto db = store_.Open();
+    if (!db.ok()) return db.status();
+    auto conv = store::LoadConversations(**db, {phases, false});
+    if (!conv.ok()) return conv.status();
+    std::vector<dialog::CommandPair> out;
+    for (const learning::FinishedDialog& d : conv->dialogs) {
+      if (!d.performed || d.commands.empty()) continue;
+      if (held_out_ > 0 && !learning::IsValidationWorker(d.worker, held_out_, static_cast<uint64_t>(seed_))) continue;
+      out.push_back({d.drawn, d.commands.front(), {d.commands.begin() + 1, d.commands.end()}, d.role_answers});
+    }
+    return out;
+  }
   static std::string Values(const dialog::TaskValues& v) {
     std::string out;
     for (const auto& [role, value] : v) out += std::string(out.empty() ? "" : " ") + dialog::RoleName(role) + "=" + value;
@@ -89,7 +121,10 @@ class EvalParserCommand : public Command {
     return 1;
   }
 
-  std::string pairs_path_, labels_path_;
+  std::string pairs_path_, labels_path_, from_;
+  double held_out_ = 0;
+  int seed_ = 1;
+  StoreFlags store_;
   int k_ = 5;
   bool json_ = false, verbose_ = false;
   AgentFlags agent_;

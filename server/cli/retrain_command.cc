@@ -9,6 +9,8 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <set>
 #include <iostream>
 #include <sstream>
 
@@ -63,7 +65,9 @@ class RetrainCommand : public Command {
     flags.Add("validation-share", &options_.validation_share,
               "share of workers held out to choose the round and gate promotion (0..0.5)");
     flags.Add("seed", &seed_, "seed of the worker split and example order");
-    flags.Add("refit", &options_.refit, "retrain on every worker for the chosen rounds (--no-refit: keep the held-out one)");
+    flags.Add("refit", &options_.refit, "retrain on every worker for the chosen rounds (unvalidated); default: keep the validated parser");
+    flags.Add("assemble", &assemble_,
+              "when no parse grounds to a pair's task, assemble a form for: none, answers (role answers), all");
     flags.Add("include-pilot", &include_pilot_, "learn from pilot (standalone) assignments too");
     flags.Add("json", &json_, "print only the final JSON line");
     agent_.world.Define(flags);
@@ -81,6 +85,11 @@ class RetrainCommand : public Command {
     if (std::filesystem::exists(out_, ec) && !std::filesystem::is_empty(out_, ec))
       return Fail(out_ + " exists and is not empty; snapshots are immutable, choose a new --out");
     options_.parser = what_ == "all";
+    using A = learning::LatentSearchOptions::Assemble;
+    if (assemble_ == "none") options_.search.construct = A::kNone;
+    else if (assemble_ == "answers") options_.search.construct = A::kAnswers;
+    else if (assemble_ == "all") options_.search.construct = A::kAll;
+    else return Fail("--assemble must be none, answers or all");
     options_.seed = static_cast<uint64_t>(seed_);
     if (!json_) options_.progress = ProgressLine;
 
@@ -89,7 +98,17 @@ class RetrainCommand : public Command {
     auto conversations = store::LoadConversations(**db, {phases, include_pilot_});
     if (!conversations.ok()) return Fail(conversations.status().message());
 
-    if (base_ != "seed") agent_.model_dir = base_;
+    // Phases the base (and its ancestors) already learnt concept votes from.
+    std::set<std::string> learnt;
+    if (base_ != "seed") {
+      agent_.model_dir = base_;
+      std::ifstream in(base_ + "/manifest.json");
+      nlohmann::json manifest = nlohmann::json::parse(in, nullptr, false);
+      if (!manifest.is_discarded() && manifest.contains("retrain") && manifest["retrain"].contains("phases_learnt"))
+        for (const auto& p : manifest["retrain"]["phases_learnt"])
+          if (p.is_string()) learnt.insert(p.get<std::string>());
+    }
+    options_.labels_already_learnt = learnt;
     auto base = agent_.Load();
     if (!base.ok()) return Fail(base.status().message());
     auto world = agent_.world.Load();
@@ -105,6 +124,10 @@ class RetrainCommand : public Command {
     record["parent"] = (*base)->id();
     record["parent_dir"] = base_;
     record["phases"] = phases;
+    std::set<std::string> all_learnt = learnt;
+    all_learnt.insert(phases.begin(), phases.end());
+    record["phases_learnt"] = all_learnt;
+    record["labels_skipped_from"] = learnt;
     record["what"] = what_;
     record["label_votes_in_store"] = conversations->labels.size();
     nlohmann::json extra = {{"parent", (*base)->id()}, {"promotable", report.promotable}, {"retrain", record}};
@@ -145,7 +168,7 @@ class RetrainCommand : public Command {
 
   StoreFlags store_;
   AgentFlags agent_;
-  std::string from_, base_, out_, what_ = "all";
+  std::string from_, base_, out_, what_ = "all", assemble_ = "all";
   int seed_ = 1;
   bool include_pilot_ = false, json_ = false;
   learning::RetrainOptions options_;

@@ -70,22 +70,23 @@ Result<learning::Conversations> LoadConversations(Database& db, const Conversati
   const std::string from =
       " JOIN turns t ON t.id = x.turn JOIN dialogs d ON d.id = t.dialog JOIN assignments a ON a.id = d.assignment";
   {
-    auto st = db.Prepare("SELECT x.predicate, x.oidx, x.label, a.worker_id FROM concept_labels x" + from +
+    auto st = db.Prepare("SELECT x.predicate, x.oidx, x.label, a.worker_id, a.phase FROM concept_labels x" + from +
                          Where(query) + " ORDER BY x.id");
     if (!st.ok()) return st.status();
     BindPhases(*st, query);
     while (st->Step())
       out.labels.push_back({st->ColumnText(0), static_cast<int>(st->ColumnInt(1)), st->ColumnInt(2) != 0,
-                            st->ColumnText(3)});
+                            st->ColumnText(3), st->ColumnText(4)});
     if (!st->status().ok()) return st->status();
   }
   {
-    auto st = db.Prepare("SELECT x.new_word, x.neighbor, x.answer, a.worker_id FROM synonymy_answers x" + from +
+    auto st = db.Prepare("SELECT x.new_word, x.neighbor, x.answer, a.worker_id, a.phase FROM synonymy_answers x" + from +
                          Where(query) + " ORDER BY x.id");
     if (!st.ok()) return st.status();
     BindPhases(*st, query);
     while (st->Step())
-      out.synonymy.push_back({st->ColumnText(0), st->ColumnText(1), st->ColumnInt(2) != 0, st->ColumnText(3)});
+      out.synonymy.push_back(
+          {st->ColumnText(0), st->ColumnText(1), st->ColumnInt(2) != 0, st->ColumnText(3), st->ColumnText(4)});
     if (!st->status().ok()) return st->status();
   }
   return out;
