@@ -121,7 +121,8 @@ struct RoundRunner {
       if (validation) {
         if (options->progress) options->progress("validate", round - 1, rounds);
         rf.validation = Score(*model, *validation);
-        if (Better(rf.validation, best_figures)) {
+        // With nobody held out there is nothing to choose by: the last round is kept.
+        if (Better(rf.validation, best_figures) || rf.validation.commands == 0) {
           best_figures = rf.validation;
           GDA_ASSIGN_OR_RETURN(*best, Copy(*model));
           *best_round = round;

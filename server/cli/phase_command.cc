@@ -1,6 +1,8 @@
 // `gda phase create|open|close|list`: the researchers' phases. A phase binds
 // the agent snapshot(s) it serves (one per condition; a worker is assigned one
 // at random), the task split, the nearby objects and the HIT shape.
+#include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -31,6 +33,7 @@ class PhaseCommand : public Command {
     flags.Add("max-turns", &phase_.max_turns, "worker turns before 'end task' is offered");
     flags.Add("allow-repeat-workers", &allow_repeat_, "do not turn away workers of earlier assignments");
     flags.Add("json", &json_, "list: print JSON");
+    flags.Add("force", &force_, "serve a snapshot that its retraining marked not promotable (worse than its parent)");
     store_.Define(flags);
   }
 
@@ -63,6 +66,11 @@ class PhaseCommand : public Command {
       phase_.conditions.push_back({c.substr(0, eq), c.substr(eq + 1)});
     }
     if (phase_.conditions.empty()) phase_.conditions.push_back({"default", snapshot_});
+    for (auto& condition : phase_.conditions) {
+      auto id = AdmitSnapshot(condition.snapshot);
+      if (!id.ok()) return Fail(id.status());
+      condition.snapshot = *id;
+    }
     Status s = store::InsertPhase(d, phase_);
     if (!s.ok()) return Fail(s);
     std::cout << "phase " << name_ << ": created (" << phase_.shape << ", split " << phase_.split << ", "
@@ -71,6 +79,35 @@ class PhaseCommand : public Command {
   }
 
  private:
+  // A condition's snapshot: "seed", an id under DATA_DIR/snapshots, or a
+  // snapshot folder (gda retrain --out), which is checked, refused when its
+  // retraining marked it not promotable (unless --force), and copied to
+  // DATA_DIR/snapshots/<id>. Returns the id the phase records.
+  Result<std::string> AdmitSnapshot(const std::string& value) const {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    if (value == "seed" || !fs::is_directory(value, ec)) return value;
+    std::ifstream in(value + "/manifest.json");
+    nlohmann::json manifest = nlohmann::json::parse(in, nullptr, false);
+    if (manifest.is_discarded() || !manifest.is_object() || !manifest.contains("id") || !manifest["id"].is_string())
+      return Status::InvalidArgument(value + ": not an agent snapshot (no readable manifest.json with an id)");
+    const std::string id = manifest["id"].get<std::string>();
+    if (manifest.value("promotable", true) == false && !force_)
+      return Status::InvalidArgument(value + " (" + id +
+                                        ") is marked not promotable: its validation figures are worse than its "
+                                        "parent's (see manifest.json retrain.validation); pass --force to serve it");
+    const fs::path dest = fs::path(store_.data_dir) / "snapshots" / id;
+    if (fs::exists(dest / "manifest.json", ec)) return id;  // content-addressed: already there
+    fs::create_directories(dest.parent_path(), ec);
+    const fs::path tmp = dest.string() + ".tmp";
+    fs::remove_all(tmp, ec);
+    fs::copy(value, tmp, fs::copy_options::recursive, ec);
+    if (ec) return Status::IoError("copying " + value + " to " + tmp.string() + ": " + ec.message());
+    fs::rename(tmp, dest, ec);
+    if (ec) return Status::IoError("installing " + dest.string() + ": " + ec.message());
+    return id;
+  }
+
   int List(store::Database& d) {
     auto phases = store::ListPhases(d);
     if (!phases.ok()) return Fail(phases.status());
@@ -95,6 +132,7 @@ class PhaseCommand : public Command {
 
   std::string action_, name_, snapshot_ = "seed", nearby_ = "10,3,27,7,18,2,20,17";
   std::vector<std::string> conditions_;
+  bool force_ = false;
   bool allow_repeat_ = false, json_ = false;
   store::PhaseRow phase_;
   StoreFlags store_;

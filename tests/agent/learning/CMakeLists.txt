@@ -2,6 +2,7 @@
 add_executable(gda_learning_tests
   latent_search_test.cc
   pair_induction_test.cc
+  retrainer_test.cc
   study_log_test.cc
 )
 target_link_libraries(gda_learning_tests PRIVATE gda_learning GTest::gtest_main)

@@ -13,3 +13,5 @@ add_test(NAME cli.similar COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/similar_command_te
 set_tests_properties(cli.similar PROPERTIES LABELS unit TIMEOUT 60)
 add_test(NAME cli.import_study COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/import_study_command_test.sh $<TARGET_FILE:gda>)
 set_tests_properties(cli.import_study PROPERTIES LABELS db TIMEOUT 60)
+add_test(NAME cli.retrain COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/retrain_command_test.sh $<TARGET_FILE:gda>)
+set_tests_properties(cli.retrain PROPERTIES LABELS db TIMEOUT 120)

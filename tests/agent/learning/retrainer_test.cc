@@ -1,0 +1,140 @@
+#include "agent/learning/retrainer.h"
+
+#include <gtest/gtest.h>
+
+#include "agent/dialog/command_eval.h"
+#include "agent/dialog/understanding.h"
+#include "tests/agent/learning/learning_fixtures.h"
+
+namespace gda::learning {
+namespace {
+
+using dialog::Role;
+
+// The top grounded action of `utterance` under `m`, as eval-parser scores it.
+dialog::TaskValues TopTask(const dialog::AgentModel& m, const std::string& utterance) {
+  std::lock_guard<std::mutex> lock(m.parse_mutex());
+  grounding::Grounder grounder(&m.kb(), &m.lexicon().ontology(), grounding::GroundingOptions{m.config().items},
+                               [&m](const std::string& p, int o) { return m.concepts().Confidence(p, o); });
+  return dialog::TopAction(dialog::Understand(m.parser(), grounder, m.kb(), utterance, {}));
+}
+
+// Real votes of the fold0 workers (user_data/5a346f101ed71.json and others):
+// 'yellow' for 2 (yes) and 10, 3, 27 (no); 'can' likewise; a careless synonym.
+void AddRealVotes(Conversations* c) {
+  const std::vector<std::tuple<const char*, int, bool, const char*>> votes = {
+      {"yellow", 2, true, "a"},    {"yellow", 2, true, "b"},  {"yellow", 10, false, "a"}, {"yellow", 3, false, "b"},
+      {"yellow", 27, false, "a"},  {"can", 2, true, "a"},     {"can", 10, true, "b"},     {"can", 3, false, "a"},
+      {"can", 27, false, "b"},     {"shiny", 2, true, "a"},   {"shiny", 3, false, "a"},   {"shiny", 10, true, "b"},
+      {"shiny", 27, false, "b"}};
+  for (const auto& [p, o, y, w] : votes) c->labels.push_back({p, o, y, w, "fold0"});
+  c->synonymy.push_back({"tin", "metallic", true, "a", "fold0"});
+  c->synonymy.push_back({"tin", "metallic", true, "b", "fold0"});
+  c->synonymy.push_back({"your", "can", true, "a", "fold0"});  // closed-class: never a concept word
+  c->synonymy.push_back({"your", "can", true, "b", "fold0"});
+}
+
+RetrainOptions QuickOptions() {
+  RetrainOptions o;
+  o.epochs = 2;
+  o.validation_share = 0;  // the sample is small; every worker is learnt from
+  o.search.threads = 2;
+  return o;
+}
+
+TEST(Retrain, LearnsToParseRealCommandsTheInitialAgentMissed) {
+  Conversations c = SampleConversations();
+  AddRealVotes(&c);
+  RetrainReport report;
+  auto trained = Retrain(InitialAgent(), TestWorld(), c, QuickOptions(), &report);
+  ASSERT_TRUE(trained.ok()) << trained.status().message();
+  EXPECT_EQ(report.chosen_round, 2);
+  EXPECT_GT(report.pairs_found, 20);
+  EXPECT_GT(report.lexical_entries_after, report.lexical_entries_before);
+
+  int initial_right = 0, trained_right = 0;
+  std::vector<std::string> learnt;
+  for (const FinishedDialog& d : c.dialogs) {
+    if (!d.Succeeded()) continue;
+    const bool before = TopTask(InitialAgent(), d.commands.front()) == d.drawn;
+    const bool after = TopTask(**trained, d.commands.front()) == d.drawn;
+    initial_right += before;
+    trained_right += after;
+    if (after && !before) learnt.push_back(d.commands.front());
+  }
+  EXPECT_GT(trained_right, initial_right);
+  // A worker's delivery command the seed lexicon could not ground to its task.
+  EXPECT_NE(std::find(learnt.begin(), learnt.end(), "take the jar to dr heidi hughes"), learnt.end())
+      << "learnt " << learnt.size() << " commands";
+  // The base agent is untouched.
+  EXPECT_EQ(InitialAgent().lexicon().entries().size(), static_cast<size_t>(report.lexical_entries_before));
+}
+
+TEST(Retrain, VotesBecomeConceptsAndCarelessSynonymsAreRefused) {
+  Conversations c = SampleConversations();
+  AddRealVotes(&c);
+  RetrainOptions o = QuickOptions();
+  o.parser = false;  // Trained*: concepts only
+  RetrainReport report;
+  auto trained = Retrain(InitialAgent(), TestWorld(), c, o, &report);
+  ASSERT_TRUE(trained.ok()) << trained.status().message();
+  const perception::ConceptStore& concepts = (*trained)->concepts();
+  // A labelled object takes its votes: two yes votes for 2, one no for 10.
+  EXPECT_GT(concepts.Confidence("yellow", 2), 0.6);
+  EXPECT_LT(concepts.Confidence("yellow", 10), 0.4);
+  ASSERT_TRUE(concepts.Has("shiny")) << "a new word becomes a predicate";
+  EXPECT_EQ(report.new_words, std::vector<std::string>{"shiny"});
+  EXPECT_TRUE((*trained)->lexicon().HasWord("shiny"));
+  EXPECT_EQ(concepts.Canonical("tin"), "metallic");
+  EXPECT_FALSE(concepts.Has("your"));
+  EXPECT_FALSE((*trained)->lexicon().HasWord("your"));
+  EXPECT_EQ(report.chosen_round, 0);
+  EXPECT_TRUE(report.rounds.empty()) << "perception only: no parser rounds";
+}
+
+TEST(Retrain, VotesFromPhasesTheBaseLearntAreNotCountedTwice) {
+  Conversations c;
+  AddRealVotes(&c);
+  RetrainOptions o = QuickOptions();
+  o.parser = false;
+  o.labels_already_learnt = {"fold0"};
+  RetrainReport report;
+  auto trained = Retrain(InitialAgent(), TestWorld(), c, o, &report);
+  ASSERT_TRUE(trained.ok()) << trained.status().message();
+  EXPECT_EQ(report.label_votes, 0);
+  EXPECT_FALSE((*trained)->concepts().Has("shiny"));
+}
+
+TEST(ValidationFigures, WorseOnAnyFigureIsNotPromotable) {
+  ValidationFigures parent, better, worse_task, worse_concepts;
+  parent.commands = better.commands = worse_task.commands = worse_concepts.commands = 100;
+  parent.full_task = 0.08, parent.action = 0.40, parent.concept_predicates = 10, parent.concept_auc = 0.60;
+  better = parent;
+  better.full_task = 0.10;
+  worse_task = better;
+  worse_task.action = 0.39;
+  worse_concepts = better;
+  worse_concepts.concept_auc = 0.55;
+  EXPECT_TRUE(better.NoWorseThan(parent));
+  EXPECT_TRUE(parent.NoWorseThan(parent));
+  EXPECT_FALSE(worse_task.NoWorseThan(parent));
+  EXPECT_FALSE(worse_concepts.NoWorseThan(parent));
+  ValidationFigures unmeasured;  // nobody held out: nothing to be worse on
+  EXPECT_TRUE(unmeasured.NoWorseThan(parent));
+}
+
+TEST(SplitByWorker, AWorkersDialogsAndVotesStayTogether) {
+  Conversations c = SampleConversations();
+  AddRealVotes(&c);
+  Conversations train, validation;
+  SplitByWorker(c, 0.3, 1, &train, &validation);
+  EXPECT_FALSE(train.dialogs.empty());
+  EXPECT_FALSE(validation.dialogs.empty());
+  EXPECT_EQ(train.dialogs.size() + validation.dialogs.size(), c.dialogs.size());
+  for (const FinishedDialog& d : validation.dialogs)
+    for (const FinishedDialog& t : train.dialogs) ASSERT_NE(d.worker, t.worker);
+  for (const ConceptVote& v : validation.labels) EXPECT_TRUE(IsValidationWorker(v.worker, 0.3, 1));
+}
+
+}  // namespace
+}  // namespace gda::learning
