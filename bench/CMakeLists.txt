@@ -1,5 +1,5 @@
 # Benchmarks and figure-printing programs, one folder per part of the system.
-foreach(part parser perception grounding dialog serve)
+foreach(part parser perception grounding dialog learning serve)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()

@@ -1,0 +1,2 @@
+add_executable(gda_retrain_bench retrain_bench.cc)
+target_link_libraries(gda_retrain_bench PRIVATE gda_store_learning gda_store gda_learning)
