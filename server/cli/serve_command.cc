@@ -38,6 +38,14 @@ class ServeCommand : public Command {
     flags.Add("pilot", &pilot_, "allow the standalone pilot mode (no MTurk parameters; shows a completion code)");
     flags.Add("ws-idle-timeout", &options_.websocket.idle_timeout_s, "seconds without traffic before a WebSocket closes (pings at half)");
     flags.Add("ws-rate", &options_.websocket.messages_per_second, "messages per second per connection (burst: 3 s worth)");
+    flags.Add("max-connections", &max_connections_,
+              "open connections (HTTP and WebSocket) in all; more get 503; 0: the descriptor limit less 64");
+    flags.Add("max-connections-per-address", &max_connections_per_address_,
+              "open connections from one peer address; more get 429; 0: no cap (behind a proxy all share its address)");
+    flags.Add("ws-pending-mb", &ws_pending_mb_,
+              "MiB that all WebSocket messages still arriving may hold together; a session over it is closed (1013)");
+    flags.Add("header-timeout", &options_.http.header_timeout_s, "seconds for a request's headers to arrive, else 408");
+    flags.Add("body-timeout", &options_.http.body_timeout_s, "seconds for a request's body to arrive after its headers, else 408");
     world_.Define(flags);
   }
 
@@ -47,6 +55,11 @@ class ServeCommand : public Command {
     if (options_.admin_token.empty())
       if (const char* t = std::getenv("GDA_ADMIN_TOKEN")) options_.admin_token = t;
     options_.hit.allow_pilot = pilot_;
+    if (max_connections_ < 0 || max_connections_per_address_ < 0 || ws_pending_mb_ < 1)
+      return Fail(Status::InvalidArgument("--max-connections and --max-connections-per-address must be >= 0, --ws-pending-mb >= 1"));
+    options_.http.max_connections = static_cast<size_t>(max_connections_);
+    options_.http.max_connections_per_address = static_cast<size_t>(max_connections_per_address_);
+    options_.http.max_pending_message_bytes = static_cast<size_t>(ws_pending_mb_) << 20;
 
     if (Status s = EnsureAPhase(); !s.ok()) return Fail(s);
 
@@ -70,6 +83,8 @@ class ServeCommand : public Command {
     if (!app.ok()) return Fail(app.status());
     spdlog::info("database {} (schema version {}, {} migration(s) applied)", (*app)->db_path(),
                  (*app)->schema_version(), (*app)->migrations_applied());
+    spdlog::info("connection caps: {} in all, {} per address; {} MiB for WebSocket messages arriving",
+                 (*app)->max_connections(), options_.http.max_connections_per_address, ws_pending_mb_);
     std::cout << "gda serve: listening on http://" << options_.http.host << ":" << (*app)->port() << "/ ; data dir "
               << std::filesystem::absolute(options_.data_dir).lexically_normal().string() << " ; database "
               << (*app)->db_path() << std::endl;
@@ -118,6 +133,7 @@ class ServeCommand : public Command {
     return o;
   }();
   bool pilot_ = true;
+  int max_connections_ = 0, max_connections_per_address_ = 256, ws_pending_mb_ = 64;
   bool word_vectors_ = true;
   std::string snapshots_dir_;
   WorldFlags world_;

@@ -38,6 +38,7 @@ class HitApp {
   ~HitApp();
 
   int port() const { return server_->port(); }
+  size_t max_connections() const { return server_->max_connections(); }
   const std::string& db_path() const { return db_path_; }
   int schema_version() const { return schema_version_; }
   int migrations_applied() const { return migrations_applied_; }

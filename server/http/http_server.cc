@@ -6,13 +6,18 @@
 
 #include <boost/asio/ip/tcp.hpp>
 #include <boost/asio/signal_set.hpp>
+#include <boost/asio/steady_timer.hpp>
 #include <boost/asio/strand.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
+#include <sys/resource.h>
+
+#include <cerrno>
 #include <thread>
 #include <vector>
 
 #include "agent/util/strings.h"
+#include "server/http/connection_limits.h"
 #include "server/http/websocket_session.h"
 
 namespace gda::http {
@@ -35,18 +40,27 @@ struct WebSocketRoute {
 
 struct HttpServerImpl {
   HttpServerOptions options;
+  // Declared before ioc so that they outlive every session it destroys.
+  std::unique_ptr<ConnectionLimits> limits;
+  std::unique_ptr<MessageBudget> message_budget;
+  LogThrottle accept_log{std::chrono::seconds(10)};
+  LogThrottle refuse_log{std::chrono::seconds(10)};
   std::vector<Route> routes;
   std::vector<Route> prefix_routes;
   std::vector<WebSocketRoute> websockets;
   std::vector<StaticFiles> folders;
   asio::io_context ioc;
   tcp::acceptor acceptor{ioc};
+  asio::steady_timer accept_timer{ioc};
+  int accept_backoff_ms = 0;
   std::vector<std::thread> threads;
   int bound_port = 0;
 
   HttpResponse Dispatch(const HttpRequest& req) const;
   const WebSocketRoute* FindWebSocket(const HttpRequest& req) const;
   void DoAccept();
+  void OnAcceptError(const beast::error_code& ec);
+  void Admit(tcp::socket socket);
 };
 
 namespace {
@@ -77,25 +91,82 @@ std::map<std::string, std::string> ParseQuery(const std::string& q) {
 }
 
 // One HTTP connection: reads requests, answers each, until the peer closes.
+// A request's headers must arrive within header_timeout_s and its body within
+// body_timeout_s; our own timer (not tcp_stream's, which closes the socket)
+// cancels the read so that a 408 can still be sent.
 class HttpSession : public std::enable_shared_from_this<HttpSession> {
  public:
-  HttpSession(tcp::socket socket, const HttpServerImpl& server) : stream_(std::move(socket)), server_(server) {}
-  void Start() { DoRead(); }
+  HttpSession(tcp::socket socket, HttpServerImpl& server, std::shared_ptr<ConnectionTicket> ticket)
+      : stream_(std::move(socket)), timer_(stream_.get_executor()), server_(server), ticket_(std::move(ticket)) {}
+  void Start() { DoReadHeader(); }
 
  private:
-  void DoRead() {
-    parser_.emplace();
-    parser_->body_limit(server_.options.max_body_bytes);
-    stream_.expires_after(std::chrono::seconds(30));
-    bhttp::async_read(stream_, buffer_, *parser_, beast::bind_front_handler(&HttpSession::OnRead, shared_from_this()));
+  void Arm(int seconds) {
+    const uint64_t generation = ++timer_generation_;
+    timer_.expires_after(std::chrono::seconds(seconds));
+    timer_.async_wait([self = shared_from_this(), generation](beast::error_code ec) {
+      if (ec || generation != self->timer_generation_) return;  // the read finished first
+      self->timed_out_ = true;
+      beast::error_code ignored;
+      self->stream_.socket().cancel(ignored);
+    });
+  }
+  void Disarm() {
+    ++timer_generation_;
+    timer_.cancel();
   }
 
-  void OnRead(beast::error_code ec, std::size_t) {
-    if (ec == bhttp::error::end_of_stream || ec == beast::error::timeout) return Close();
-    if (ec) {
-      if (ec == bhttp::error::body_limit) return Reply(HttpResponse::Text("request body too large\n", 413), false);
+  void DoReadHeader() {
+    parser_.emplace();
+    parser_->header_limit(static_cast<std::uint32_t>(server_.options.max_header_bytes));
+    parser_->body_limit(server_.options.max_body_bytes);
+    timed_out_ = false;
+    stream_.expires_never();
+    Arm(server_.options.header_timeout_s);
+    bhttp::async_read_header(stream_, buffer_, *parser_,
+                             beast::bind_front_handler(&HttpSession::OnReadHeader, shared_from_this()));
+  }
+
+  void OnReadHeader(beast::error_code ec, std::size_t) {
+    if (ec) return OnReadError(ec);
+    if (parser_->get().target().size() > server_.options.max_target_bytes)
+      return Refuse(414, "request target too long\n");
+    if (parser_->is_done()) {
+      Disarm();
+      return Handle();
+    }
+    Arm(server_.options.body_timeout_s);
+    bhttp::async_read(stream_, buffer_, *parser_, beast::bind_front_handler(&HttpSession::OnReadBody, shared_from_this()));
+  }
+
+  void OnReadBody(beast::error_code ec, std::size_t) {
+    if (ec) return OnReadError(ec);
+    Disarm();
+    Handle();
+  }
+
+  void OnReadError(beast::error_code ec) {
+    Disarm();
+    if (timed_out_) {
+      // An idle keep-alive connection (nothing of a next request) closes quietly.
+      if (parser_->got_some() || buffer_.size() > 0) return Refuse(408, "request timeout\n");
       return Close();
     }
+    if (ec == bhttp::error::end_of_stream) return Close();
+    if (ec == bhttp::error::body_limit) return Refuse(413, "request body too large\n");
+    if (ec == bhttp::error::header_limit) {
+      // Beast consumes the request line before the fields: no target yet
+      // means the request line alone went over the limit.
+      const auto target = parser_->get().target();
+      if (target.empty() || target.size() > server_.options.max_target_bytes)
+        return Refuse(414, "request target too long\n");
+      return Refuse(431, "request header fields too large\n");
+    }
+    if (ec.category() == beast::error_code(bhttp::error::bad_target).category()) return Refuse(400, "bad request\n");
+    return Close();
+  }
+
+  void Handle() {
     const auto& msg = parser_->get();
     HttpRequest req;
     req.method = std::string(msg.method_string());
@@ -105,11 +176,13 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
     if (q != std::string::npos) req.query = ParseQuery(target.substr(q + 1));
     for (const auto& field : msg) req.headers[ToLower(std::string(field.name_string()))] = std::string(field.value());
     req.body = msg.body();
+    req.headers.erase("x-gda-remote");  // ours only, never the client's
+    beast::error_code ec;
+    auto ep = stream_.socket().remote_endpoint(ec);
+    if (!ec) req.headers["x-gda-remote"] = ep.address().to_string();
     if (const WebSocketRoute* ws = server_.FindWebSocket(req)) {
-      beast::error_code ec2;
-      auto ep = stream_.socket().remote_endpoint(ec2);
-      if (!ec2) req.headers["x-gda-remote"] = ep.address().to_string();
-      return StartWebSocketSession(std::move(stream_), parser_->release(), std::move(req), ws->handler, ws->options);
+      return StartWebSocketSession(std::move(stream_), parser_->release(), std::move(req), ws->handler, ws->options,
+                                   std::move(ticket_), server_.message_budget.get());
     }
     HttpResponse res;
     try {
@@ -119,10 +192,13 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
       spdlog::error("http {} {}: {}", req.method, req.path, e.what());
       res = HttpResponse::Text("internal error\n", 500);
     }
-    Reply(std::move(res), msg.keep_alive());
+    Reply(std::move(res), msg.keep_alive(), msg.method() == bhttp::verb::head);
   }
 
-  void Reply(HttpResponse res, bool keep_alive) {
+  // Answers a request that cannot be read on; the connection closes after it.
+  void Refuse(int status, const std::string& text) { Reply(HttpResponse::Text(text, status), false, false); }
+
+  void Reply(HttpResponse res, bool keep_alive, bool head) {
     auto out = std::make_shared<bhttp::response<bhttp::string_body>>(static_cast<bhttp::status>(res.status), 11);
     out->set(bhttp::field::server, "gda");
     if (!res.content_type.empty()) out->set(bhttp::field::content_type, res.content_type);
@@ -131,9 +207,19 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
     out->keep_alive(keep_alive);
     out->body() = std::move(res.body);
     out->prepare_payload();
+    if (!head) return Write(std::move(out));
+    // HEAD: the headers GET would send, Content-Length included, and no body
+    // (a body here would be read as the start of the next response).
+    bhttp::response_header<> header = out->base();
+    Write(std::make_shared<bhttp::response<bhttp::empty_body>>(std::move(header)));
+  }
+
+  template <class Message>
+  void Write(std::shared_ptr<Message> out) {
+    stream_.expires_after(std::chrono::seconds(30));  // a reader that never reads
     bhttp::async_write(stream_, *out, [self = shared_from_this(), out](beast::error_code ec, std::size_t) {
       if (ec || !out->keep_alive()) return self->Close();
-      self->DoRead();
+      self->DoReadHeader();
     });
   }
 
@@ -143,9 +229,13 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
   }
 
   beast::tcp_stream stream_;
+  asio::steady_timer timer_;
+  uint64_t timer_generation_ = 0;
+  bool timed_out_ = false;
   beast::flat_buffer buffer_;
   std::optional<bhttp::request_parser<bhttp::string_body>> parser_;
-  const HttpServerImpl& server_;
+  HttpServerImpl& server_;
+  std::shared_ptr<ConnectionTicket> ticket_;
 };
 
 }  // namespace
@@ -161,7 +251,8 @@ const WebSocketRoute* HttpServerImpl::FindWebSocket(const HttpRequest& req) cons
 
 HttpResponse HttpServerImpl::Dispatch(const HttpRequest& req) const {
   for (const Route& r : routes)
-    if (r.path == req.path && r.method == req.method) return r.handler(req);
+    if (r.path == req.path && (r.method == req.method || (r.method == "GET" && req.method == "HEAD")))
+      return r.handler(req);
   for (const Route& r : routes)
     if (r.path == req.path) return HttpResponse::Text("method not allowed\n", 405);
   for (const Route& r : prefix_routes)
@@ -178,13 +269,65 @@ HttpResponse HttpServerImpl::Dispatch(const HttpRequest& req) const {
 void HttpServerImpl::DoAccept() {
   acceptor.async_accept(asio::make_strand(ioc), [this](beast::error_code ec, tcp::socket socket) {
     if (ec == asio::error::operation_aborted) return;
-    if (!ec) std::make_shared<HttpSession>(std::move(socket), *this)->Start();
-    else spdlog::warn("accept: {}", ec.message());
+    if (ec) return OnAcceptError(ec);
+    accept_backoff_ms = 0;
+    Admit(std::move(socket));
     DoAccept();
   });
 }
 
-HttpServer::HttpServer(HttpServerOptions options) : impl_(std::make_unique<HttpServerImpl>()) { impl_->options = std::move(options); }
+// Out of descriptors (EMFILE, ENFILE) or kernel memory, the connection stays
+// queued and accept fails again at once: wait, 10 ms doubling to 1 s, rather
+// than spin; one log line per 10 s says how many were not logged.
+void HttpServerImpl::OnAcceptError(const beast::error_code& ec) {
+  const int e = ec.value();
+  const bool resources = ec.category() == asio::error::get_system_category() &&
+                         (e == EMFILE || e == ENFILE || e == ENOBUFS || e == ENOMEM);
+  accept_backoff_ms = resources ? std::min(1000, accept_backoff_ms == 0 ? 10 : accept_backoff_ms * 2) : 0;
+  size_t suppressed = 0;
+  if (accept_log.Allow(&suppressed))
+    spdlog::warn("accept: {} ({} connections open; retrying in {} ms; {} more accept errors since the last line)",
+                 ec.message(), limits->open(), accept_backoff_ms, suppressed);
+  if (accept_backoff_ms == 0) return DoAccept();
+  accept_timer.expires_after(std::chrono::milliseconds(accept_backoff_ms));
+  accept_timer.async_wait([this](beast::error_code wait_ec) {
+    if (!wait_ec) DoAccept();
+  });
+}
+
+// Over a cap, the peer gets a short 503 (server full) or 429 (its address
+// full) written without waiting, and the socket closes.
+void HttpServerImpl::Admit(tcp::socket socket) {
+  beast::error_code ec;
+  auto ep = socket.remote_endpoint(ec);
+  if (ec) return;  // gone already
+  const std::string address = ep.address().to_string();
+  std::shared_ptr<ConnectionTicket> ticket;
+  const ConnectionLimits::Verdict verdict = limits->Admit(address, &ticket);
+  if (verdict == ConnectionLimits::Verdict::kAdmitted)
+    return std::make_shared<HttpSession>(std::move(socket), *this, std::move(ticket))->Start();
+  const bool full = verdict == ConnectionLimits::Verdict::kServerFull;
+  const std::string text = full ? "server busy: too many connections\n" : "too many connections from your address\n";
+  const std::string reply = std::string(full ? "HTTP/1.1 503 Service Unavailable" : "HTTP/1.1 429 Too Many Requests") +
+                            "\r\nServer: gda\r\nContent-Type: text/plain; charset=utf-8\r\nRetry-After: 5\r\n"
+                            "Connection: close\r\nContent-Length: " + std::to_string(text.size()) + "\r\n\r\n" + text;
+  socket.non_blocking(true, ec);
+  char drain[4096];  // what the peer sent already, so that closing does not reset before our reply
+  socket.read_some(asio::buffer(drain), ec);
+  asio::write(socket, asio::buffer(reply), ec);
+  socket.shutdown(tcp::socket::shutdown_send, ec);
+  socket.close(ec);
+  size_t suppressed = 0;
+  if (refuse_log.Allow(&suppressed))
+    spdlog::warn("refused a connection from {}: {} ({} open, caps {} in all and {} per address; {} more refused since)",
+                 address, full ? "server full" : "address full", limits->open(), limits->max_total(),
+                 limits->max_per_address(), suppressed);
+}
+
+HttpServer::HttpServer(HttpServerOptions options) : impl_(std::make_unique<HttpServerImpl>()) {
+  impl_->options = std::move(options);
+  impl_->message_budget = std::make_unique<MessageBudget>(impl_->options.max_pending_message_bytes);
+}
 HttpServer::~HttpServer() {
   Stop();
   Wait();
@@ -205,6 +348,14 @@ Status HttpServer::Start() {
   beast::error_code ec;
   auto address = asio::ip::make_address(impl_->options.host, ec);
   if (ec) return Status::InvalidArgument("bad --host '" + impl_->options.host + "': " + ec.message());
+  size_t max_total = impl_->options.max_connections;
+  if (max_total == 0) {
+    rlimit nofile{};
+    getrlimit(RLIMIT_NOFILE, &nofile);
+    max_total = nofile.rlim_cur > 80 ? static_cast<size_t>(nofile.rlim_cur) - 64 : 16;
+  }
+  impl_->limits = std::make_unique<ConnectionLimits>(max_total, impl_->options.max_connections_per_address);
+
   tcp::endpoint endpoint(address, static_cast<unsigned short>(impl_->options.port));
   auto& acc = impl_->acceptor;
   acc.open(endpoint.protocol(), ec);
@@ -219,6 +370,7 @@ Status HttpServer::Start() {
 }
 
 int HttpServer::port() const { return impl_->bound_port; }
+size_t HttpServer::max_connections() const { return impl_->limits ? impl_->limits->max_total() : 0; }
 
 void HttpServer::Stop() {
   asio::post(impl_->ioc, [this] {

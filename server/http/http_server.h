@@ -22,7 +22,20 @@ struct HttpServerOptions {
   std::string host = "127.0.0.1";  // loopback by default; a reverse proxy faces the world
   int port = 8080;                 // 0 picks a free port (see HttpServer::port())
   int threads = 2;                 // I/O threads
-  size_t max_body_bytes = 1 << 20;
+  size_t max_body_bytes = 1 << 20;   // a larger body gets 413
+  // Open connections (HTTP and WebSocket) in all; 0: the descriptor limit
+  // (RLIMIT_NOFILE) less 64 kept for the database, files and logs.
+  size_t max_connections = 0;
+  // Open connections from one peer address; 0: no cap. Behind a reverse proxy
+  // every connection comes from the proxy: raise it there and cap at the proxy.
+  size_t max_connections_per_address = 256;
+  size_t max_target_bytes = 8 * 1024;    // a longer request target gets 414
+  size_t max_header_bytes = 16 * 1024;   // a longer request line + headers get 431
+  int header_timeout_s = 10;             // a request's headers must arrive within this, else 408
+  int body_timeout_s = 30;               // and its body within this after them, else 408
+  // Bytes all WebSocket sessions together may hold for messages still arriving;
+  // a session that would go over is closed with 1013 (try again later).
+  size_t max_pending_message_bytes = 64 << 20;
 };
 
 class HttpServer {
@@ -41,6 +54,8 @@ class HttpServer {
   // Binds and starts the I/O threads. Returns an error if the port is taken.
   Status Start();
   int port() const;
+  // The connection cap in force (max_connections, or what 0 resolved to).
+  size_t max_connections() const;
   // Stops accepting and closes the io_context; Wait() then returns.
   void Stop();
   void Wait();

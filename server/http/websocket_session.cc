@@ -25,8 +25,11 @@ std::atomic<uint64_t> next_id{1};
 class WebSocketSession : public WebSocketConnection, public std::enable_shared_from_this<WebSocketSession> {
  public:
   WebSocketSession(beast::tcp_stream stream, beast::http::request<beast::http::string_body> upgrade, HttpRequest plain,
-                   std::shared_ptr<WebSocketHandler> handler, const WebSocketOptions& options)
+                   std::shared_ptr<WebSocketHandler> handler, const WebSocketOptions& options,
+                   std::shared_ptr<ConnectionTicket> ticket, MessageBudget* budget)
       : ws_(std::move(stream)),
+        ticket_(std::move(ticket)),
+        budget_(budget),
         upgrade_(std::move(upgrade)),
         request_(std::move(plain)),
         handler_(std::move(handler)),
@@ -38,6 +41,7 @@ class WebSocketSession : public WebSocketConnection, public std::enable_shared_f
     auto ep = beast::get_lowest_layer(ws_).socket().remote_endpoint(ec);
     if (!ec) remote_ = ep.address().to_string() + ":" + std::to_string(ep.port());
   }
+  ~WebSocketSession() override { budget_->Give(accounted_); }
 
   void Start() {
     beast::get_lowest_layer(ws_).expires_never();  // the websocket timeout takes over
@@ -79,22 +83,38 @@ class WebSocketSession : public WebSocketConnection, public std::enable_shared_f
     DoRead();
   }
 
-  void DoRead() { ws_.async_read(buffer_, beast::bind_front_handler(&WebSocketSession::OnRead, shared_from_this())); }
+  // A message is read in pieces of at most kReadPiece so that what a session
+  // holds of a message still arriving is counted against the global budget
+  // as it grows (2,000 peers each stalling in a 250 KB frame would otherwise
+  // hold 500 MB); a session that would go over it is closed with 1013.
+  static constexpr size_t kReadPiece = 16 * 1024;
 
-  void OnRead(beast::error_code ec, std::size_t bytes) {
+  void DoRead() {
+    ws_.async_read_some(buffer_, kReadPiece, beast::bind_front_handler(&WebSocketSession::OnRead, shared_from_this()));
+  }
+
+  void OnRead(beast::error_code ec, std::size_t) {
     if (ec == websocket::error::closed) return Finish("closed by peer");
     if (ec == beast::error::timeout) return Finish("idle timeout");
     if (ec == websocket::error::message_too_big) return Finish("message too big");
     if (ec == websocket::error::bad_frame_payload) return Finish("invalid UTF-8 in a text frame");
     if (ec) return Finish("read: " + ec.message());
+    if (!AccountBuffer()) {
+      buffer_ = beast::flat_buffer();
+      AccountBuffer();
+      return CloseWith(websocket::close_code::try_again_later, "server busy: too many messages arriving at once");
+    }
+    if (!ws_.is_message_done()) return DoRead();
     std::string text = beast::buffers_to_string(buffer_.data());
     buffer_.consume(buffer_.size());
+    if (buffer_.capacity() > 2 * kReadPiece) buffer_ = beast::flat_buffer();  // give a big message's memory back
+    AccountBuffer();
     const bool binary = ws_.got_binary();
     if (!TakeToken()) {
       Reject("rate_limited", "too many messages: at most " + std::to_string(options_.messages_per_second) +
                                  " per second; this one was dropped");
-    } else if (bytes > options_.max_message_bytes) {
-      Reject("too_large", "message of " + std::to_string(bytes) + " bytes is over the limit of " +
+    } else if (text.size() > options_.max_message_bytes) {
+      Reject("too_large", "message of " + std::to_string(text.size()) + " bytes is over the limit of " +
                               std::to_string(options_.max_message_bytes) + "; it was dropped");
     } else if (binary && !IsValidUtf8(text)) {
       // Text frames are checked by Beast (RFC 6455 closes with 1007); binary
@@ -104,6 +124,24 @@ class WebSocketSession : public WebSocketConnection, public std::enable_shared_f
       handler_->OnMessage(shared_from_this(), std::move(text));
     }
     if (!finished_) DoRead();
+  }
+
+  // Brings the budget in line with what buffer_ costs (its capacity). False,
+  // with nothing taken, when the growth does not fit.
+  bool AccountBuffer() {
+    const size_t now = buffer_.capacity();
+    if (now > accounted_ && !budget_->Take(now - accounted_)) return false;
+    if (now < accounted_) budget_->Give(accounted_ - now);
+    accounted_ = now;
+    return true;
+  }
+
+  void CloseWith(websocket::close_code code, std::string reason) {
+    if (closing_) return;
+    closing_ = true;
+    close_code_ = code;
+    close_reason_ = std::move(reason);
+    if (!writing_) DoClose();
   }
 
   bool TakeToken() {
@@ -156,7 +194,7 @@ class WebSocketSession : public WebSocketConnection, public std::enable_shared_f
   void DoClose() {
     if (close_sent_ || finished_) return;
     close_sent_ = true;
-    ws_.async_close(websocket::close_reason(websocket::close_code::normal, close_reason_),
+    ws_.async_close(websocket::close_reason(close_code_, close_reason_),
                     [self = shared_from_this()](beast::error_code) { self->Finish(self->close_reason_); });
   }
 
@@ -167,6 +205,10 @@ class WebSocketSession : public WebSocketConnection, public std::enable_shared_f
   }
 
   websocket::stream<beast::tcp_stream> ws_;
+  std::shared_ptr<ConnectionTicket> ticket_;
+  MessageBudget* budget_;
+  size_t accounted_ = 0;  // bytes of budget_ that buffer_ holds
+  websocket::close_code close_code_ = websocket::close_code::normal;
   beast::http::request<beast::http::string_body> upgrade_;
   HttpRequest request_;
   std::shared_ptr<WebSocketHandler> handler_;
@@ -185,8 +227,10 @@ class WebSocketSession : public WebSocketConnection, public std::enable_shared_f
 }  // namespace
 
 void StartWebSocketSession(beast::tcp_stream stream, beast::http::request<beast::http::string_body> upgrade,
-                           HttpRequest plain, std::shared_ptr<WebSocketHandler> handler, const WebSocketOptions& options) {
-  std::make_shared<WebSocketSession>(std::move(stream), std::move(upgrade), std::move(plain), std::move(handler), options)
+                           HttpRequest plain, std::shared_ptr<WebSocketHandler> handler, const WebSocketOptions& options,
+                           std::shared_ptr<ConnectionTicket> ticket, MessageBudget* budget) {
+  std::make_shared<WebSocketSession>(std::move(stream), std::move(upgrade), std::move(plain), std::move(handler), options,
+                                     std::move(ticket), budget)
       ->Start();
 }
 
