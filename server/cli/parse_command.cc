@@ -1,5 +1,6 @@
 // `gda parse "utterance"`: prints the k best CCG parses (category, logical
 // form, score) from the seed model or a trained model directory.
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -25,13 +26,16 @@ class ParseCommand : public Command {
     flags.AddPositional("utterance", &utterance_, "the words to parse");
     flags.Add("k", &k_, "number of parses to print");
     flags.Add("json", &json_, "print the parses as JSON");
-    flags.Add("model", &model_dir_, "a model directory written by `gda train-parser` (default: the seed model)");
+    flags.Add("model", &model_dir_, "a model directory written by `gda train-parser`, or an agent snapshot (default: the seed model)");
     flags.Add("data-dir", &data_dir_, "the built-in data directory (seed lexicon, word vectors)");
     flags.Add("vectors", &vectors_, "word vectors for unknown words (.bin word2vec, .txt/.vec text); default WordNet-derived");
     flags.Add("no-vectors", &no_vectors_, "do not borrow entries of similar words for unknown words");
     flags.Add("derivation", &derivation_, "also print each parse's derivation tree");
   }
   int Run() override {
+    // An agent snapshot holds its parser model in parser/.
+    std::error_code ec;
+    if (!model_dir_.empty() && std::filesystem::exists(model_dir_ + "/parser/MODEL", ec)) model_dir_ += "/parser";
     auto model = model_dir_.empty() ? parser::ParserModel::LoadSeed(data_dir_) : parser::ParserModel::Load(model_dir_);
     if (!model.ok()) {
       std::cerr << "gda parse: " << model.status().message() << "\n";
