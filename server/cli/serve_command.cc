@@ -102,7 +102,9 @@ class ServeCommand : public Command {
   Status EnsureAPhase() {
     std::error_code ec;
     std::filesystem::create_directories(options_.data_dir, ec);
-    auto db = store::Database::Open(options_.data_dir + "/gda.sqlite3");
+    const std::string path = std::filesystem::absolute(options_.data_dir + "/gda.sqlite3").lexically_normal().string();
+    GDA_RETURN_IF_ERROR(store::CheckDatabaseFile(path));
+    auto db = store::Database::Open(path);
     if (!db.ok()) return db.status();
     auto migrations = store::ReadMigrations(options_.migrations_dir.empty() ? store::DefaultMigrationsDir()
                                                                            : options_.migrations_dir);

@@ -16,9 +16,12 @@ std::string CompletionCode(const std::string& secret, const std::string& assignm
 bool VerifyCompletionCode(const std::string& secret, const std::string& assignment_id, const std::string& worker_id,
                           const std::string& hit_id, const std::string& code);
 
-// Reads the secret at `path`; creates it (32 random bytes from /dev/urandom,
-// hex, mode 0600) when missing. IoError when it can be neither read nor made.
-Result<std::string> LoadOrCreateSecret(const std::string& path);
+// Reads the secret at `path`. A missing file is created (32 random bytes from
+// /dev/urandom, hex, mode 0600: temp file, fsync, rename, fsync of the folder,
+// so a kill leaves no file or a whole one) only when `codes_issued` is 0;
+// otherwise codes made with the lost secret would stop verifying, so it is an
+// error that says so. An empty or short file is an error that says what to do.
+Result<std::string> LoadOrCreateSecret(const std::string& path, int64_t codes_issued);
 
 }  // namespace gda::hit
 

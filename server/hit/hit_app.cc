@@ -1,10 +1,13 @@
 #include "server/hit/hit_app.h"
 
+#include <spdlog/spdlog.h>
+
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
 #include "server/hit/completion_code.h"
 #include "server/hit/hit_plan.h"
+#include "server/store/hit_tables.h"
 #include "server/store/migrations.h"
 
 namespace gda::hit {
@@ -15,6 +18,7 @@ Result<std::unique_ptr<HitApp>> HitApp::Start(HitAppOptions options, const world
   std::filesystem::create_directories(options.data_dir, ec);
   if (ec) return Status::IoError("cannot create --data-dir " + options.data_dir + ": " + ec.message());
   app->db_path_ = std::filesystem::absolute(options.data_dir + "/gda.sqlite3").lexically_normal().string();
+  GDA_RETURN_IF_ERROR(store::CheckDatabaseFile(app->db_path_));
   auto db = store::Database::Open(app->db_path_);
   if (!db.ok()) return db.status();
   auto migrations = store::ReadMigrations(options.migrations_dir);
@@ -24,10 +28,16 @@ Result<std::unique_ptr<HitApp>> HitApp::Start(HitAppOptions options, const world
   if (!start.ok()) return start.status();
   GDA_RETURN_IF_ERROR(start->Bind(1, std::string("0.1.0")).Bind(2, world.paths().data_dir).Run());
   if (options.hit.secret.empty()) {
-    auto secret = LoadOrCreateSecret(options.data_dir + "/secret");
+    auto codes = store::CountCompletionCodes(**db);
+    if (!codes.ok()) return codes.status();
+    auto secret = LoadOrCreateSecret(options.data_dir + "/secret", *codes);
     if (!secret.ok()) return secret.status();
     options.hit.secret = *secret;
   }
+  // Nothing is connected yet: a session still open was cut by a crash.
+  auto left_open = store::CloseSessionsLeftOpen(**db);
+  if (!left_open.ok()) return left_open.status();
+  if (*left_open > 0) spdlog::info("closed {} session(s) left open by the last run ('server restart')", *left_open);
   app->store_ = std::make_unique<store::StoreWriter>(std::move(*db));
   app->service_ = std::make_shared<HitService>(world, *app->store_, app->metrics_, std::move(agents), options.hit);
   app->admin_ = std::make_unique<AdminApi>(*app->store_, options.admin_token, options.hit.secret);

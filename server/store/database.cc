@@ -2,6 +2,8 @@
 
 #include <sqlite3.h>
 
+#include <filesystem>
+
 namespace gda::store {
 
 Statement::Statement(Statement&& o) noexcept : db_(o.db_), stmt_(o.stmt_), status_(std::move(o.status_)) {
@@ -103,5 +105,68 @@ Result<Statement> Database::Prepare(const std::string& sql) {
 }
 
 int64_t Database::LastInsertId() const { return sqlite3_last_insert_rowid(db_); }
+int64_t Database::Changes() const { return sqlite3_changes64(db_); }
+
+std::string NewestBackupBeside(const std::string& path) {
+  namespace fs = std::filesystem;
+  const fs::path p(path);
+  const std::string name = p.filename().string();
+  std::error_code ec;
+  std::string best;
+  fs::file_time_type best_time{};
+  for (const auto& entry : fs::directory_iterator(p.parent_path().empty() ? "." : p.parent_path(), ec)) {
+    const std::string other = entry.path().filename().string();
+    if (other == name || other.compare(0, name.size(), name) != 0 || !entry.is_regular_file(ec)) continue;
+    const std::string suffix = other.substr(name.size());
+    if (suffix == "-wal" || suffix == "-shm" || suffix == "-journal") continue;
+    auto t = entry.last_write_time(ec);
+    if (!ec && (best.empty() || t > best_time)) {
+      best = entry.path().string();
+      best_time = t;
+    }
+  }
+  return best;
+}
+
+Status CheckDatabaseFile(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::exists(path, ec)) return Status::Ok();
+  const std::string backup = NewestBackupBeside(path);
+  const std::string restore =
+      backup.empty() ? " (no backup file beside it)" : "; the newest backup beside it is " + backup;
+  const auto size = fs::file_size(path, ec);
+  std::error_code wal_ec;
+  const auto wal = fs::file_size(path + "-wal", wal_ec);
+  // In WAL mode a young database can have an empty main file and everything
+  // in its -wal; only both empty means nothing was ever stored.
+  if (!ec && size == 0 && (wal_ec || wal == 0))
+    return Status::Corruption(path + " is empty (0 bytes); refusing to start on it as if fresh, which would give "
+                              "workers who already took part a new HIT: restore it" + restore +
+                              ", or delete it if this really is a new install");
+  sqlite3* db = nullptr;
+  std::string problem;
+  if (sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READWRITE | SQLITE_OPEN_NOMUTEX, nullptr) != SQLITE_OK) {
+    problem = db ? sqlite3_errmsg(db) : "out of memory";
+  } else {
+    sqlite3_stmt* stmt = nullptr;
+    if (sqlite3_prepare_v2(db, "PRAGMA quick_check", -1, &stmt, nullptr) != SQLITE_OK) {
+      problem = sqlite3_errmsg(db);
+    } else {
+      int rc = sqlite3_step(stmt);
+      if (rc == SQLITE_ROW) {
+        const unsigned char* t = sqlite3_column_text(stmt, 0);
+        std::string first = t ? reinterpret_cast<const char*>(t) : "";
+        if (first != "ok") problem = "PRAGMA quick_check: " + first;
+      } else {
+        problem = sqlite3_errmsg(db);
+      }
+    }
+    sqlite3_finalize(stmt);
+  }
+  sqlite3_close(db);
+  if (problem.empty()) return Status::Ok();
+  return Status::Corruption(path + " is damaged (" + problem + "); refusing to start: restore it" + restore);
+}
 
 }  // namespace gda::store

@@ -60,6 +60,8 @@ class Database {
   Status Exec(const std::string& sql);
   Result<Statement> Prepare(const std::string& sql);
   int64_t LastInsertId() const;
+  // Rows changed by the last INSERT, UPDATE or DELETE.
+  int64_t Changes() const;
   const std::string& path() const { return path_; }
 
  private:
@@ -67,6 +69,15 @@ class Database {
   sqlite3* db_;
   std::string path_;
 };
+
+// Checks the file at `path` before a server opens it: a missing file is a
+// fresh start (OK); a 0-byte file with no write-ahead log beside it, or one
+// that fails PRAGMA quick_check, is a Corruption whose message names the path,
+// what to do, and the newest backup file beside it if there is one.
+Status CheckDatabaseFile(const std::string& path);
+// The newest file beside `path` whose name starts with its name and says it
+// is a copy (".bak", "backup", a date...), not its -wal/-shm/-journal; "" if none.
+std::string NewestBackupBeside(const std::string& path);
 
 }  // namespace gda::store
 

@@ -217,6 +217,20 @@ Status EndSession(Database& db, int64_t session, const std::string& reason) {
   return st->Bind(1, reason).Bind(2, session).Run();
 }
 
+Result<int64_t> CloseSessionsLeftOpen(Database& db) {
+  GDA_RETURN_IF_ERROR(db.Exec(
+      "UPDATE sessions SET ended_at = strftime('%Y-%m-%dT%H:%M:%fZ','now'), end_reason = 'server restart' "
+      "WHERE ended_at IS NULL"));
+  return db.Changes();
+}
+
+Result<int64_t> CountCompletionCodes(Database& db) {
+  auto st = db.Prepare("SELECT COUNT(*) FROM assignments WHERE completion_code IS NOT NULL AND completion_code != ''");
+  if (!st.ok()) return st.status();
+  if (!st->Step()) return st->status().ok() ? Status::IoError("sqlite: no row from COUNT(*)") : st->status();
+  return st->ColumnInt(0);
+}
+
 Status SaveSurvey(Database& db, int64_t assignment, const SurveyRow& s, const std::string& code) {
   auto st = db.Prepare(
       "INSERT INTO surveys(assignment, tasks_easy, understood, frustrated, object_qs, use_navigation, use_delivery, "

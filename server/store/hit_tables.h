@@ -83,6 +83,11 @@ Status SaveInitAnswer(Database& db, int64_t dialog, const std::string& command, 
 
 Result<int64_t> InsertSession(Database& db, int64_t assignment, const std::string& remote, const std::string& user_agent);
 Status EndSession(Database& db, int64_t session, const std::string& reason);
+// At start, before any connection: ends every session a crash left open
+// (ended_at NULL) now, with end_reason 'server restart'. Returns how many.
+Result<int64_t> CloseSessionsLeftOpen(Database& db);
+// Assignments holding a completion code (each made with the current secret).
+Result<int64_t> CountCompletionCodes(Database& db);
 
 // Stores the survey, the completion code and moves the assignment to 'submitted'.
 Status SaveSurvey(Database& db, int64_t assignment, const SurveyRow& survey, const std::string& completion_code);
