@@ -20,6 +20,9 @@ using Clock = std::chrono::steady_clock;
 // conjunctions, a few interjections): never names of properties of things,
 // whatever a hurried worker answered when asked whether 'your' means 'can'.
 bool ClosedClass(const std::string& w) {
+  // Not a word at all: the original agent stored colliding new words as "b_0".
+  for (char c : w)
+    if (c < 'a' || c > 'z') return true;
   static const std::set<std::string> kWords = {
       "a", "an", "the", "this", "that", "these", "those", "it", "its", "i", "me", "my", "you", "your", "yours",
       "he", "him", "his", "she", "her", "we", "us", "our", "they", "them", "their", "what", "which", "who", "whom",

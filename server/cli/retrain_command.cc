@@ -62,6 +62,8 @@ class RetrainCommand : public Command {
     flags.Add("what", &what_, "all (concepts and parser) or perception (concepts only: the paper's Trained*)");
     flags.Add("epochs", &options_.epochs, "rounds of latent-parse search + one perceptron epoch");
     flags.Add("threads", &options_.search.threads, "threads for the latent-parse search");
+    flags.Add("search-k", &options_.search.k, "parses grounded per utterance in the latent-parse search");
+    flags.Add("search-beam", &options_.search.cell_beam, "items kept per chart span in the latent-parse search");
     flags.Add("validation-share", &options_.validation_share,
               "share of workers held out to choose the round and gate promotion (0..0.5)");
     flags.Add("seed", &seed_, "seed of the worker split and example order");
