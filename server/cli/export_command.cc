@@ -3,6 +3,7 @@
 // task, with the task, what the agent did, the init phase's command and
 // rephrasing), turns (input, output, the agent's record, timestamps), concept
 // labels, synonymy answers and surveys. JSON columns stay JSON text in CSV.
+// Pilot-mode rows are left out unless --include-pilot.
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -18,35 +19,44 @@ namespace {
 
 struct Table {
   const char* file;
-  const char* sql;  // ?1 is the phase, or NULL for all
+  const char* sql;  // ?1 is the phase, or NULL for all; ?2 is 1 to keep pilot rows
 };
 
 // Each query filters by phase through its assignment.
 const Table kTables[] = {
     {"assignments",
      "SELECT a.id, a.assignment_id, a.hit_id, a.worker_id, a.phase, a.mode, a.condition, a.snapshot_id, a.stage, "
-     "a.completion_code, a.created_at, a.submitted_at FROM assignments a WHERE ?1 IS NULL OR a.phase = ?1 ORDER BY a.id"},
+     "a.completion_code, a.created_at, a.submitted_at FROM assignments a WHERE (?1 IS NULL OR a.phase = ?1) AND (?2 = 1 OR a.mode <> 'pilot') ORDER BY a.id"},
     {"dialogs",
      "SELECT d.id, a.assignment_id, a.worker_id, a.phase, a.condition, d.position, d.task_type, d.task, d.status, "
      "d.turns, d.chosen, d.command, d.rephrasing, d.started_at, d.ended_at FROM dialogs d JOIN assignments a ON "
-     "a.id = d.assignment WHERE ?1 IS NULL OR a.phase = ?1 ORDER BY d.id"},
+     "a.id = d.assignment WHERE (?1 IS NULL OR a.phase = ?1) AND (?2 = 1 OR a.mode <> 'pilot') ORDER BY d.id"},
     {"turns",
      "SELECT t.id, t.dialog, a.assignment_id, d.task_type, t.turn, t.input, t.output, t.record, t.received_at, "
      "t.replied_at, t.agent_ms FROM turns t JOIN dialogs d ON d.id = t.dialog JOIN assignments a ON a.id = "
-     "d.assignment WHERE ?1 IS NULL OR a.phase = ?1 ORDER BY t.dialog, t.turn"},
+     "d.assignment WHERE (?1 IS NULL OR a.phase = ?1) AND (?2 = 1 OR a.mode <> 'pilot') ORDER BY t.dialog, t.turn"},
     {"concept_labels",
      "SELECT l.id, t.dialog, t.turn, a.assignment_id, l.predicate, l.oidx, l.label FROM concept_labels l JOIN turns t "
-     "ON t.id = l.turn JOIN dialogs d ON d.id = t.dialog JOIN assignments a ON a.id = d.assignment WHERE ?1 IS NULL "
-     "OR a.phase = ?1 ORDER BY l.id"},
+     "ON t.id = l.turn JOIN dialogs d ON d.id = t.dialog JOIN assignments a ON a.id = d.assignment WHERE (?1 IS NULL "
+     "OR a.phase = ?1) AND (?2 = 1 OR a.mode <> 'pilot') ORDER BY l.id"},
     {"synonymy_answers",
      "SELECT s.id, t.dialog, t.turn, a.assignment_id, s.new_word, s.neighbor, s.answer FROM synonymy_answers s JOIN "
-     "turns t ON t.id = s.turn JOIN dialogs d ON d.id = t.dialog JOIN assignments a ON a.id = d.assignment WHERE ?1 "
-     "IS NULL OR a.phase = ?1 ORDER BY s.id"},
+     "turns t ON t.id = s.turn JOIN dialogs d ON d.id = t.dialog JOIN assignments a ON a.id = d.assignment WHERE (?1 "
+     "IS NULL OR a.phase = ?1) AND (?2 = 1 OR a.mode <> 'pilot') ORDER BY s.id"},
     {"surveys",
      "SELECT a.assignment_id, a.worker_id, a.phase, a.condition, s.tasks_easy, s.understood, s.frustrated, "
      "s.object_qs, s.use_navigation, s.use_delivery, s.use_relocation, s.comment, s.submitted_at FROM surveys s JOIN "
-     "assignments a ON a.id = s.assignment WHERE ?1 IS NULL OR a.phase = ?1 ORDER BY a.id"},
+     "assignments a ON a.id = s.assignment WHERE (?1 IS NULL OR a.phase = ?1) AND (?2 = 1 OR a.mode <> 'pilot') ORDER BY a.id"},
 };
+
+// A text cell that a spreadsheet would run as a formula (= + - @, or a tab or
+// CR before one) gets a leading ' so that it shows as text: a worker's survey
+// comment "=HYPERLINK(...)" must not become a live link in surveys.csv.
+std::string CsvText(const std::string& s) {
+  if (!s.empty() && (s[0] == '=' || s[0] == '+' || s[0] == '-' || s[0] == '@' || s[0] == '\t' || s[0] == '\r'))
+    return "'" + s;
+  return s;
+}
 
 std::string CsvField(const std::string& s) {
   if (s.find_first_of(",\"\r\n") == std::string::npos) return s;
@@ -60,12 +70,13 @@ std::string CsvField(const std::string& s) {
 class ExportCommand : public Command {
  public:
   std::string Name() const override { return "export"; }
-  std::string Synopsis() const override { return "gda export --format jsonl|csv [--phase P] [--out DIR]"; }
+  std::string Synopsis() const override { return "gda export --format jsonl|csv [--phase P] [--out DIR] [--include-pilot]"; }
   std::string Summary() const override { return "export conversations, turns, labels and surveys as JSONL or CSV"; }
   void DefineFlags(FlagSet& flags) override {
     flags.Add("format", &format_, "jsonl (one JSON object a line) or csv (RFC 4180, header row)");
     flags.Add("phase", &phase_, "only this phase (default: all)");
     flags.Add("out", &out_, "folder for <table>.<format> files (created)");
+    flags.Add("include-pilot", &include_pilot_, "keep pilot-mode assignments (gda serve --pilot); left out by default");
     store_.Define(flags);
   }
 
@@ -81,6 +92,7 @@ class ExportCommand : public Command {
       if (!st.ok()) return Fail(st.status().message());
       if (phase_.empty()) st->BindNull(1);
       else st->Bind(1, phase_);
+      st->Bind(2, static_cast<int64_t>(include_pilot_ ? 1 : 0));
       const std::string path = out_ + "/" + t.file + "." + format_;
       std::ofstream out(path);
       if (!out) return Fail("cannot write " + path);
@@ -96,7 +108,10 @@ class ExportCommand : public Command {
         nlohmann::json row = nlohmann::json::object();
         for (int c = 0; c < n; ++c) {
           if (format_ == "csv") {
-            out << (c ? "," : "") << (st->ColumnIsNull(c) ? "" : CsvField(st->ColumnText(c)));
+            // Numbers go as they are (-1 stays a number); text is neutralised.
+            const bool number = st->ColumnIsInteger(c) || st->ColumnIsReal(c);
+            out << (c ? "," : "")
+                << (st->ColumnIsNull(c) ? "" : CsvField(number ? st->ColumnText(c) : CsvText(st->ColumnText(c))));
             continue;
           }
           const std::string name = st->ColumnName(c);
@@ -127,6 +142,7 @@ class ExportCommand : public Command {
     return 1;
   }
   std::string format_ = "jsonl", phase_, out_ = "export";
+  bool include_pilot_ = false;
   StoreFlags store_;
 };
 

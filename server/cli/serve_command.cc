@@ -35,7 +35,10 @@ class ServeCommand : public Command {
     flags.Add("admin-token", &options_.admin_token, "bearer token of the admin API /admin/api/ (env GDA_ADMIN_TOKEN); empty: off");
     flags.Add("snapshots-dir", &snapshots_dir_, "agent snapshots, one folder per id (default DATA_DIR/snapshots)");
     flags.Add("word-vectors", &word_vectors_, "let unknown words borrow the entries of similar words");
-    flags.Add("pilot", &pilot_, "allow the standalone pilot mode (no MTurk parameters; shows a completion code)");
+    flags.Add("pilot", &pilot_,
+              "allow the standalone pilot mode (no MTurk parameters; shows a completion code); off by default: "
+              "pilot rows are kept apart, out of phase progress and gda export unless --include-pilot");
+    flags.Add("pilot-per-hour", &options_.hit.pilot_per_hour, "new pilot assignments per peer address per hour (burst 5)");
     flags.Add("ws-idle-timeout", &options_.websocket.idle_timeout_s, "seconds without traffic before a WebSocket closes (pings at half)");
     flags.Add("ws-rate", &options_.websocket.messages_per_second, "messages per second per connection (burst: 3 s worth)");
     flags.Add("max-connections", &max_connections_,
@@ -134,7 +137,7 @@ class ServeCommand : public Command {
     o.migrations_dir = store::DefaultMigrationsDir();
     return o;
   }();
-  bool pilot_ = true;
+  bool pilot_ = false;
   int max_connections_ = 0, max_connections_per_address_ = 256, ws_pending_mb_ = 64;
   bool word_vectors_ = true;
   std::string snapshots_dir_;

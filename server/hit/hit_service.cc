@@ -29,6 +29,15 @@ bool IsId(const std::string& s) {
   return true;
 }
 
+// MTurk's assignment, worker and HIT ids: upper-case letters and digits,
+// 12 to 64 of them (e.g. 3ZY8KE4ISJ2I94C4EXAMPLE, A1B2C3D4E5F6G7).
+bool IsMturkId(const std::string& s) {
+  if (s.size() < 12 || s.size() > 64) return false;
+  for (char c : s)
+    if (!(c >= 'A' && c <= 'Z') && !(c >= '0' && c <= '9')) return false;
+  return true;
+}
+
 std::string Field(const nlohmann::json& j, const char* name) {
   auto it = j.find(name);
   return it != j.end() && it->is_string() ? it->get<std::string>() : std::string();
@@ -41,7 +50,7 @@ const char* kTypes = "hello, begin, say, init_answer, next, survey, ping";
 HitService::HitService(const world::World& world, store::StoreWriter& store, http::Metrics& metrics,
                        AgentProvider agents, HitOptions options)
     : world_(world), store_(store), metrics_(metrics), agents_(std::move(agents)), options_(std::move(options)),
-      pool_(options_.pool_threads) {
+      pilot_limiter_(options_.pilot_per_hour / 3600.0, 5), pool_(options_.pool_threads) {
   metrics_.Describe("gda_connections_active", "gauge", "open WebSocket connections");
   metrics_.Describe("gda_sessions_total", "counter", "hello handshakes completed (one session row each)");
   metrics_.Describe("gda_turns_total", "counter", "dialog turns stored and answered");
@@ -155,8 +164,10 @@ void HitService::HandleHello(const ConnPtr& conn, const Json& msg) {
   } else if (mode == "mturk") {
     if (assignment == "ASSIGNMENT_ID_NOT_AVAILABLE")
       return Error(conn, "preview", "this is a preview; accept the HIT to start", true);
-    if (!IsId(assignment) || !IsId(worker) || !IsId(Field(msg, "hit_id")))
-      return Error(conn, "bad_hello", "hello needs assignment_id, hit_id and worker_id (letters, digits, _-.)", true);
+    if (!IsMturkId(assignment) || !IsMturkId(worker) || !IsMturkId(Field(msg, "hit_id")))
+      return Error(conn, "bad_hello",
+                   "hello needs assignment_id, hit_id and worker_id as MTurk issues them (12 to 64 upper-case "
+                   "letters and digits)", true);
   } else {
     return Error(conn, "bad_hello", "mode must be \"mturk\" or \"pilot\"", true);
   }
@@ -221,6 +232,8 @@ bool HitService::LoadLive(const ConnPtr& conn, Live& live, const Json& hello) {
   const std::string assignment = Field(hello, "assignment_id"), worker = Field(hello, "worker_id");
   const std::string mode = Field(hello, "mode"), phase_name = Field(hello, "phase");
   std::string submit_to = Field(hello, "turk_submit_to");
+  auto remote = conn->request().headers.find("x-gda-remote");
+  const std::string address = remote == conn->request().headers.end() ? conn->remote() : remote->second;
   while (!submit_to.empty() && submit_to.back() == '/') submit_to.pop_back();
   if (mode == "mturk" && !options_.allow_any_submit_host && submit_to != "https://www.mturk.com" &&
       submit_to != "https://workersandbox.mturk.com") {
@@ -245,6 +258,11 @@ bool HitService::LoadLive(const ConnPtr& conn, Live& live, const Json& hello) {
         return Status::Ok();
       }
     } else {
+      if (mode == "pilot" && !pilot_limiter_.Allow(address)) {
+        refusal_code = "pilot_rate_limited";
+        refusal = "too many new pilot assignments from your address; try again later";
+        return Status::Ok();
+      }
       std::optional<store::PhaseRow> phase;
       if (!phase_name.empty()) {
         auto p = store::FindPhase(db, phase_name);

@@ -15,6 +15,7 @@
 
 #include "agent/dialog/dialog.h"
 #include "agent/world/world.h"
+#include "server/hit/address_rate_limiter.h"
 #include "server/hit/worker_pool.h"
 #include "server/http/metrics.h"
 #include "server/http/websocket.h"
@@ -29,7 +30,8 @@ using AgentProvider = std::function<const dialog::Agent*(const std::string& snap
 struct HitOptions {
   std::string secret;                 // HMAC key for completion codes
   int pool_threads = 2;               // agent-turn threads
-  bool allow_pilot = true;            // standalone mode without MTurk parameters
+  bool allow_pilot = false;           // standalone mode without MTurk parameters (gda serve --pilot)
+  double pilot_per_hour = 20;         // new pilot assignments per peer address per hour (burst: 5)
   bool allow_any_submit_host = false; // tests only: accept a turkSubmitTo other than MTurk's two hosts
 };
 
@@ -82,6 +84,7 @@ class HitService : public http::WebSocketHandler {
   mutable std::mutex mu_;
   std::map<uint64_t, std::shared_ptr<Conn>> conns_;        // by connection id
   std::map<std::string, std::shared_ptr<Live>> lives_;     // by assignment id
+  AddressRateLimiter pilot_limiter_;                       // new pilot assignments per address
   WorkerPool pool_;  // last: its threads stop before the maps go
 };
 

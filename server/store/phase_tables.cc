@@ -140,7 +140,8 @@ Result<nlohmann::json> PhaseProgress(Database& db, const std::string& name) {
   nlohmann::json out = {{"phase", name}, {"assignments", 0}, {"submitted", 0},
                         {"by_condition", nlohmann::json::object()}, {"dialogs", nlohmann::json::object()}};
   auto a = db.Prepare(
-      "SELECT condition, COUNT(*), SUM(stage = 'submitted') FROM assignments WHERE phase = ? GROUP BY condition");
+      "SELECT condition, COUNT(*), SUM(stage = 'submitted') FROM assignments WHERE phase = ? AND mode <> 'pilot' "
+      "GROUP BY condition");
   if (!a.ok()) return a.status();
   a->Bind(1, name);
   int total = 0, submitted = 0;
@@ -155,13 +156,19 @@ Result<nlohmann::json> PhaseProgress(Database& db, const std::string& name) {
   auto d = db.Prepare(
       "SELECT d.task_type, SUM(d.status <> 'pending'), SUM(d.status IN ('done', 'exited', 'answered')), "
       "SUM(d.status = 'done') FROM dialogs d JOIN assignments a ON a.id = d.assignment WHERE a.phase = ? "
-      "GROUP BY d.task_type");
+      "AND a.mode <> 'pilot' GROUP BY d.task_type");
   if (!d.ok()) return d.status();
   d->Bind(1, name);
   while (d->Step())
     out["dialogs"][d->ColumnText(0)] = {
         {"started", d->ColumnInt(1)}, {"finished", d->ColumnInt(2)}, {"agent_done", d->ColumnInt(3)}};
   if (!d->status().ok()) return d->status();
+  // Pilot rows (gda serve --pilot) are counted apart, never in the progress.
+  auto pilot = db.Prepare("SELECT COUNT(*) FROM assignments WHERE phase = ? AND mode = 'pilot'");
+  if (!pilot.ok()) return pilot.status();
+  pilot->Bind(1, name);
+  if (pilot->Step()) out["pilot_assignments"] = pilot->ColumnInt(0);
+  if (!pilot->status().ok()) return pilot->status();
   return out;
 }
 

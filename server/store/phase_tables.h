@@ -43,7 +43,8 @@ Result<std::optional<PhaseRow>> FindPhase(Database& db, const std::string& name)
 Result<std::vector<PhaseRow>> ListPhases(Database& db);
 // Moves a phase created -> open -> closed (closed may reopen); NotFound for an unknown name.
 Status SetPhaseStatus(Database& db, const std::string& name, const std::string& status);
-// {"assignments", "submitted", "by_condition": {...}, "dialogs": {task_type: {"started", "finished"}}}
+// {"assignments", "submitted", "by_condition": {...}, "dialogs": {task_type: {"started", "finished"}},
+//  "pilot_assignments"}: pilot-mode rows are left out of everything but their own count.
 Result<nlohmann::json> PhaseProgress(Database& db, const std::string& name);
 
 }  // namespace gda::store

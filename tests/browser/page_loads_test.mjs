@@ -11,7 +11,7 @@ const [gda, shots] = process.argv.slice(2);
 mkdirSync(shots, { recursive: true });
 const browser = await chromium.launch({ executablePath: '/usr/bin/chromium', args: chromiumArgs });
 try {
-  let server = await startServer(gda);
+  let server = await startServer(gda, ['--pilot']);  // no MTurk parameters: the pilot page
   try {
     const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
     const response = await page.goto(server.url);
@@ -24,7 +24,7 @@ try {
   } finally {
     await server.stop();
   }
-  server = await startServer(gda, [], {
+  server = await startServer(gda, ['--pilot'], {
     before: (dataDir) => {
       execFileSync(gda, ['phase', 'create', 'over', '--data-dir', dataDir]);
       execFileSync(gda, ['phase', 'close', 'over', '--data-dir', dataDir]);

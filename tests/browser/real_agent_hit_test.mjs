@@ -39,7 +39,7 @@ try {
   };
   const directory = await (await page.request.get(server.url + 'api/world')).json();
 
-  await page.goto(`${server.url}?assignmentId=RASG&hitId=RH&workerId=RWKR&turkSubmitTo=${encodeURIComponent(submit)}`);
+  await page.goto(`${server.url}?assignmentId=RASG00000000001&hitId=RHIT0000000001&workerId=RWKR0000000001&turkSubmitTo=${encodeURIComponent(submit)}`);
   await page.waitForSelector('#begin:not([hidden])');
   let state = await nextOf('state');
   await page.click('#begin');

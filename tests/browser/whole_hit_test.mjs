@@ -30,7 +30,7 @@ try {
   assert.equal(await page.isHidden('#begin'), true);
   await shot(page, '1_preview');
 
-  const q = `assignmentId=ASG1&hitId=H1&workerId=WKR1&turkSubmitTo=${encodeURIComponent(submit)}`;
+  const q = `assignmentId=ASG100000000001&hitId=HIT100000000001&workerId=WKR100000000001&turkSubmitTo=${encodeURIComponent(submit)}`;
   await page.goto(`${server.url}?${q}`);
   await page.waitForSelector('#begin:not([hidden])');
   await shot(page, '2_instructions');
@@ -91,7 +91,7 @@ try {
   await shot(page, '7_done');
   await page.click('#submit-form button');
   await page.waitForFunction(() => document.body.textContent.includes('submitted'));
-  assert.match(posted(), /assignmentId=ASG1/);
+  assert.match(posted(), /assignmentId=ASG100000000001/);
   assert.match(posted(), new RegExp('completionCode=' + code));
   console.log('ok: whole HIT from preview to submit; screenshots in', shots);
 } finally {

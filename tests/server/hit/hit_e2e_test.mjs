@@ -17,9 +17,11 @@ const dataDir = mkdtempSync(join(tmpdir(), 'gda-hit-e2e-'));
 const token = 'test-token-0123456789';
 const sql = (q) => execFileSync('sqlite3', [join(dataDir, 'gda.sqlite3'), q]).toString().trim();
 
-const startServer = () => startServerProcess(fakeServe, ['--data-dir', dataDir, '--admin-token', token], 15000);
+const startServer = () => startServerProcess(fakeServe, ['--data-dir', dataDir, '--admin-token', token, '--pilot'], 15000);
 
-const hello = (a, w = 'W-' + a) => ({ type: 'hello', mode: 'mturk', assignment_id: a, hit_id: 'HIT1', worker_id: w,
+// MTurk-shaped ids (12-64 upper-case letters and digits) from short names: A1 -> 00000000000XA1.
+const mt = (s) => ('X' + s.toUpperCase().replace(/[^A-Z0-9]/g, '')).padStart(14, '0');
+const hello = (a, w = 'W-' + a) => ({ type: 'hello', mode: 'mturk', assignment_id: mt(a), hit_id: mt('HIT1'), worker_id: mt(w),
   turk_submit_to: 'https://workersandbox.mturk.com' });
 
 async function say(c, turn, input) {
@@ -138,7 +140,7 @@ try {
   c.send({ type: 'survey', answers: { tasks_easy: 9 } });
   assert.equal((await c.next('error')).code, 'bad_survey');
   const answers = { tasks_easy: 5, understood: 6, frustrated: 2, object_qs: 4, use_navigation: 7, use_delivery: 6, use_relocation: 1 };
-  c.send({ type: 'survey', answers, comment: 'fine, "thanks" <script>' });
+  c.send({ type: 'survey', answers, comment: '=HYPERLINK("http://x.test","fine, thanks") <script>' });
   state = await c.next('state');
   assert.equal(state.stage, 'submitted');
   assert.match(state.completion_code, /^GDA-[0-9a-f]{20}$/);
@@ -147,9 +149,9 @@ try {
   // --- the completion code verifies, a forged one does not, the API wants the token
   const base = `http://${server.host}`;
   const auth = { headers: { Authorization: `Bearer ${token}` } };
-  let v = await (await fetch(`${base}/admin/api/verify?assignment_id=A1&code=${state.completion_code}`, auth)).json();
+  let v = await (await fetch(`${base}/admin/api/verify?assignment_id=${mt('A1')}&code=${state.completion_code}`, auth)).json();
   assert.equal(v.valid, true);
-  v = await (await fetch(`${base}/admin/api/verify?assignment_id=A1&code=GDA-00000000000000000000`, auth)).json();
+  v = await (await fetch(`${base}/admin/api/verify?assignment_id=${mt('A1')}&code=GDA-00000000000000000000`, auth)).json();
   assert.equal(v.valid, false);
   assert.equal((await fetch(`${base}/admin/api/phases`)).status, 401);
   const phases = await (await fetch(`${base}/admin/api/phases`, auth)).json();
@@ -171,6 +173,15 @@ try {
   c.send({ type: 'hello', mode: 'pilot', assignment_id: 'pilot123' });
   assert.equal((await c.next('state')).mode, 'pilot');
   c.close();
+  // ids not shaped as MTurk issues them get no HIT
+  for (const bad of [{ assignment_id: 'A1' }, { worker_id: 'w0000000000000' }, { hit_id: 'HIT-0000000000' },
+                     { assignment_id: 'A'.repeat(65) }]) {
+    c = await Client.connect(url);
+    c.send({ ...hello('A9'), ...bad });
+    const e = await c.next('error');
+    assert.equal(e.code, 'bad_hello', JSON.stringify(bad));
+    assert.match(e.message, /as MTurk issues them/);
+  }
 
   // --- metrics, thumbnails (OpenCV, cached, ETag), path safety
   const metrics = await (await fetch(`${base}/metrics`)).text();
@@ -190,7 +201,9 @@ try {
   assert.equal(turns[1].input.text, 'go to <b>3512</b>');
   execFileSync(gda, ['export', '--format', 'csv', '--out', out_dir, '--data-dir', dataDir]);
   const csv = readFileSync(join(out_dir, 'surveys.csv'), 'utf8');
-  assert.match(csv, /"fine, ""thanks"" <script>"/);
+  // A formula in a comment lands as text ('=...), quoted by RFC 4180; numbers stay numbers.
+  assert.ok(csv.includes(`"'=HYPERLINK(""http://x.test"",""fine, thanks"") <script>"`), csv);
+  assert.match(csv.split('\r\n')[1], /,4,/);
   console.log('ok: whole HIT, bad messages, reload, takeover, SIGKILL + restart, code verified, export');
 } finally {
   server.proc.kill('SIGTERM');

@@ -22,7 +22,7 @@ const startServer = () => startServerProcess(gda, ['serve', '--port', '0', '--da
 
 async function connect(host) {
   const c = await Client.connect(`ws://${host}/ws`);
-  c.send({ type: 'hello', mode: 'mturk', assignment_id: 'RA1', hit_id: 'RH1', worker_id: 'RW1',
+  c.send({ type: 'hello', mode: 'mturk', assignment_id: 'RASSIGNMENT0001', hit_id: 'RHIT00000000001', worker_id: 'RWORKER00000001',
     turk_submit_to: 'https://workersandbox.mturk.com' });
   return [c, await c.next('state', 30000)];
 }
