@@ -152,14 +152,7 @@ Result<std::unique_ptr<AgentModel>> AgentModel::FromParts(std::shared_ptr<const 
   return m;
 }
 
-Result<parser::ParserModel> AgentModel::CopyParserModel() const {
-  auto lexicon = parser_model_.lexicon->Clone();
-  if (!lexicon.ok()) return lexicon.status();
-  parser::ParserModel copy;
-  copy.lexicon = std::make_unique<parser::Lexicon>(std::move(*lexicon));
-  copy.weights = parser_model_.weights;
-  return copy;
-}
+Result<parser::ParserModel> AgentModel::CopyParserModel() const { return parser_model_.Clone(); }
 
 Result<std::string> AgentModel::Save(const std::string& dir, const std::string& description,
                                      const nlohmann::json& extra) const {

@@ -37,15 +37,6 @@ bool ClosedClass(const std::string& w) {
   return w.size() < 3 || kWords.count(w) > 0;
 }
 
-Result<parser::ParserModel> Copy(const parser::ParserModel& m) {
-  auto lexicon = m.lexicon->Clone();
-  if (!lexicon.ok()) return lexicon.status();
-  parser::ParserModel copy;
-  copy.lexicon = std::make_unique<parser::Lexicon>(std::move(*lexicon));
-  copy.weights = m.weights;
-  return copy;
-}
-
 // Better on the held-out commands: full task first, then action, then coverage.
 bool Better(const ValidationFigures& a, const ValidationFigures& b) {
   if (a.full_task != b.full_task) return a.full_task > b.full_task;
@@ -89,7 +80,7 @@ struct RoundRunner {
     if (validation) {
       best_figures = Score(*model, *validation);
       figures->push_back({0, 0, 0, best_figures});
-      GDA_ASSIGN_OR_RETURN(*best, Copy(*model));
+      GDA_ASSIGN_OR_RETURN(*best, model->Clone());
       *best_round = 0;
     }
     for (int round = 1; round <= rounds; ++round) {
@@ -127,7 +118,7 @@ struct RoundRunner {
         // With nobody held out there is nothing to choose by: the last round is kept.
         if (Better(rf.validation, best_figures) || rf.validation.commands == 0) {
           best_figures = rf.validation;
-          GDA_ASSIGN_OR_RETURN(*best, Copy(*model));
+          GDA_ASSIGN_OR_RETURN(*best, model->Clone());
           *best_round = round;
         }
       }

@@ -61,4 +61,13 @@ Status ParserModel::Save(const std::string& dir) const {
   return weights.Save(dir + "/weights.bin");
 }
 
+Result<ParserModel> ParserModel::Clone() const {
+  auto copy = lexicon->Clone();
+  if (!copy.ok()) return copy.status();
+  ParserModel out;
+  out.lexicon = std::make_unique<Lexicon>(std::move(*copy));
+  out.weights = weights;
+  return out;
+}
+
 }  // namespace gda::parser

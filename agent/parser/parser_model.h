@@ -26,6 +26,8 @@ struct ParserModel {
   // Writes MODEL, ontology.lex, lexicon.lex and weights.bin into dir
   // (created if missing).
   Status Save(const std::string& dir) const;
+  // A deep copy (the lexicon through its text notation, the weights as they are).
+  Result<ParserModel> Clone() const;
 
   std::unique_ptr<Lexicon> lexicon;
   Weights weights;

@@ -11,6 +11,7 @@
 
 #include "server/cli/command.h"
 #include "server/cli/commands.h"
+#include "server/cli/progress_bar.h"
 #include "server/cli/store_flags.h"
 #include "server/store/study_import.h"
 
@@ -18,20 +19,6 @@ namespace gda::cli {
 namespace {
 
 constexpr int kMaxFolders = 8;  // FlagSet positionals are declared one by one
-
-void ProgressBar(size_t done, size_t total) {
-  static const bool tty = isatty(STDERR_FILENO);
-  static size_t last_percent = 101;
-  if (!tty || total == 0) return;
-  const size_t percent = 100 * done / total;
-  if (percent == last_percent && done != total) return;  // redrawn once per percent
-  last_percent = percent;
-  const size_t width = 30, filled = width * done / total;
-  std::fprintf(stderr, "\rimport-study [%s%s] %zu/%zu", std::string(filled, '#').c_str(),
-               std::string(width - filled, '.').c_str(), done, total);
-  if (done == total) std::fprintf(stderr, "\n");
-  std::fflush(stderr);
-}
 
 }  // namespace
 
@@ -70,7 +57,10 @@ class ImportStudyCommand : public Command {
     auto db = store_.Open();
     if (!db.ok()) return Fail(db.status());
     const auto start = std::chrono::steady_clock::now();
-    auto counts = store::ImportStudyFolders(**db, folders, options_, ProgressBar);
+    ProgressBar bar("import-study");
+    auto counts = store::ImportStudyFolders(**db, folders, options_,
+                                            [&bar](size_t done, size_t total) { bar.Draw(done, total); });
+    bar.Finish();
     if (!counts.ok()) return Fail(counts.status());
     if (!json_)
       for (const std::string& e : counts->errors) std::cerr << "gda import-study: skipped " << e << "\n";

@@ -18,6 +18,7 @@
 #include "server/cli/agent_flags.h"
 #include "server/cli/command.h"
 #include "server/cli/commands.h"
+#include "server/cli/progress_bar.h"
 #include "server/cli/store_flags.h"
 #include "server/store/conversation_tables.h"
 
@@ -30,16 +31,6 @@ std::vector<std::string> SplitComma(const std::string& s) {
   for (std::string part; std::getline(in, part, ',');)
     if (!part.empty()) out.push_back(part);
   return out;
-}
-
-// One line redrawn in place on a terminal; nothing otherwise.
-void ProgressLine(const std::string& stage, int done, int total) {
-  static const bool tty = isatty(STDERR_FILENO);
-  if (!tty) return;
-  const int width = 30, filled = total ? width * done / total : width;
-  std::fprintf(stderr, "\rretrain %-9s [%s%s] %d/%d", stage.c_str(), std::string(filled, '#').c_str(),
-               std::string(width - filled, '.').c_str(), done, total);
-  std::fflush(stderr);
 }
 
 }  // namespace
@@ -93,7 +84,9 @@ class RetrainCommand : public Command {
     else if (assemble_ == "all") options_.search.construct = A::kAll;
     else return Fail("--assemble must be none, answers or all");
     options_.seed = static_cast<uint64_t>(seed_);
-    if (!json_) options_.progress = ProgressLine;
+    ProgressBar bar("retrain");
+    if (!json_)
+      options_.progress = [&bar](const std::string& stage, int done, int total) { bar.Draw(done, total, stage); };
 
     auto db = store_.Open();
     if (!db.ok()) return Fail(db.status().message());
@@ -119,7 +112,7 @@ class RetrainCommand : public Command {
 
     learning::RetrainReport report;
     auto agent = learning::Retrain(**base, shared_world, *conversations, options_, &report);
-    if (options_.progress) std::fprintf(stderr, "\n");
+    bar.Finish();
     if (!agent.ok()) return Fail(agent.status().message());
 
     nlohmann::json record = report.ToJson();

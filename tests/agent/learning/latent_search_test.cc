@@ -61,7 +61,9 @@ TEST(SearchLatentForms, ThreadsDoNotChangeTheResult) {
   int found = 0;
   for (size_t i = 0; i < pairs.size(); ++i) {
     ASSERT_EQ((*a)[i].has_value(), (*b)[i].has_value()) << pairs[i].utterance;
-    if ((*a)[i]) EXPECT_EQ((*a)[i]->form, (*b)[i]->form) << pairs[i].utterance;
+    if ((*a)[i]) {
+      EXPECT_EQ((*a)[i]->form, (*b)[i]->form) << pairs[i].utterance;
+    }
     found += (*a)[i].has_value();
   }
   EXPECT_GT(found, 5);
