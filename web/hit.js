@@ -212,11 +212,22 @@ function renderSurvey() {
   });
   $('likert').replaceChildren(...rows);
 }
+// Why no code was given (the server's work report): the tasks that did not count.
+function noCodeText(work) {
+  const need = work && work.rule ? work.rule.reached_action_or_on_task_turns : 0;
+  const missing = ((work && work.tasks) || []).filter((t) => !t.counts)
+    .map((t) => `task ${t.position + 1} (${t.task_type}: the robot did not act, and ${t.on_task_turns} of your ${t.worker_turns} messages answered it; ${need} needed)`);
+  return 'No completion code: a code needs each task worked on. ' + (missing.length ? 'Not done: ' + missing.join('; ') + '. ' : '') +
+    'Please return the HIT.';
+}
 function renderDone() {
   stopped = true;
   show('done');
-  $('code').textContent = state.completion_code;
-  if (state.mode === 'mturk' && state.submit_url) {
+  $('code').textContent = state.completion_code || '—';
+  if (!state.completion_code) {
+    $('done-text').textContent = noCodeText(state.work);
+    $('submit-form').hidden = true;
+  } else if (state.mode === 'mturk' && state.submit_url) {
     $('done-text').textContent = 'Press the button to submit the HIT.';
     $('submit-form').action = state.submit_url;
     $('f-assignment').value = state.assignment_id;

@@ -2,6 +2,7 @@
 // --data-dir (applying migrations), and serves HTTP until SIGINT or SIGTERM.
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <csignal>
 #include <cstdlib>
 #include <filesystem>
@@ -38,6 +39,9 @@ class ServeCommand : public Command {
     flags.Add("pilot", &pilot_,
               "allow the standalone pilot mode (no MTurk parameters; shows a completion code); off by default: "
               "pilot rows are kept apart, out of phase progress and gda export unless --include-pilot");
+    flags.Add("min-on-task-turns", &options_.hit.work_rule.min_on_task_turns,
+              "a completion code needs every task's dialog to reach an action, or this many on-task worker turns "
+              "(answers of the kind asked, or text the agent understood)");
     flags.Add("pilot-per-hour", &options_.hit.pilot_per_hour, "new pilot assignments per peer address per hour (burst 5)");
     flags.Add("ws-idle-timeout", &options_.websocket.idle_timeout_s, "seconds without traffic before a WebSocket closes (pings at half)");
     flags.Add("ws-rate", &options_.websocket.messages_per_second, "messages per second per connection (burst: 3 s worth)");
@@ -58,6 +62,8 @@ class ServeCommand : public Command {
     if (options_.admin_token.empty())
       if (const char* t = std::getenv("GDA_ADMIN_TOKEN")) options_.admin_token = t;
     options_.hit.allow_pilot = pilot_;
+    // What --help promises: a burst of 3 s worth (never under the default 30).
+    options_.websocket.burst = std::max(options_.websocket.burst, options_.websocket.messages_per_second * 3);
     if (max_connections_ < 0 || max_connections_per_address_ < 0 || ws_pending_mb_ < 1)
       return Fail(Status::InvalidArgument("--max-connections and --max-connections-per-address must be >= 0, --ws-pending-mb >= 1"));
     options_.http.max_connections = static_cast<size_t>(max_connections_);

@@ -19,8 +19,8 @@ http::HttpResponse JsonError(int status, const std::string& message) {
 
 }  // namespace
 
-AdminApi::AdminApi(store::StoreWriter& store, std::string token, std::string secret)
-    : store_(store), token_(std::move(token)), secret_(std::move(secret)) {}
+AdminApi::AdminApi(store::StoreWriter& store, std::string token, std::string secret, WorkRule rule)
+    : store_(store), token_(std::move(token)), secret_(std::move(secret)), rule_(rule) {}
 
 void AdminApi::Register(http::HttpServer& server) {
   auto guard = [this](auto body) {
@@ -90,17 +90,31 @@ http::HttpResponse AdminApi::Verify(const http::HttpRequest& req) const {
   auto c = req.query.find("code");
   if (a == req.query.end() || c == req.query.end()) return JsonError(400, "needs ?assignment_id=...&code=...");
   std::optional<store::AssignmentRow> row;
+  WorkReport work;
   Status s = store_.Run([&](store::Database& db) -> Status {
     auto found = store::FindAssignment(db, a->second);
     if (!found.ok()) return found.status();
     row = *found;
+    if (!row) return Status::Ok();
+    auto dialogs = store::LoadDialogs(db, row->id);
+    if (!dialogs.ok()) return dialogs.status();
+    auto turns = LoadAllTurns(db, *dialogs);
+    if (!turns.ok()) return turns.status();
+    work = CheckWork(rule_, *dialogs, *turns);
     return Status::Ok();
   });
   if (!s.ok()) return JsonError(500, s.message());
   if (!row) return http::HttpResponse::Json(json({{"valid", false}, {"reason", "unknown assignment"}}).dump() + "\n");
   bool valid = VerifyCompletionCode(secret_, row->assignment_id, row->worker_id, row->hit_id, c->second);
-  return http::HttpResponse::Json(
-      json({{"valid", valid}, {"submitted", row->stage == "submitted"}, {"worker_id", row->worker_id}}).dump() + "\n");
+  // Per task: worker turns, on-task turns, the action performed and whether it
+  // was the task shown, so that a reviewer sees what the code stands for.
+  return http::HttpResponse::Json(json({{"valid", valid},
+                                        {"submitted", row->stage == "submitted"},
+                                        {"worker_id", row->worker_id},
+                                        {"code_issued", !row->completion_code.empty()},
+                                        {"work", work.ToJson(rule_)}})
+                                      .dump() +
+                                  "\n");
 }
 
 }  // namespace gda::hit

@@ -1,6 +1,7 @@
 // The researchers' HTTP API under /admin/api/, behind a bearer token
 // (Authorization: Bearer <token>): list phases with their progress, create,
-// open and close phases, verify a completion code. With no token configured
+// open and close phases, verify a completion code (and report per task what
+// the worker did). With no token configured
 // every call is refused. Handlers run on I/O threads and wait for the store
 // (admin calls are rare). Thread-safe.
 #ifndef GDA_SERVER_HIT_ADMIN_API_H_
@@ -8,6 +9,7 @@
 
 #include <string>
 
+#include "server/hit/work_check.h"
 #include "server/http/http_server.h"
 #include "server/store/store_writer.h"
 
@@ -15,7 +17,8 @@ namespace gda::hit {
 
 class AdminApi {
  public:
-  AdminApi(store::StoreWriter& store, std::string token, std::string secret);
+  // `rule` is what verify reports each task against (the service's rule).
+  AdminApi(store::StoreWriter& store, std::string token, std::string secret, WorkRule rule);
   // Registers GET/POST /admin/api/phases, POST /admin/api/phases/open|close, GET /admin/api/verify.
   void Register(http::HttpServer& server);
 
@@ -29,6 +32,7 @@ class AdminApi {
 
   store::StoreWriter& store_;
   std::string token_, secret_;
+  WorkRule rule_;
 };
 
 }  // namespace gda::hit

@@ -40,7 +40,7 @@ Result<std::unique_ptr<HitApp>> HitApp::Start(HitAppOptions options, const world
   if (*left_open > 0) spdlog::info("closed {} session(s) left open by the last run ('server restart')", *left_open);
   app->store_ = std::make_unique<store::StoreWriter>(std::move(*db));
   app->service_ = std::make_shared<HitService>(world, *app->store_, app->metrics_, std::move(agents), options.hit);
-  app->admin_ = std::make_unique<AdminApi>(*app->store_, options.admin_token, options.hit.secret);
+  app->admin_ = std::make_unique<AdminApi>(*app->store_, options.admin_token, options.hit.secret, options.hit.work_rule);
   app->thumbnails_ = std::make_unique<http::Thumbnails>("/objects/", world.paths().data_dir + "/ispy32/images");
   app->server_ = std::make_unique<http::HttpServer>(options.http);
   http::HttpServer& server = *app->server_;

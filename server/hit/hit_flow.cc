@@ -8,6 +8,7 @@
 #include "server/hit/hit_plan.h"
 #include "server/hit/hit_service.h"
 #include "server/hit/live_assignment.h"
+#include "server/hit/work_check.h"
 
 namespace gda::hit {
 
@@ -89,7 +90,9 @@ nlohmann::json HitService::StateMessage(const Live& live) const {
             {"survey_items", store::kSurveyItems}};
   if (live.row.stage == "submitted") {
     j["completion_code"] = live.row.completion_code;
-    if (live.row.mode == "mturk") j["submit_url"] = live.row.turk_submit_to + "/mturk/externalSubmit";
+    if (!live.work.is_null()) j["work"] = live.work;
+    if (live.row.mode == "mturk" && !live.row.completion_code.empty())
+      j["submit_url"] = live.row.turk_submit_to + "/mturk/externalSubmit";
   }
   return j;
 }
@@ -259,13 +262,23 @@ void HitService::HandleSurvey(const ConnPtr& conn, const std::shared_ptr<Live>& 
   if (!comment.is_string() || comment.get<std::string>().size() > 2048)
     return Error(conn, "bad_survey", "comment must be a string of at most 512 characters");
   survey.comment = comment.get<std::string>();
-  const std::string code = CompletionCode(options_.secret, live->row.assignment_id, live->row.worker_id, live->row.hit_id);
+  // A code only for work done (work_check.h): the dialogs as stored decide.
   const int64_t id = live->row.id;
-  Status s = store_.Run([&](store::Database& db) { return store::SaveSurvey(db, id, survey, code); });
+  std::string code;
+  WorkReport work;
+  Status s = store_.Run([&](store::Database& db) -> Status {
+    auto turns = LoadAllTurns(db, live->dialogs);
+    if (!turns.ok()) return turns.status();
+    work = CheckWork(options_.work_rule, live->dialogs, *turns);
+    if (work.earns_code)
+      code = CompletionCode(options_.secret, live->row.assignment_id, live->row.worker_id, live->row.hit_id);
+    return store::SaveSurvey(db, id, survey, code);
+  });
   if (!s.ok()) return Error(conn, "store_failed", s.message());
   live->row.stage = "submitted";
   live->row.completion_code = code;
-  metrics_.Increment("gda_assignments_submitted_total");
+  live->work = work.ToJson(options_.work_rule);
+  metrics_.Increment(code.empty() ? "gda_assignments_without_code_total" : "gda_assignments_submitted_total");
   conn->Send(StateMessage(*live).dump(-1, ' ', false, Json::error_handler_t::replace));
 }
 

@@ -57,6 +57,8 @@ HitService::HitService(const world::World& world, store::StoreWriter& store, htt
   metrics_.Describe("gda_turn_latency_seconds", "histogram", "worker input received to agent reply sent");
   metrics_.Describe("gda_errors_total", "counter", "error messages sent to clients, by code");
   metrics_.Describe("gda_assignments_submitted_total", "counter", "surveys stored with a completion code");
+  metrics_.Describe("gda_assignments_without_code_total", "counter",
+                    "surveys stored without a code: the dialogs did not meet the work rule");
 }
 
 HitService::~HitService() = default;
@@ -321,6 +323,11 @@ bool HitService::LoadLive(const ConnPtr& conn, Live& live, const Json& hello) {
       auto t = store::LoadTurns(db, live.current()->id);
       if (!t.ok()) return t.status();
       turns = std::move(*t);
+    }
+    if (live.row.stage == "submitted") {  // what decided the code, for the page
+      auto all = LoadAllTurns(db, live.dialogs);
+      if (!all.ok()) return all.status();
+      live.work = CheckWork(options_.work_rule, live.dialogs, *all).ToJson(options_.work_rule);
     }
     return Status::Ok();
   });

@@ -16,6 +16,7 @@
 #include "agent/dialog/dialog.h"
 #include "agent/world/world.h"
 #include "server/hit/address_rate_limiter.h"
+#include "server/hit/work_check.h"
 #include "server/hit/worker_pool.h"
 #include "server/http/metrics.h"
 #include "server/http/websocket.h"
@@ -31,6 +32,7 @@ struct HitOptions {
   std::string secret;                 // HMAC key for completion codes
   int pool_threads = 2;               // agent-turn threads
   bool allow_pilot = false;           // standalone mode without MTurk parameters (gda serve --pilot)
+  WorkRule work_rule;                 // which HITs earn a completion code
   double pilot_per_hour = 20;         // new pilot assignments per peer address per hour (burst: 5)
   bool allow_any_submit_host = false; // tests only: accept a turkSubmitTo other than MTurk's two hosts
 };

@@ -31,6 +31,7 @@ struct HitService::Live {
   bool busy = false;
   std::shared_ptr<http::WebSocketConnection> conn;  // the live connection, if any
   int64_t session_id = 0;
+  nlohmann::json work;  // once submitted: the WorkReport that decided the code (work_check.h)
 
   store::DialogRow* current() {
     return row.stage == "tasks" && row.task_index < static_cast<int>(dialogs.size()) ? &dialogs[row.task_index]

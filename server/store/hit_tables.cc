@@ -124,7 +124,8 @@ Result<std::vector<DialogRow>> LoadDialogs(Database& db, int64_t assignment) {
 
 Result<std::vector<TurnRow>> LoadTurns(Database& db, int64_t dialog) {
   auto st = db.Prepare(
-      "SELECT turn, COALESCE(input, ''), output, received_at, replied_at FROM turns WHERE dialog = ? ORDER BY turn");
+      "SELECT turn, COALESCE(input, ''), output, received_at, replied_at, record FROM turns WHERE dialog = ? "
+      "ORDER BY turn");
   if (!st.ok()) return st.status();
   st->Bind(1, dialog);
   std::vector<TurnRow> out;
@@ -135,6 +136,7 @@ Result<std::vector<TurnRow>> LoadTurns(Database& db, int64_t dialog) {
     t.output = ParseOrNull(st->ColumnText(2));
     t.received_at = st->ColumnText(3);
     t.replied_at = st->ColumnText(4);
+    t.record = ParseOrNull(st->ColumnText(5));
     out.push_back(std::move(t));
   }
   if (!st->status().ok()) return st->status();

@@ -43,6 +43,7 @@ struct TurnRow {
   int turn = 0;
   nlohmann::json input;   // null for the opening
   nlohmann::json output;
+  nlohmann::json record;  // the agent's TurnRecord()
   std::string received_at, replied_at;
 };
 

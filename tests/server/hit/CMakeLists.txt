@@ -1,6 +1,6 @@
 # Unit tests of server/hit, the fake-agent server the integration tests drive,
 # and the integration tests themselves (node + ws against real processes).
-add_executable(gda_hit_tests sha256_test.cc hit_plan_test.cc secret_test.cc address_rate_limiter_test.cc)
+add_executable(gda_hit_tests sha256_test.cc hit_plan_test.cc secret_test.cc address_rate_limiter_test.cc work_check_test.cc)
 target_link_libraries(gda_hit_tests PRIVATE gda_hit GTest::gtest_main)
 gtest_discover_tests(gda_hit_tests PROPERTIES LABELS unit)
 
@@ -22,6 +22,9 @@ if(GDA_NODE_E2E AND EXISTS ${PROJECT_SOURCE_DIR}/node_modules/ws)
   add_test(NAME hit.e2e_pilot
            COMMAND ${GDA_NODE_E2E} ${CMAKE_CURRENT_SOURCE_DIR}/pilot_e2e_test.mjs $<TARGET_FILE:gda> $<TARGET_FILE:gda_fake_serve>)
   set_tests_properties(hit.e2e_pilot PROPERTIES LABELS e2e TIMEOUT 120)
+  add_test(NAME hit.e2e_work_rule
+           COMMAND ${GDA_NODE_E2E} ${CMAKE_CURRENT_SOURCE_DIR}/work_rule_e2e_test.mjs $<TARGET_FILE:gda>)
+  set_tests_properties(hit.e2e_work_rule PROPERTIES LABELS e2e TIMEOUT 180)
 else()
   message(WARNING "hit e2e tests skipped: run scripts/install-deps.sh (needs node and the ws package)")
 endif()

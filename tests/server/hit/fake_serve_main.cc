@@ -3,7 +3,7 @@
 // Flags: --port N --data-dir D --web-dir W --migrations-dir M --admin-token T
 //        --agent-ms X (CPU per turn) --threads N --agent-threads N --ws-rate R
 //        --ws-idle-timeout S --any-submit-host --max-connections N
-//        --pilot --pilot-per-hour N --max-connections-per-address N --ws-pending-mb M --header-timeout S --body-timeout S
+//        --pilot --pilot-per-hour N --min-on-task-turns N --max-connections-per-address N --ws-pending-mb M --header-timeout S --body-timeout S
 #include <csignal>
 #include <cstdlib>
 #include <iostream>
@@ -35,6 +35,7 @@ int main(int argc, char** argv) {
     else if (a == "--ws-idle-timeout") o.websocket.idle_timeout_s = std::atoi(next().c_str());
     else if (a == "--any-submit-host") o.hit.allow_any_submit_host = true;
     else if (a == "--pilot") o.hit.allow_pilot = true;
+    else if (a == "--min-on-task-turns") o.hit.work_rule.min_on_task_turns = std::atoi(next().c_str());
     else if (a == "--pilot-per-hour") o.hit.pilot_per_hour = std::atof(next().c_str());
     else if (a == "--max-connections") o.http.max_connections = std::strtoul(next().c_str(), nullptr, 10);
     else if (a == "--max-connections-per-address") o.http.max_connections_per_address = std::strtoul(next().c_str(), nullptr, 10);

@@ -1,0 +1,54 @@
+// CheckWork decides whether a HIT's dialogs earn a completion code, and says
+// per task what was done. A task counts when its dialog reached an action,
+// when an init task was answered, or when it had at least
+// WorkRule::min_on_task_turns worker turns on task: an answer of the kind the
+// agent asked for (yes/no, an object, a choice; "none of them" never counts),
+// or text the agent understood (its turn record holds a grounded reading, a
+// yes/no or a perceptual word). Every task must count.
+// Pure functions over stored rows; thread-safe.
+#ifndef GDA_SERVER_HIT_WORK_CHECK_H_
+#define GDA_SERVER_HIT_WORK_CHECK_H_
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "server/store/hit_tables.h"
+
+namespace gda::hit {
+
+struct WorkRule {
+  int min_on_task_turns = 5;  // for a task whose dialog reached no action (gda serve --min-on-task-turns)
+};
+
+struct TaskWork {
+  int position = 0;
+  std::string task_type, status;
+  int worker_turns = 0, on_task_turns = 0;
+  nlohmann::json action;        // the action the agent performed, or null
+  bool action_matches = false;  // it is the task the worker was shown
+  bool counts = false;
+};
+
+struct WorkReport {
+  std::vector<TaskWork> tasks;
+  bool earns_code = false;
+  // {"earns_code", "rule": {...}, "tasks": [{position, task_type, status, worker_turns,
+  //  on_task_turns, action, action_matches, counts}]}
+  nlohmann::json ToJson(const WorkRule& rule) const;
+};
+
+// `turns[i]` are the stored turns of `dialogs[i]`, in order, records included.
+WorkReport CheckWork(const WorkRule& rule, const std::vector<store::DialogRow>& dialogs,
+                     const std::vector<std::vector<store::TurnRow>>& turns);
+
+// The stored turns (records included) of each of `dialogs`, in order.
+Result<std::vector<std::vector<store::TurnRow>>> LoadAllTurns(store::Database& db,
+                                                             const std::vector<store::DialogRow>& dialogs);
+
+// True when a worker input answered the output before it in the way it asked.
+bool IsOnTask(const nlohmann::json& input, const nlohmann::json& previous_output, const nlohmann::json& record);
+
+}  // namespace gda::hit
+
+#endif  // GDA_SERVER_HIT_WORK_CHECK_H_
