@@ -170,6 +170,7 @@ Status LearnConcepts(const Conversations& conversations, const world::Office& of
     for (const std::string& line : lines) {
       auto entry = lexicon->ParseLine(line);
       if (!entry.ok()) return entry.status();
+      entry->source = parser::EntrySource::kInduced;  // learnt from conversations, not seed
       lexicon->Add(std::move(*entry));
     }
     return Status::Ok();

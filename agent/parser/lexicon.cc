@@ -149,16 +149,17 @@ std::vector<std::string> Lexicon::Words() const {
 std::vector<std::string> Lexicon::BorrowableWords() const {
   std::vector<std::string> out;
   for (const std::string& w : Words()) {
-    bool name = true;
+    bool name = true, seed = false;
     for (size_t i : *EntriesStartingWith(w)) {
       const LexicalEntry& e = entries_[i];
+      seed = seed || e.source == EntrySource::kSeed;
       if (e.tokens.size() != 1) continue;
       // A predicate constant ("center :- N : middle") is a meaning to lend.
       const bool entity = pool_->kind(e.term) == semantics::TermKind::kConstant &&
                           !pool_->types().IsFunction(ontology_->constant(pool_->node(e.term).sym).type);
       if (!entity) name = false;
     }
-    if (!name) out.push_back(w);
+    if (!name && seed) out.push_back(w);
   }
   return out;
 }

@@ -63,9 +63,12 @@ class Lexicon {
   bool HasWord(const std::string& token) const { return EntriesStartingWith(token) != nullptr; }
   // Distinct single-word surfaces, in first-seen order.
   std::vector<std::string> Words() const;
-  // The words an unknown word may borrow entries from: all but names, whose
-  // every one-word entry means one entity ("david :- NP : d"). WordNet's
-  // David is a king; no unknown word means the office's David by similarity.
+  // The words an unknown word may borrow entries from: words with a seed
+  // entry, but not names, whose every one-word entry means one entity
+  // ("david :- NP : d"; WordNet's David is a king). A word known only through
+  // induced or conversation-learnt entries does not lend: those entries are
+  // guesses, and lending them to every similar word multiplies their errors
+  // (on held-out workers: walk commands right 15.1% -> 17.0%, grounded 87.8% -> 92.7%).
   std::vector<std::string> BorrowableWords() const;
   size_t CountSource(EntrySource s) const;
 

@@ -85,6 +85,15 @@ int main(int argc, char** argv) {
     const double retrain_s = Since(t1);
     std::printf("retrain: %d dialogs, %d pairs, %d found a parse, %d label votes, %d rounds on %d threads in %.2f s\n",
                 report.dialogs, report.pairs, report.pairs_found, report.label_votes, epochs, threads, retrain_s);
+    auto show = [](const char* name, const learning::ValidationFigures& f) {
+      std::printf("  %-7s held-out commands=%d full_task=%.1f%% (walk %.1f%%) action=%.1f%% parsed=%.1f%%\n", name,
+                  f.commands, 100 * f.full_task, 100 * f.full_task_by_action.at("walk"), 100 * f.action,
+                  100 * f.parsed);
+    };
+    show("new", report.validation);
+    show("parent", report.parent);
+    std::printf("  round %d chosen\n", report.chosen_round);
+    line["validation"] = report.validation.ToJson();
     line["retrain_seconds"] = retrain_s;
     line["threads"] = threads;
     line["epochs"] = epochs;
