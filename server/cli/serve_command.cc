@@ -9,6 +9,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "agent/util/strings.h"
 #include "server/cli/command.h"
 #include "server/cli/commands.h"
 #include "server/cli/world_flags.h"
@@ -51,6 +52,12 @@ class ServeCommand : public Command {
               "open connections from one peer address; more get 429; 0: no cap (behind a proxy all share its address)");
     flags.Add("ws-pending-mb", &ws_pending_mb_,
               "MiB that all WebSocket messages still arriving may hold together; a session over it is closed (1013)");
+    flags.Add("metrics-address", &options_.metrics_address,
+              "HOST:PORT of a second listener serving only /metrics without a token (keep it private); "
+              "empty: /metrics on the main port, behind --admin-token");
+    flags.Add("ws-origins", &ws_origins_,
+              "comma-separated Origins a browser's WebSocket may come from besides this server's own host; "
+              "* for any (no Origin, e.g. the robot bridge, is always allowed)");
     flags.Add("header-timeout", &options_.http.header_timeout_s, "seconds for a request's headers to arrive, else 408");
     flags.Add("body-timeout", &options_.http.body_timeout_s, "seconds for a request's body to arrive after its headers, else 408");
     world_.Define(flags);
@@ -66,6 +73,9 @@ class ServeCommand : public Command {
     options_.websocket.burst = std::max(options_.websocket.burst, options_.websocket.messages_per_second * 3);
     if (max_connections_ < 0 || max_connections_per_address_ < 0 || ws_pending_mb_ < 1)
       return Fail(Status::InvalidArgument("--max-connections and --max-connections-per-address must be >= 0, --ws-pending-mb >= 1"));
+    options_.websocket.allowed_origins.clear();
+    for (const std::string& o : Split(ws_origins_, ','))
+      if (!o.empty()) options_.websocket.allowed_origins.push_back(o);
     options_.http.max_connections = static_cast<size_t>(max_connections_);
     options_.http.max_connections_per_address = static_cast<size_t>(max_connections_per_address_);
     options_.http.max_pending_message_bytes = static_cast<size_t>(ws_pending_mb_) << 20;
@@ -94,6 +104,7 @@ class ServeCommand : public Command {
                  (*app)->schema_version(), (*app)->migrations_applied());
     spdlog::info("connection caps: {} in all, {} per address; {} MiB for WebSocket messages arriving",
                  (*app)->max_connections(), options_.http.max_connections_per_address, ws_pending_mb_);
+    if ((*app)->metrics_port() != 0) spdlog::info("metrics on {} (port {})", options_.metrics_address, (*app)->metrics_port());
     std::cout << "gda serve: listening on http://" << options_.http.host << ":" << (*app)->port() << "/ ; data dir "
               << std::filesystem::absolute(options_.data_dir).lexically_normal().string() << " ; database "
               << (*app)->db_path() << std::endl;
@@ -144,6 +155,7 @@ class ServeCommand : public Command {
     return o;
   }();
   bool pilot_ = false;
+  std::string ws_origins_ = "https://www.mturk.com,https://workersandbox.mturk.com";
   int max_connections_ = 0, max_connections_per_address_ = 256, ws_pending_mb_ = 64;
   bool word_vectors_ = true;
   std::string snapshots_dir_;

@@ -20,12 +20,15 @@ class AddressRateLimiter {
 
   // True (and one token taken) when `address` may have one more event now.
   bool Allow(const std::string& address);
+  // True when `address` has no token left now; takes nothing.
+  bool Blocked(const std::string& address);
 
  private:
   struct Bucket {
     double tokens;
     std::chrono::steady_clock::time_point last;
   };
+  void Refill(Bucket& b, std::chrono::steady_clock::time_point now) const;
   const double per_second_, burst_;
   const Clock clock_;
   std::mutex mu_;

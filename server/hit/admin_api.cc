@@ -25,7 +25,7 @@ AdminApi::AdminApi(store::StoreWriter& store, std::string token, std::string sec
 void AdminApi::Register(http::HttpServer& server) {
   auto guard = [this](auto body) {
     return [this, body](const http::HttpRequest& req) {
-      if (auto refused = Refuse(req)) return *refused;
+      if (auto refused = Authorize(req)) return *refused;
       return body(req);
     };
   };
@@ -36,11 +36,20 @@ void AdminApi::Register(http::HttpServer& server) {
   server.Route("GET", "/admin/api/verify", guard([this](const http::HttpRequest& r) { return Verify(r); }));
 }
 
-std::optional<http::HttpResponse> AdminApi::Refuse(const http::HttpRequest& req) const {
+std::optional<http::HttpResponse> AdminApi::Authorize(const http::HttpRequest& req) {
   if (token_.empty()) return JsonError(403, "the admin API is off: start gda serve with --admin-token (or GDA_ADMIN_TOKEN)");
+  auto remote = req.headers.find("x-gda-remote");
+  const std::string address = remote == req.headers.end() ? "" : remote->second;
+  // Checked before the token, so that a blocked address learns nothing.
+  if (wrong_tokens_.Blocked(address)) {
+    http::HttpResponse res = JsonError(429, "too many wrong admin tokens from your address; wait a minute");
+    res.headers["Retry-After"] = "60";
+    return res;
+  }
   auto it = req.headers.find("authorization");
   const std::string expected = "Bearer " + token_;
   if (it == req.headers.end() || !ConstantTimeEquals(it->second, expected)) {
+    wrong_tokens_.Allow(address);
     http::HttpResponse res = JsonError(401, "missing or wrong bearer token");
     res.headers["WWW-Authenticate"] = "Bearer";
     return res;

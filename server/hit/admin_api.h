@@ -9,6 +9,7 @@
 
 #include <string>
 
+#include "server/hit/address_rate_limiter.h"
 #include "server/hit/work_check.h"
 #include "server/http/http_server.h"
 #include "server/store/store_writer.h"
@@ -21,10 +22,12 @@ class AdminApi {
   AdminApi(store::StoreWriter& store, std::string token, std::string secret, WorkRule rule);
   // Registers GET/POST /admin/api/phases, POST /admin/api/phases/open|close, GET /admin/api/verify.
   void Register(http::HttpServer& server);
+  // nullopt when `req` carries the token; otherwise the 401/403 to send, or
+  // 429 once its address made 10 wrong attempts (then one per 6 s): guessing
+  // runs at 10 a minute, not thousands a second.
+  std::optional<http::HttpResponse> Authorize(const http::HttpRequest& req);
 
  private:
-  // nullopt when authorized; otherwise the 401/403 to send.
-  std::optional<http::HttpResponse> Refuse(const http::HttpRequest& req) const;
   http::HttpResponse ListPhases() const;
   http::HttpResponse CreatePhase(const http::HttpRequest& req) const;
   http::HttpResponse SetStatus(const http::HttpRequest& req, const std::string& status) const;
@@ -33,6 +36,7 @@ class AdminApi {
   store::StoreWriter& store_;
   std::string token_, secret_;
   WorkRule rule_;
+  AddressRateLimiter wrong_tokens_{1.0 / 6, 10};  // wrong attempts per address
 };
 
 }  // namespace gda::hit

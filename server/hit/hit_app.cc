@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
@@ -42,6 +43,13 @@ Result<std::unique_ptr<HitApp>> HitApp::Start(HitAppOptions options, const world
   app->service_ = std::make_shared<HitService>(world, *app->store_, app->metrics_, std::move(agents), options.hit);
   app->admin_ = std::make_unique<AdminApi>(*app->store_, options.admin_token, options.hit.secret, options.hit.work_rule);
   app->thumbnails_ = std::make_unique<http::Thumbnails>("/objects/", world.paths().data_dir + "/ispy32/images");
+  // The page may be framed only by MTurk's worker and sandbox sites (the
+  // ExternalQuestion iframe) and itself, and post only to them.
+  const std::string mturk = "https://www.mturk.com https://workersandbox.mturk.com";
+  options.http.response_headers["Content-Security-Policy"] =
+      "default-src 'self'; script-src 'self'; style-src 'self'; img-src 'self'; connect-src 'self'; "
+      "form-action 'self' " + mturk + "; frame-ancestors 'self' " + mturk + "; base-uri 'none'; object-src 'none'";
+  options.http.response_headers["Referrer-Policy"] = "no-referrer";
   app->server_ = std::make_unique<http::HttpServer>(options.http);
   http::HttpServer& server = *app->server_;
 
@@ -59,7 +67,7 @@ Result<std::unique_ptr<HitApp>> HitApp::Start(HitAppOptions options, const world
     return res;
   });
   HitApp* self = app.get();
-  server.Route("GET", "/metrics", [self](const http::HttpRequest&) {
+  auto render_metrics = [self](const http::HttpRequest&) {
     std::string text = self->metrics_.Render();
     text += "# HELP gda_store_committed_total store jobs committed\n# TYPE gda_store_committed_total counter\n";
     text += "gda_store_committed_total " + std::to_string(self->store_->committed()) + "\n";
@@ -67,7 +75,27 @@ Result<std::unique_ptr<HitApp>> HitApp::Start(HitAppOptions options, const world
     text += "# TYPE gda_store_transactions_total counter\ngda_store_transactions_total " +
             std::to_string(self->store_->transactions()) + "\n";
     return http::HttpResponse{200, "text/plain; version=0.0.4; charset=utf-8", text, {}};
-  });
+  };
+  if (options.metrics_address.empty()) {
+    const bool has_token = !options.admin_token.empty();
+    server.Route("GET", "/metrics", [self, render_metrics, has_token](const http::HttpRequest& req) {
+      if (!has_token)
+        return http::HttpResponse::Text(
+            "/metrics is behind the admin token: start gda serve with --admin-token, or --metrics-address HOST:PORT\n", 403);
+      if (auto refused = self->admin_->Authorize(req)) return *refused;
+      return render_metrics(req);
+    });
+  } else {
+    const size_t colon = options.metrics_address.rfind(':');
+    if (colon == std::string::npos)
+      return Status::InvalidArgument("--metrics-address must be HOST:PORT, not '" + options.metrics_address + "'");
+    http::HttpServerOptions m;
+    m.host = options.metrics_address.substr(0, colon);
+    m.port = std::atoi(options.metrics_address.c_str() + colon + 1);
+    m.threads = 1;
+    app->metrics_server_ = std::make_unique<http::HttpServer>(m);
+    app->metrics_server_->Route("GET", "/metrics", render_metrics);
+  }
   server.RoutePrefix("GET", "/objects/", [self](const http::HttpRequest& req) { return self->thumbnails_->Serve(req); });
   app->admin_->Register(server);
   server.WebSocket("/ws", app->service_, options.websocket);
@@ -75,6 +103,7 @@ Result<std::unique_ptr<HitApp>> HitApp::Start(HitAppOptions options, const world
   server.ServeFolder("/people/", world.paths().data_dir + "/office/people");
   server.ServeFolder("/", options.web_dir);
   GDA_RETURN_IF_ERROR(server.Start());
+  if (app->metrics_server_) GDA_RETURN_IF_ERROR(app->metrics_server_->Start());
   return app;
 }
 
@@ -84,12 +113,17 @@ HitApp::~HitApp() {
   // queue on the stopped io_context harmlessly) while the store still runs;
   // only then do the server (and its sessions) and the store go.
   if (service_) service_->Shutdown();
+  metrics_server_.reset();
   server_.reset();
   service_.reset();
   store_.reset();
 }
 
 void HitApp::Stop() {
+  if (metrics_server_) {
+    metrics_server_->Stop();
+    metrics_server_->Wait();
+  }
   if (server_) {
     server_->Stop();
     server_->Wait();

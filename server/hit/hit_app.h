@@ -1,6 +1,7 @@
 // HitApp is the whole HIT service assembled: the store (migrations applied,
 // one writer), the HTTP server with the page, pictures, thumbnails, /healthz,
-// /metrics, /api/world, the admin API and the WebSocket at /ws. `gda serve`
+// /metrics, /api/world, the admin API and the WebSocket at /ws, every
+// response with a CSP that lets only MTurk's worker and sandbox sites frame it. `gda serve`
 // and the test server both build one; the agent comes in as an AgentProvider.
 // Start() is called once; Stop() is thread-safe.
 #ifndef GDA_SERVER_HIT_HIT_APP_H_
@@ -28,6 +29,10 @@ struct HitAppOptions {
   std::string web_dir;            // the page
   std::string migrations_dir;
   std::string admin_token;        // empty: admin API off
+  // "HOST:PORT" of a second listener that serves only /metrics (no token; keep
+  // it off the public interface); empty: /metrics on the main port, behind the
+  // admin token.
+  std::string metrics_address;
   bool agent_ready = false;       // what /healthz reports
 };
 
@@ -38,6 +43,7 @@ class HitApp {
   ~HitApp();
 
   int port() const { return server_->port(); }
+  int metrics_port() const { return metrics_server_ ? metrics_server_->port() : 0; }
   size_t max_connections() const { return server_->max_connections(); }
   const std::string& db_path() const { return db_path_; }
   int schema_version() const { return schema_version_; }
@@ -54,6 +60,7 @@ class HitApp {
   std::unique_ptr<AdminApi> admin_;
   std::unique_ptr<http::Thumbnails> thumbnails_;
   std::unique_ptr<http::HttpServer> server_;
+  std::unique_ptr<http::HttpServer> metrics_server_;
 };
 
 }  // namespace gda::hit

@@ -181,6 +181,11 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
     auto ep = stream_.socket().remote_endpoint(ec);
     if (!ec) req.headers["x-gda-remote"] = ep.address().to_string();
     if (const WebSocketRoute* ws = server_.FindWebSocket(req)) {
+      auto origin = req.headers.find("origin");
+      auto host = req.headers.find("host");
+      if (!OriginAllowed(origin == req.headers.end() ? "" : origin->second,
+                         host == req.headers.end() ? "" : host->second, ws->options))
+        return Refuse(403, "WebSocket origin not allowed\n");
       return StartWebSocketSession(std::move(stream_), parser_->release(), std::move(req), ws->handler, ws->options,
                                    std::move(ticket_), server_.message_budget.get());
     }
@@ -204,6 +209,8 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
     if (!res.content_type.empty()) out->set(bhttp::field::content_type, res.content_type);
     out->set("X-Content-Type-Options", "nosniff");
     for (const auto& [k, v] : res.headers) out->set(k, v);
+    for (const auto& [k, v] : server_.options.response_headers)
+      if (out->find(k) == out->end()) out->set(k, v);
     out->keep_alive(keep_alive);
     out->body() = std::move(res.body);
     out->prepare_payload();

@@ -6,6 +6,7 @@
 #ifndef GDA_SERVER_HTTP_HTTP_SERVER_H_
 #define GDA_SERVER_HTTP_HTTP_SERVER_H_
 
+#include <map>
 #include <memory>
 #include <string>
 
@@ -36,6 +37,9 @@ struct HttpServerOptions {
   // Bytes all WebSocket sessions together may hold for messages still arriving;
   // a session that would go over is closed with 1013 (try again later).
   size_t max_pending_message_bytes = 64 << 20;
+  // Added to every response whose handler did not set the same header, e.g. a
+  // Content-Security-Policy.
+  std::map<std::string, std::string> response_headers;
 };
 
 class HttpServer {

@@ -9,6 +9,15 @@ std::string ErrorMessage(const std::string& code, const std::string& message, bo
   return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
+bool OriginAllowed(const std::string& origin, const std::string& host, const WebSocketOptions& options) {
+  if (origin.empty()) return true;
+  for (const std::string& allowed : options.allowed_origins)
+    if (allowed == "*" || allowed == origin) return true;
+  // Same host: "scheme://" + host must be the Host header (port included).
+  const size_t scheme_end = origin.find("://");
+  return scheme_end != std::string::npos && !host.empty() && origin.substr(scheme_end + 3) == host;
+}
+
 bool IsValidUtf8(std::string_view s) {
   size_t i = 0, n = s.size();
   while (i < n) {

@@ -10,6 +10,7 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "server/http/http_types.h"
 
@@ -21,6 +22,11 @@ struct WebSocketOptions {
   double burst = 30;                     // bucket size: messages accepted at once
   int idle_timeout_s = 60;               // no traffic for this long closes; a ping goes out at half of it
   size_t max_queued_bytes = 4 << 20;     // outgoing backlog beyond this closes a slow client
+  // Browsers send Origin: an upgrade whose Origin is neither the server's own
+  // host (Origin's host:port equals the Host header) nor one of these, e.g.
+  // "https://www.mturk.com", gets 403. "*" allows any. No Origin (not a
+  // browser: the robot bridge, scripts) is allowed.
+  std::vector<std::string> allowed_origins = {"https://www.mturk.com", "https://workersandbox.mturk.com"};
 };
 
 class WebSocketConnection {
@@ -49,6 +55,9 @@ class WebSocketHandler {
 
 // {"type":"error","code":code,"message":message,"fatal":fatal} (message escaped).
 std::string ErrorMessage(const std::string& code, const std::string& message, bool fatal = false);
+// Whether a WebSocket upgrade with `origin` (empty: none sent) to `host` (the
+// Host header) is allowed under options.allowed_origins (see above).
+bool OriginAllowed(const std::string& origin, const std::string& host, const WebSocketOptions& options);
 // RFC 3629 UTF-8: no overlongs, no surrogates, nothing above U+10FFFF.
 bool IsValidUtf8(std::string_view s);
 

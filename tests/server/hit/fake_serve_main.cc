@@ -3,7 +3,8 @@
 // Flags: --port N --data-dir D --web-dir W --migrations-dir M --admin-token T
 //        --agent-ms X (CPU per turn) --threads N --agent-threads N --ws-rate R
 //        --ws-idle-timeout S --any-submit-host --max-connections N
-//        --pilot --pilot-per-hour N --min-on-task-turns N --max-connections-per-address N --ws-pending-mb M --header-timeout S --body-timeout S
+//        --pilot --pilot-per-hour N --metrics-address H:P --ws-origins LIST --min-on-task-turns N --max-connections-per-address N --ws-pending-mb M --header-timeout S --body-timeout S
+#include <algorithm>
 #include <csignal>
 #include <cstdlib>
 #include <iostream>
@@ -35,6 +36,16 @@ int main(int argc, char** argv) {
     else if (a == "--ws-idle-timeout") o.websocket.idle_timeout_s = std::atoi(next().c_str());
     else if (a == "--any-submit-host") o.hit.allow_any_submit_host = true;
     else if (a == "--pilot") o.hit.allow_pilot = true;
+    else if (a == "--metrics-address") o.metrics_address = next();
+    else if (a == "--ws-origins") {
+      o.websocket.allowed_origins.clear();
+      std::string list = next();
+      for (size_t at = 0; at <= list.size();) {
+        size_t comma = std::min(list.find(',', at), list.size());
+        if (comma > at) o.websocket.allowed_origins.push_back(list.substr(at, comma - at));
+        at = comma + 1;
+      }
+    }
     else if (a == "--min-on-task-turns") o.hit.work_rule.min_on_task_turns = std::atoi(next().c_str());
     else if (a == "--pilot-per-hour") o.hit.pilot_per_hour = std::atof(next().c_str());
     else if (a == "--max-connections") o.http.max_connections = std::strtoul(next().c_str(), nullptr, 10);
@@ -64,6 +75,7 @@ int main(int argc, char** argv) {
     std::cerr << app.status().message() << "\n";
     return 1;
   }
+  if ((*app)->metrics_port() != 0) std::cout << "gda_fake_serve: metrics on port " << (*app)->metrics_port() << std::endl;
   std::cout << "gda_fake_serve: listening on http://127.0.0.1:" << (*app)->port() << "/ ; database " << (*app)->db_path()
             << std::endl;
   int sig = 0;

@@ -184,7 +184,7 @@ try {
   }
 
   // --- metrics, thumbnails (OpenCV, cached, ETag), path safety
-  const metrics = await (await fetch(`${base}/metrics`)).text();
+  const metrics = await (await fetch(`${base}/metrics`, auth)).text();
   assert.match(metrics, /gda_turns_total 7\n/);  // since the restart
   assert.match(metrics, /gda_turn_latency_seconds_bucket\{le="0.05"\}/);
   const thumb = await fetch(`${base}/objects/oidx_6.jpg?w=128`);

@@ -1,5 +1,6 @@
 // Starts a server process (gda serve, or the fake-agent test server) and
-// resolves with {proc, host} once it prints where it listens.
+// resolves with {proc, host, log} once it prints where it listens (log: what
+// it printed until then).
 import { spawn } from 'node:child_process';
 
 export function startServerProcess(binary, args, timeoutMs = 60000) {
@@ -10,7 +11,7 @@ export function startServerProcess(binary, args, timeoutMs = 60000) {
     const onData = (d) => {
       log += d;
       const m = /listening on http:\/\/([0-9.:]+)\//.exec(log);
-      if (m) { clearTimeout(timer); resolve({ proc, host: m[1] }); }
+      if (m) { clearTimeout(timer); resolve({ proc, host: m[1], log }); }
     };
     proc.stdout.on('data', onData);
     proc.stderr.on('data', onData);

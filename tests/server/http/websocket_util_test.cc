@@ -33,3 +33,25 @@ TEST(Metrics, RendersPrometheusText) {
 
 }  // namespace
 }  // namespace gda::http
+
+namespace gda::http {
+namespace {
+
+TEST(OriginAllowed, OwnHostAndTheListOnly) {
+  WebSocketOptions o;  // the MTurk sites by default
+  EXPECT_TRUE(OriginAllowed("", "gda.example:443", o));  // not a browser
+  EXPECT_TRUE(OriginAllowed("https://gda.example", "gda.example", o));
+  EXPECT_TRUE(OriginAllowed("http://127.0.0.1:8080", "127.0.0.1:8080", o));
+  EXPECT_TRUE(OriginAllowed("https://www.mturk.com", "gda.example", o));
+  EXPECT_TRUE(OriginAllowed("https://workersandbox.mturk.com", "gda.example", o));
+  EXPECT_FALSE(OriginAllowed("http://127.0.0.1:9", "127.0.0.1:8080", o));
+  EXPECT_FALSE(OriginAllowed("https://gda.example.evil", "gda.example", o));
+  EXPECT_FALSE(OriginAllowed("https://www.mturk.com.evil", "gda.example", o));
+  EXPECT_FALSE(OriginAllowed("null", "gda.example", o));
+  EXPECT_FALSE(OriginAllowed("https://gda.example", "", o));
+  o.allowed_origins = {"*"};
+  EXPECT_TRUE(OriginAllowed("https://anything.example", "gda.example", o));
+}
+
+}  // namespace
+}  // namespace gda::http
