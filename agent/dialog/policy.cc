@@ -1,11 +1,18 @@
 #include "agent/dialog/policy.h"
 
+#include <algorithm>
+
 namespace gda::dialog {
 
 nlohmann::json PolicyMemory::ToJson() const {
   nlohmann::json roles = nlohmann::json::object();
   for (const auto& [r, n] : failed_open) roles[RoleName(r)] = n;
-  return {{"failed_open_task", failed_open_task}, {"failed_open", roles}, {"task_denied", task_denied}};
+  nlohmann::json asked = nlohmann::json::object();
+  for (const auto& [r, n] : open_asked) asked[RoleName(r)] = n;
+  return {{"failed_open_task", failed_open_task},
+          {"failed_open", roles},
+          {"task_denied", task_denied},
+          {"open_asked", asked}};
 }
 
 PolicyMemory PolicyMemory::FromJson(const nlohmann::json& j) {
@@ -15,6 +22,9 @@ PolicyMemory PolicyMemory::FromJson(const nlohmann::json& j) {
   if (j.contains("failed_open"))
     for (const auto& [r, n] : j["failed_open"].items())
       if (auto role = RoleFromName(r)) m.failed_open[*role] = n.get<int>();
+  if (j.contains("open_asked"))  // absent in states saved before it existed
+    for (const auto& [r, n] : j["open_asked"].items())
+      if (auto role = RoleFromName(r)) m.open_asked[*role] = n.get<int>();
   return m;
 }
 
@@ -29,9 +39,14 @@ std::map<Role, std::string> ConfidentRoles(const BeliefState& belief, const Poli
 
 namespace {
 
-int Failed(const PolicyMemory& m, Role r) {
+// Open questions about `r` that did not settle it; and, as a bound for cycles,
+// every open question about `r` past the first `cycle_allowance` ones.
+int Failed(const PolicyMemory& m, Role r, int cycle_allowance) {
   auto it = m.failed_open.find(r);
-  return it == m.failed_open.end() ? 0 : it->second;
+  int failed = it == m.failed_open.end() ? 0 : it->second;
+  auto asked = m.open_asked.find(r);
+  if (asked != m.open_asked.end()) failed = std::max(failed, asked->second - cycle_allowance);
+  return failed;
 }
 
 Question Ask(QuestionKind kind, Role role, const std::map<Role, std::string>& known) {
@@ -46,7 +61,7 @@ Question Ask(QuestionKind kind, Role role, const std::map<Role, std::string>& kn
 // or the full ranked list once open questions failed often enough.
 Question OpenOrChoose(Role role, const BeliefState& belief, const PolicyConfig& config, const PolicyMemory& memory,
                       const std::map<Role, std::string>& known) {
-  int failed = Failed(memory, role);
+  int failed = Failed(memory, role, config.open_asks_before_choice);
   if (std::vector<std::string> few = ShortList(belief, role, config); !few.empty()) {
     Question q = Ask(QuestionKind::kChooseRole, role, known);
     q.options = few;
@@ -87,8 +102,12 @@ Question NextQuestion(const BeliefState& belief, const PolicyConfig& config, con
   const bool action_known = known.count(Role::kAction) > 0;
 
   if (!action_known) {
-    if (memory.failed_open_task == 0) return Ask(QuestionKind::kOpenTask, Role::kAction, known);
-    if (memory.failed_open_task == 1) return Ask(QuestionKind::kRephraseTask, Role::kAction, known);
+    // Asked for the task more than three times in all: the list, not a fourth open question.
+    auto asked = memory.open_asked.find(Role::kAction);
+    const int task_asks = asked == memory.open_asked.end() ? 0 : asked->second;
+    const int failed_task = std::max(memory.failed_open_task, task_asks >= 3 ? 2 : 0);
+    if (failed_task == 0) return Ask(QuestionKind::kOpenTask, Role::kAction, known);
+    if (failed_task == 1) return Ask(QuestionKind::kRephraseTask, Role::kAction, known);
     return OpenOrChoose(Role::kAction, belief, config, memory, known);
   }
 

@@ -34,6 +34,12 @@ struct PolicyMemory {
   int failed_open_task = 0;         // "What should I do?" answers that settled no action
   std::map<Role, int> failed_open;  // per role, open questions that did not settle it
   bool task_denied = false;         // the whole-task confirmation was denied: go role by role
+  // Open questions asked per role (the action for "What should I do?"), over
+  // the whole dialog, answered or not: answers that undo each other (a goal
+  // answer read as a new command, the command undoing the source) can cycle
+  // through several questions without any one of them failing; the count
+  // still leads to a choice list, where a pick confirms the role.
+  std::map<Role, int> open_asked;
 
   nlohmann::json ToJson() const;
   static PolicyMemory FromJson(const nlohmann::json& j);

@@ -312,6 +312,8 @@ DialogOutput TaskDialog::Next() {
 }
 
 DialogOutput TaskDialog::Ask(Question q, const std::string& preface) {
+  if (q.kind == QuestionKind::kOpenTask || q.kind == QuestionKind::kRephraseTask || q.kind == QuestionKind::kOpenRole)
+    ++memory_.open_asked[q.role];
   pending_ = q;
   last_key_ = q.Key();
   asked_.insert(last_key_);
