@@ -79,9 +79,12 @@ function onMessage(m) {
   if (m.type === 'taken_over' || m.type === 'turned_away') return stop(m.message);
   if (m.type === 'error') {
     $('thinking').hidden = true;
-    if (m.fatal) return stop(m.code === 'closed' ? m.message : 'Sorry: ' + m.message);
+    // `text` is the error table's words for the worker; bad_input's message
+    // is the robot's own (what it asked for).
+    const words = m.code === 'bad_input' ? m.message : (m.text || m.message);
+    if (m.fatal) return stop(m.code === 'closed' ? words : 'Sorry: ' + words);
     pending = null;
-    chatNote(m.message);
+    chatNote(words);
     updateControls();
   }
 }

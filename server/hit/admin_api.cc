@@ -1,5 +1,8 @@
 #include "server/hit/admin_api.h"
 
+#include <spdlog/spdlog.h>
+
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "server/hit/completion_code.h"
@@ -11,13 +14,7 @@ namespace gda::hit {
 
 using nlohmann::json;
 
-namespace {
-
-http::HttpResponse JsonError(int status, const std::string& message) {
-  return http::HttpResponse::Json(json({{"error", message}}).dump() + "\n", status);
-}
-
-}  // namespace
+using Kind = AdminError::Kind;
 
 AdminApi::AdminApi(store::StoreWriter& store, std::string token, std::string secret, WorkRule rule)
     : store_(store), token_(std::move(token)), secret_(std::move(secret)), rule_(rule) {}
@@ -25,8 +22,8 @@ AdminApi::AdminApi(store::StoreWriter& store, std::string token, std::string sec
 void AdminApi::Register(http::HttpServer& server) {
   auto guard = [this](auto body) {
     return [this, body](const http::HttpRequest& req) {
-      if (auto refused = Authorize(req)) return *refused;
-      return body(req);
+      if (auto refused = Check(req)) return Respond({refused, nullptr});
+      return Respond(body(req));
     };
   };
   server.Route("GET", "/admin/api/phases", guard([this](const http::HttpRequest&) { return ListPhases(); }));
@@ -36,28 +33,48 @@ void AdminApi::Register(http::HttpServer& server) {
   server.Route("GET", "/admin/api/verify", guard([this](const http::HttpRequest& r) { return Verify(r); }));
 }
 
+http::HttpResponse AdminApi::Respond(const AdminResult& result) {
+  if (!result.error) return http::HttpResponse::Json(result.body.dump(2) + "\n", result.status);
+  static const std::map<Kind, int> kStatus = {{Kind::kBadRequest, 400},     {Kind::kUnauthorized, 401},
+                                              {Kind::kForbidden, 403},      {Kind::kNotFound, 404},
+                                              {Kind::kConflict, 409},       {Kind::kTooManyRequests, 429},
+                                              {Kind::kInternal, 500}};
+  http::HttpResponse res =
+      http::HttpResponse::Json(json({{"error", result.error->message}}).dump() + "\n", kStatus.at(result.error->kind));
+  if (result.error->kind == Kind::kUnauthorized) res.headers["WWW-Authenticate"] = "Bearer";
+  if (result.error->kind == Kind::kTooManyRequests) res.headers["Retry-After"] = "60";
+  return res;
+}
+
+AdminError AdminApi::FromStatus(const Status& status) {
+  if (status.code() == StatusCode::kNotFound) return {Kind::kNotFound, status.message()};
+  if (status.code() == StatusCode::kInvalidArgument) return {Kind::kBadRequest, status.message()};
+  spdlog::error("admin api: {}", status.message());
+  return {Kind::kInternal, "the store failed; see the server log"};
+}
+
 std::optional<http::HttpResponse> AdminApi::Authorize(const http::HttpRequest& req) {
-  if (token_.empty()) return JsonError(403, "the admin API is off: start gda serve with --admin-token (or GDA_ADMIN_TOKEN)");
+  if (auto refused = Check(req)) return Respond({refused, nullptr});
+  return std::nullopt;
+}
+
+std::optional<AdminError> AdminApi::Check(const http::HttpRequest& req) {
+  if (token_.empty())
+    return AdminError{Kind::kForbidden, "the admin API is off: start gda serve with --admin-token (or GDA_ADMIN_TOKEN)"};
   auto remote = req.headers.find("x-gda-remote");
   const std::string address = remote == req.headers.end() ? "" : remote->second;
   // Checked before the token, so that a blocked address learns nothing.
-  if (wrong_tokens_.Blocked(address)) {
-    http::HttpResponse res = JsonError(429, "too many wrong admin tokens from your address; wait a minute");
-    res.headers["Retry-After"] = "60";
-    return res;
-  }
+  if (wrong_tokens_.Blocked(address))
+    return AdminError{Kind::kTooManyRequests, "too many wrong admin tokens from your address; wait a minute"};
   auto it = req.headers.find("authorization");
-  const std::string expected = "Bearer " + token_;
-  if (it == req.headers.end() || !ConstantTimeEquals(it->second, expected)) {
+  if (it == req.headers.end() || !ConstantTimeEquals(it->second, "Bearer " + token_)) {
     wrong_tokens_.Allow(address);
-    http::HttpResponse res = JsonError(401, "missing or wrong bearer token");
-    res.headers["WWW-Authenticate"] = "Bearer";
-    return res;
+    return AdminError{Kind::kUnauthorized, "missing or wrong bearer token"};
   }
   return std::nullopt;
 }
 
-http::HttpResponse AdminApi::ListPhases() const {
+AdminResult AdminApi::ListPhases() const {
   json out = json::array();
   Status s = store_.Run([&](store::Database& db) -> Status {
     auto phases = store::ListPhases(db);
@@ -71,33 +88,41 @@ http::HttpResponse AdminApi::ListPhases() const {
     }
     return Status::Ok();
   });
-  if (!s.ok()) return JsonError(500, s.message());
-  return http::HttpResponse::Json(out.dump(2) + "\n");
+  if (!s.ok()) return {FromStatus(s), nullptr};
+  return {std::nullopt, out};
 }
 
-http::HttpResponse AdminApi::CreatePhase(const http::HttpRequest& req) const {
+AdminResult AdminApi::CreatePhase(const http::HttpRequest& req) const {
   json body = json::parse(req.body, nullptr, false);
-  if (body.is_discarded()) return JsonError(400, "body is not JSON");
+  if (body.is_discarded()) return {AdminError{Kind::kBadRequest, "body is not JSON"}, nullptr};
   auto phase = store::PhaseFromJson(body);
-  if (!phase.ok()) return JsonError(400, phase.status().message());
-  Status s = store_.Run([&](store::Database& db) { return store::InsertPhase(db, *phase); });
-  if (!s.ok()) return JsonError(s.code() == StatusCode::kInvalidArgument ? 409 : 500, s.message());
-  return http::HttpResponse::Json(phase->ToJson().dump() + "\n", 201);
+  if (!phase.ok()) return {FromStatus(phase.status()), nullptr};
+  bool exists = false;
+  Status s = store_.Run([&](store::Database& db) -> Status {
+    auto found = store::FindPhase(db, phase->name);
+    if (!found.ok()) return found.status();
+    if ((exists = found->has_value())) return Status::Ok();
+    return store::InsertPhase(db, *phase);
+  });
+  if (!s.ok()) return {FromStatus(s), nullptr};
+  if (exists) return {AdminError{Kind::kConflict, "phase '" + phase->name + "' already exists"}, nullptr};
+  return {std::nullopt, phase->ToJson(), 201};
 }
 
-http::HttpResponse AdminApi::SetStatus(const http::HttpRequest& req, const std::string& status) const {
+AdminResult AdminApi::SetStatus(const http::HttpRequest& req, const std::string& status) const {
   json body = json::parse(req.body, nullptr, false);
   std::string name = body.is_object() ? body.value("name", "") : "";
-  if (name.empty()) return JsonError(400, "body must be {\"name\": PHASE}");
+  if (name.empty()) return {AdminError{Kind::kBadRequest, "body must be {\"name\": PHASE}"}, nullptr};
   Status s = store_.Run([&](store::Database& db) { return store::SetPhaseStatus(db, name, status); });
-  if (!s.ok()) return JsonError(s.code() == StatusCode::kNotFound ? 404 : 400, s.message());
-  return http::HttpResponse::Json(json({{"name", name}, {"status", status}}).dump() + "\n");
+  if (!s.ok()) return {FromStatus(s), nullptr};
+  return {std::nullopt, json({{"name", name}, {"status", status}})};
 }
 
-http::HttpResponse AdminApi::Verify(const http::HttpRequest& req) const {
+AdminResult AdminApi::Verify(const http::HttpRequest& req) const {
   auto a = req.query.find("assignment_id");
   auto c = req.query.find("code");
-  if (a == req.query.end() || c == req.query.end()) return JsonError(400, "needs ?assignment_id=...&code=...");
+  if (a == req.query.end() || c == req.query.end())
+    return {AdminError{Kind::kBadRequest, "needs ?assignment_id=...&code=..."}, nullptr};
   std::optional<store::AssignmentRow> row;
   WorkReport work;
   Status s = store_.Run([&](store::Database& db) -> Status {
@@ -112,18 +137,16 @@ http::HttpResponse AdminApi::Verify(const http::HttpRequest& req) const {
     work = CheckWork(rule_, *dialogs, *turns);
     return Status::Ok();
   });
-  if (!s.ok()) return JsonError(500, s.message());
-  if (!row) return http::HttpResponse::Json(json({{"valid", false}, {"reason", "unknown assignment"}}).dump() + "\n");
+  if (!s.ok()) return {FromStatus(s), nullptr};
+  if (!row) return {std::nullopt, json({{"valid", false}, {"reason", "unknown assignment"}})};
   bool valid = VerifyCompletionCode(secret_, row->assignment_id, row->worker_id, row->hit_id, c->second);
   // Per task: worker turns, on-task turns, the action performed and whether it
   // was the task shown, so that a reviewer sees what the code stands for.
-  return http::HttpResponse::Json(json({{"valid", valid},
-                                        {"submitted", row->stage == "submitted"},
-                                        {"worker_id", row->worker_id},
-                                        {"code_issued", !row->completion_code.empty()},
-                                        {"work", work.ToJson(rule_)}})
-                                      .dump() +
-                                  "\n");
+  return {std::nullopt, json({{"valid", valid},
+                              {"submitted", row->stage == "submitted"},
+                              {"worker_id", row->worker_id},
+                              {"code_issued", !row->completion_code.empty()},
+                              {"work", work.ToJson(rule_)}})};
 }
 
 }  // namespace gda::hit

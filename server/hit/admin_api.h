@@ -7,6 +7,8 @@
 #ifndef GDA_SERVER_HIT_ADMIN_API_H_
 #define GDA_SERVER_HIT_ADMIN_API_H_
 
+#include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
 #include "server/hit/address_rate_limiter.h"
@@ -15,6 +17,19 @@
 #include "server/store/store_writer.h"
 
 namespace gda::hit {
+
+// What an admin handler answers: a JSON body and its status, or an error
+// whose kind alone decides the HTTP status (AdminApi::Respond, the one place).
+struct AdminError {
+  enum class Kind { kBadRequest, kUnauthorized, kForbidden, kNotFound, kConflict, kTooManyRequests, kInternal };
+  Kind kind;
+  std::string message;
+};
+struct AdminResult {
+  std::optional<AdminError> error;
+  nlohmann::json body;
+  int status = 200;  // of a success: 200, or 201 for a created phase
+};
 
 class AdminApi {
  public:
@@ -27,11 +42,19 @@ class AdminApi {
   // runs at 10 a minute, not thousands a second.
   std::optional<http::HttpResponse> Authorize(const http::HttpRequest& req);
 
+  // The one mapping to HTTP: a result's body, or its error's kind as a status
+  // (400, 401 + WWW-Authenticate, 403, 404, 409, 429 + Retry-After, 500).
+  static http::HttpResponse Respond(const AdminResult& result);
+  // A failed store Status as an error: NotFound 404, InvalidArgument 400,
+  // anything else a logged 500 whose text stays in the log.
+  static AdminError FromStatus(const Status& status);
+
  private:
-  http::HttpResponse ListPhases() const;
-  http::HttpResponse CreatePhase(const http::HttpRequest& req) const;
-  http::HttpResponse SetStatus(const http::HttpRequest& req, const std::string& status) const;
-  http::HttpResponse Verify(const http::HttpRequest& req) const;
+  std::optional<AdminError> Check(const http::HttpRequest& req);
+  AdminResult ListPhases() const;
+  AdminResult CreatePhase(const http::HttpRequest& req) const;
+  AdminResult SetStatus(const http::HttpRequest& req, const std::string& status) const;
+  AdminResult Verify(const http::HttpRequest& req) const;
 
   store::StoreWriter& store_;
   std::string token_, secret_;

@@ -14,6 +14,8 @@ namespace gda::hit {
 
 namespace {
 
+using C = ClientErrorCode;
+
 double MsSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -97,44 +99,44 @@ nlohmann::json HitService::StateMessage(const Live& live) const {
   return j;
 }
 
-void HitService::HandleBegin(const ConnPtr& conn, const std::shared_ptr<Live>& live) {
+HandlerResult HitService::HandleBegin(const ConnPtr& conn, const std::shared_ptr<Live>& live, const Json&) {
   std::lock_guard<std::mutex> lock(live->mu);
-  if (live->conn != conn) return Error(conn, "taken_over", "this HIT continues in another tab", true);
+  if (live->conn != conn) return ClientError{C::kTakenOver, "this HIT continues in another tab"};
   if (live->row.stage != "instructions")
-    return Error(conn, "out_of_order", "begin is only valid on the instructions; the HIT is at " + live->row.stage);
+    return ClientError{C::kOutOfOrder, "begin is only valid on the instructions; the HIT is at " + live->row.stage};
   const int64_t id = live->row.id;
   Status s = store_.Run([id](store::Database& db) { return store::SetStage(db, id, "tasks", 0); });
-  if (!s.ok()) return Error(conn, "store_failed", s.message());
+  if (!s.ok()) return FromStatus(s, StatusSource::kStore);
   live->row.stage = "tasks";
   live->row.task_index = 0;
   live->transcript = Json::array();
   if (Status e = EnsureDialog(*live); !e.ok() && e.code() != StatusCode::kUnsupported)
-    Error(conn, "agent_failed", e.message());
+    Send(conn, FromStatus(e, StatusSource::kAgent));
   conn->Send(StateMessage(*live).dump(-1, ' ', false, Json::error_handler_t::replace));
+  return std::nullopt;
 }
 
-void HitService::HandleSay(const ConnPtr& conn, const std::shared_ptr<Live>& live, const Json& msg) {
+HandlerResult HitService::HandleSay(const ConnPtr& conn, const std::shared_ptr<Live>& live, const Json& msg) {
   const auto t0 = std::chrono::steady_clock::now();
   const std::string received_at = store::NowIso();
   std::unique_lock<std::mutex> lock(live->mu);
-  if (live->conn != conn) return Error(conn, "taken_over", "this HIT continues in another tab", true);
+  if (live->conn != conn) return ClientError{C::kTakenOver, "this HIT continues in another tab"};
   store::DialogRow* d = live->current();
-  if (!d || live->phase.shape == "init") return Error(conn, "out_of_order", "there is no dialog to talk to right now");
-  if (!live->agent) return Error(conn, "agent_not_ready", "the agent is not ready yet; please come back later");
-  if (live->busy) return Error(conn, "out_of_order", "the agent is still answering your last message; wait for it");
-  if (d->status != "open") return Error(conn, "out_of_order", "this task's dialog is over; send next");
+  if (!d || live->phase.shape == "init") return ClientError{C::kOutOfOrder, "there is no dialog to talk to right now"};
+  if (!live->agent) return ClientError{C::kAgentNotReady, "the agent is not ready yet; please come back later"};
+  if (live->busy) return ClientError{C::kOutOfOrder, "the agent is still answering your last message; wait for it"};
+  if (d->status != "open") return ClientError{C::kOutOfOrder, "this task's dialog is over; send next"};
   if (!msg.contains("turn") || !msg["turn"].is_number_integer())
-    return Error(conn, "bad_message", "say needs an integer \"turn\" (the turn this input makes)");
+    return ClientError{C::kBadMessage, "say needs an integer \"turn\" (the turn this input makes)"};
   const int turn = msg["turn"];
   if (turn != d->turns)
-    return Error(conn, "out_of_order",
-                 "this input would be turn " + std::to_string(turn) + " but the dialog is at turn " +
-                     std::to_string(d->turns) + "; the state message has the conversation so far");
+    return ClientError{C::kOutOfOrder, "this input would be turn " + std::to_string(turn) + " but the dialog is at turn " +
+                     std::to_string(d->turns) + "; the state message has the conversation so far"};
   auto input = dialog::InputFromJson(msg.value("input", Json()));
-  if (!input.ok()) return Error(conn, "bad_input", input.status().message());
+  if (!input.ok()) return FromStatus(input.status(), StatusSource::kInput);
   if (input->kind == dialog::InputKind::kText && (input->text.empty() || input->text.size() > 2000))
-    return Error(conn, "bad_input", "text must be 1 to 2000 bytes");
-  if (Status e = EnsureDialog(*live); !e.ok()) return Error(conn, "agent_failed", e.message());
+    return ClientError{C::kBadInput, "text must be 1 to 2000 bytes"};
+  if (Status e = EnsureDialog(*live); !e.ok()) return FromStatus(e, StatusSource::kAgent);
   live->busy = true;
   dialog::Dialog* dlg = live->dialog.get();
   const int64_t dialog_id = d->id, session = live->session_id;
@@ -144,7 +146,7 @@ void HitService::HandleSay(const ConnPtr& conn, const std::shared_ptr<Live>& liv
   if (!out.ok()) {
     std::lock_guard<std::mutex> relock(live->mu);
     live->busy = false;
-    return Error(conn, "bad_input", out.status().message());
+    return FromStatus(out.status(), StatusSource::kAgent);
   }
   auto w = std::make_shared<store::TurnWrite>();
   w->dialog = dialog_id;
@@ -167,9 +169,8 @@ void HitService::HandleSay(const ConnPtr& conn, const std::shared_ptr<Live>& liv
                     store::DialogRow* cur = live->current();
                     if (!s.ok() || !cur || cur->id != w->dialog) {
                       live->dialog.reset();  // the next turn restores from the last stored state
-                      metrics_.Increment("gda_errors_total", "code=\"store_failed\"");
-                      SendToLive(*live, http::ErrorMessage("store_failed", "your last message could not be saved (" +
-                                                                                s.message() + "); please send it again"));
+                      const ClientError e = FromStatus(s.ok() ? Status::IoError("task moved on") : s, StatusSource::kStore);
+                      if (live->conn) Send(live->conn, e);
                       return;
                     }
                     cur->turns = w->turn + 1;
@@ -184,14 +185,15 @@ void HitService::HandleSay(const ConnPtr& conn, const std::shared_ptr<Live>& liv
                     metrics_.Observe("gda_turn_latency_seconds", MsSince(t0) / 1000.0);
                   });
                 });
+  return std::nullopt;
 }
 
-void HitService::HandleInitAnswer(const ConnPtr& conn, const std::shared_ptr<Live>& live, const Json& msg) {
+HandlerResult HitService::HandleInitAnswer(const ConnPtr& conn, const std::shared_ptr<Live>& live, const Json& msg) {
   std::lock_guard<std::mutex> lock(live->mu);
-  if (live->conn != conn) return Error(conn, "taken_over", "this HIT continues in another tab", true);
+  if (live->conn != conn) return ClientError{C::kTakenOver, "this HIT continues in another tab"};
   store::DialogRow* d = live->current();
   if (!d || live->phase.shape != "init")
-    return Error(conn, "out_of_order", "init_answer is only valid in an initialization phase's task");
+    return ClientError{C::kOutOfOrder, "init_answer is only valid in an initialization phase's task"};
   auto text = [&msg](const char* key) {
     auto it = msg.find(key);
     return it != msg.end() && it->is_string() ? it->get<std::string>() : std::string();
@@ -199,13 +201,14 @@ void HitService::HandleInitAnswer(const ConnPtr& conn, const std::shared_ptr<Liv
   const std::string command = text("command"), rephrasing = text("rephrasing");
   if (command.empty() ||
       rephrasing.empty() || command.size() > 2000 || rephrasing.size() > 2000)
-    return Error(conn, "bad_input", "init_answer needs \"command\" and \"rephrasing\", each 1 to 2000 bytes");
+    return ClientError{C::kBadInput, "init_answer needs \"command\" and \"rephrasing\", each 1 to 2000 bytes"};
   const int64_t id = d->id;
   Status s = store_.Run([&](store::Database& db) { return store::SaveInitAnswer(db, id, command, rephrasing); });
-  if (!s.ok()) return Error(conn, "store_failed", s.message());
+  if (!s.ok()) return FromStatus(s, StatusSource::kStore);
   d->status = "answered";
-  if (Status a = Advance(*live, "answered"); !a.ok()) return Error(conn, "store_failed", a.message());
+  if (Status a = Advance(*live, "answered"); !a.ok()) return FromStatus(a, StatusSource::kStore);
   conn->Send(StateMessage(*live).dump(-1, ' ', false, Json::error_handler_t::replace));
+  return std::nullopt;
 }
 
 Status HitService::Advance(Live& live, const std::string& finished_status) {
@@ -227,40 +230,41 @@ Status HitService::Advance(Live& live, const std::string& finished_status) {
   return e.code() == StatusCode::kUnsupported ? Status::Ok() : e;
 }
 
-void HitService::HandleNext(const ConnPtr& conn, const std::shared_ptr<Live>& live) {
+HandlerResult HitService::HandleNext(const ConnPtr& conn, const std::shared_ptr<Live>& live, const Json&) {
   std::lock_guard<std::mutex> lock(live->mu);
-  if (live->conn != conn) return Error(conn, "taken_over", "this HIT continues in another tab", true);
+  if (live->conn != conn) return ClientError{C::kTakenOver, "this HIT continues in another tab"};
   store::DialogRow* d = live->current();
-  if (!d) return Error(conn, "out_of_order", "next is only valid during the tasks; the HIT is at " + live->row.stage);
-  if (live->busy) return Error(conn, "out_of_order", "the agent is still answering your last message; wait for it");
+  if (!d) return ClientError{C::kOutOfOrder, "next is only valid during the tasks; the HIT is at " + live->row.stage};
+  if (live->busy) return ClientError{C::kOutOfOrder, "the agent is still answering your last message; wait for it"};
   std::string status;
   if (d->status == "done" || d->status == "answered") status = d->status;
   else if (live->phase.shape != "init" && d->status == "open" && live->user_turns() >= live->phase.max_turns)
     status = "exited";  // the original's "End task and take survey" after 30 turns
   else
-    return Error(conn, "out_of_order", "this task is not finished; next comes after the dialog ends or after " +
-                                           std::to_string(live->phase.max_turns) + " turns");
-  if (Status a = Advance(*live, status); !a.ok()) return Error(conn, "store_failed", a.message());
+    return ClientError{C::kOutOfOrder, "this task is not finished; next comes after the dialog ends or after " +
+                                           std::to_string(live->phase.max_turns) + " turns"};
+  if (Status a = Advance(*live, status); !a.ok()) return FromStatus(a, StatusSource::kStore);
   conn->Send(StateMessage(*live).dump(-1, ' ', false, Json::error_handler_t::replace));
+  return std::nullopt;
 }
 
-void HitService::HandleSurvey(const ConnPtr& conn, const std::shared_ptr<Live>& live, const Json& msg) {
+HandlerResult HitService::HandleSurvey(const ConnPtr& conn, const std::shared_ptr<Live>& live, const Json& msg) {
   std::lock_guard<std::mutex> lock(live->mu);
-  if (live->conn != conn) return Error(conn, "taken_over", "this HIT continues in another tab", true);
+  if (live->conn != conn) return ClientError{C::kTakenOver, "this HIT continues in another tab"};
   if (live->row.stage != "survey")
-    return Error(conn, "out_of_order", "the survey comes after the tasks; the HIT is at " + live->row.stage);
+    return ClientError{C::kOutOfOrder, "the survey comes after the tasks; the HIT is at " + live->row.stage};
   const Json answers = msg.value("answers", Json());
-  if (!answers.is_object()) return Error(conn, "bad_survey", "survey needs an \"answers\" object");
+  if (!answers.is_object()) return ClientError{C::kBadSurvey, "survey needs an \"answers\" object"};
   store::SurveyRow survey;
   for (size_t i = 0; i < store::kSurveyItems.size(); ++i) {
     auto it = answers.find(store::kSurveyItems[i]);
     if (it == answers.end() || !it->is_number_integer() || *it < 1 || *it > 7)
-      return Error(conn, "bad_survey", std::string("answer \"") + store::kSurveyItems[i] + "\" must be 1 to 7");
+      return ClientError{C::kBadSurvey, std::string("answer \"") + store::kSurveyItems[i] + "\" must be 1 to 7"};
     survey.answers[i] = it->get<int>() - 1;  // stored 0..6 as in the original
   }
   const Json comment = msg.value("comment", Json(""));
   if (!comment.is_string() || comment.get<std::string>().size() > 2048)
-    return Error(conn, "bad_survey", "comment must be a string of at most 512 characters");
+    return ClientError{C::kBadSurvey, "comment must be a string of at most 512 characters"};
   survey.comment = comment.get<std::string>();
   // A code only for work done (work_check.h): the dialogs as stored decide.
   const int64_t id = live->row.id;
@@ -274,12 +278,13 @@ void HitService::HandleSurvey(const ConnPtr& conn, const std::shared_ptr<Live>& 
       code = CompletionCode(options_.secret, live->row.assignment_id, live->row.worker_id, live->row.hit_id);
     return store::SaveSurvey(db, id, survey, code);
   });
-  if (!s.ok()) return Error(conn, "store_failed", s.message());
+  if (!s.ok()) return FromStatus(s, StatusSource::kStore);
   live->row.stage = "submitted";
   live->row.completion_code = code;
   live->work = work.ToJson(options_.work_rule);
   metrics_.Increment(code.empty() ? "gda_assignments_without_code_total" : "gda_assignments_submitted_total");
   conn->Send(StateMessage(*live).dump(-1, ' ', false, Json::error_handler_t::replace));
+  return std::nullopt;
 }
 
 }  // namespace gda::hit

@@ -43,7 +43,7 @@ std::string Field(const nlohmann::json& j, const char* name) {
   return it != j.end() && it->is_string() ? it->get<std::string>() : std::string();
 }
 
-const char* kTypes = "hello, begin, say, init_answer, next, survey, ping";
+using C = ClientErrorCode;
 
 }  // namespace
 
@@ -68,13 +68,24 @@ size_t HitService::live_connections() const {
   return conns_.size();
 }
 
-void HitService::Error(const ConnPtr& conn, const std::string& code, const std::string& message, bool fatal) {
-  metrics_.Increment("gda_errors_total", "code=\"" + code + "\"");
-  conn->Send(http::ErrorMessage(code, message, fatal));
-  if (fatal) conn->Close(code);
+void HitService::Send(const ConnPtr& conn, const ClientError& error) {
+  const ClientErrorSpec& spec = Spec(error.code);
+  metrics_.Increment("gda_errors_total", std::string("code=\"") + spec.metric + "\"");
+  conn->Send(ErrorJson(error));
+  if (spec.fatal) conn->Close(spec.wire);
 }
 
-void HitService::OnRejected(const std::string& code) { metrics_.Increment("gda_errors_total", "code=\"" + code + "\""); }
+ClientError HitService::FromStatus(const Status& status, StatusSource source) {
+  // The worker gets the table's words; the store's or agent's own go to the log.
+  ClientError e = StatusToClientError(status, source);
+  if (e.code != ClientErrorCode::kBadInput) spdlog::warn("{}: {}", Spec(e.code).wire, status.message());
+  return e;
+}
+
+void HitService::OnRejected(const std::string& code) {
+  auto known = FromWire(code);
+  metrics_.Increment("gda_errors_total", std::string("code=\"") + (known ? Spec(*known).metric : "transport") + "\"");
+}
 
 void HitService::OnOpen(const ConnPtr& conn) {
   std::lock_guard<std::mutex> lock(mu_);
@@ -108,70 +119,99 @@ void HitService::OnClose(const ConnPtr& conn, const std::string& reason) {
   });
 }
 
+// A message type is one entry: when it may come, and its handler. Handlers
+// run on the pool; ping is answered at once on the I/O thread.
+struct HitService::MessageType {
+  enum class When { kFirst, kAfterHello, kAnyTime };
+  const char* type;
+  When when;
+  HandlerResult (HitService::*handle)(const ConnPtr&, const std::shared_ptr<Live>&, const Json&);
+};
+
+const std::vector<HitService::MessageType>& HitService::MessageTypes() {
+  using W = MessageType::When;
+  static const std::vector<MessageType> kTypes = {
+      {"hello", W::kFirst, &HitService::HandleHello},     {"begin", W::kAfterHello, &HitService::HandleBegin},
+      {"say", W::kAfterHello, &HitService::HandleSay},     {"init_answer", W::kAfterHello, &HitService::HandleInitAnswer},
+      {"next", W::kAfterHello, &HitService::HandleNext},   {"survey", W::kAfterHello, &HitService::HandleSurvey},
+      {"ping", W::kAnyTime, nullptr},
+  };
+  return kTypes;
+}
+
 void HitService::OnMessage(const ConnPtr& conn, std::string text) {
+  if (HandlerResult e = Dispatch(conn, text)) Send(conn, *e);
+}
+
+HandlerResult HitService::Dispatch(const ConnPtr& conn, const std::string& text) {
   Json msg;
   try {
     msg = Json::parse(text);
   } catch (const Json::exception& e) {
     // parse_error for bad syntax, out_of_range for numbers beyond double (1e400):
     // both are the client's fault and must not reach the process boundary.
-    return Error(conn, "malformed_json", std::string("message is not valid JSON: ") + e.what());
+    return ClientError{C::kMalformedJson, std::string("message is not valid JSON: ") + e.what()};
   }
   if (!msg.is_object() || !msg.contains("type") || !msg["type"].is_string())
-    return Error(conn, "bad_message", "a message is a JSON object with a string \"type\"");
+    return ClientError{C::kBadMessage, "a message is a JSON object with a string \"type\""};
   const std::string type = msg["type"];
-  if (type == "ping") return conn->Send(R"({"type":"pong"})");
-  static const std::set<std::string> kFlow = {"begin", "say", "init_answer", "next", "survey"};
-  if (type != "hello" && !kFlow.count(type))
-    return Error(conn, "unknown_type", "unknown message type \"" + type + "\"; expected one of " + kTypes);
+  const MessageType* entry = nullptr;
+  std::string names;
+  for (const MessageType& t : MessageTypes()) {
+    if (type == t.type) entry = &t;
+    names += std::string(names.empty() ? "" : ", ") + t.type;
+  }
+  if (!entry) return ClientError{C::kUnknownType, "unknown message type \"" + type + "\"; expected one of " + names};
+  if (entry->when == MessageType::When::kAnyTime) {
+    conn->Send(R"({"type":"pong"})");
+    return std::nullopt;
+  }
   std::shared_ptr<Conn> c;
   {
     std::lock_guard<std::mutex> lock(mu_);
     auto it = conns_.find(conn->id());
-    if (it == conns_.end()) return;
+    if (it == conns_.end()) return std::nullopt;
     c = it->second;
-    if (type == "hello") {
-      if (c->hello_sent) return Error(conn, "out_of_order", "hello was already sent on this connection");
+    if (entry->when == MessageType::When::kFirst) {
+      if (c->hello_sent) return ClientError{C::kOutOfOrder, "hello was already sent on this connection"};
       c->hello_sent = true;
     } else if (!c->live) {
-      return Error(conn, "out_of_order", "send hello first and wait for the state message before \"" + type + "\"");
+      return ClientError{C::kOutOfOrder, "send hello first and wait for the state message before \"" + type + "\""};
     }
   }
   std::shared_ptr<Live> live = c->live;
-  pool_.Post([this, conn, live, type, msg] {
+  const auto handle = entry->handle;
+  pool_.Post([this, conn, live, type, msg, handle] {
     // The barrier: anything a handler did not expect becomes an `internal`
     // error to this client; the details go to the log, never to the worker.
+    HandlerResult error;
     try {
-      if (type == "hello") HandleHello(conn, msg);
-      else if (type == "begin") HandleBegin(conn, live);
-      else if (type == "say") HandleSay(conn, live, msg);
-      else if (type == "init_answer") HandleInitAnswer(conn, live, msg);
-      else if (type == "next") HandleNext(conn, live);
-      else HandleSurvey(conn, live, msg);
+      error = (this->*handle)(conn, live, msg);
     } catch (const std::exception& e) {
       spdlog::error("{} handler failed (assignment {}): {}", type, live ? live->row.assignment_id : "-", e.what());
-      Error(conn, "internal", "the server could not handle this message; please try again");
+      error = ClientError{C::kInternal, ""};
     }
+    if (error) Send(conn, *error);
   });
+  return std::nullopt;
 }
 
-void HitService::HandleHello(const ConnPtr& conn, const Json& msg) {
+HandlerResult HitService::HandleHello(const ConnPtr& conn, const std::shared_ptr<Live>&, const Json& msg) {
   std::string mode = Field(msg, "mode"), assignment = Field(msg, "assignment_id"), worker = Field(msg, "worker_id");
   if (mode.empty()) mode = "mturk";
   if (mode == "pilot") {
-    if (!options_.allow_pilot) return Error(conn, "pilot_disabled", "this server only runs MTurk assignments", true);
-    if (!IsId(assignment)) return Error(conn, "bad_hello", "pilot mode needs an assignment_id (letters, digits)", true);
+    if (!options_.allow_pilot) return ClientError{C::kPilotDisabled, "this server only runs MTurk assignments"};
+    if (!IsId(assignment)) return ClientError{C::kBadHello, "pilot mode needs an assignment_id (letters, digits)"};
     assignment = "pilot:" + assignment;
     worker = assignment;
   } else if (mode == "mturk") {
     if (assignment == "ASSIGNMENT_ID_NOT_AVAILABLE")
-      return Error(conn, "preview", "this is a preview; accept the HIT to start", true);
+      return ClientError{C::kPreview, "this is a preview; accept the HIT to start"};
     if (!IsMturkId(assignment) || !IsMturkId(worker) || !IsMturkId(Field(msg, "hit_id")))
-      return Error(conn, "bad_hello",
-                   "hello needs assignment_id, hit_id and worker_id as MTurk issues them (12 to 64 upper-case "
-                   "letters and digits)", true);
+      return ClientError{C::kBadHello, "hello needs assignment_id, hit_id and worker_id as MTurk issues them (12 to 64 upper-case "
+                   "letters and digits)"};
   } else {
-    return Error(conn, "bad_hello", "mode must be \"mturk\" or \"pilot\"", true);
+    return ClientError{C::kBadHello, "mode must be \"mturk\" or \"pilot\""};
   }
   for (;;) {
     std::shared_ptr<Live> live;
@@ -188,15 +228,17 @@ void HitService::HandleHello(const ConnPtr& conn, const Json& msg) {
       hello["assignment_id"] = assignment;
       hello["worker_id"] = worker;
       hello["mode"] = mode;
-      if (!LoadLive(conn, *live, hello)) {
+      bool turned_away = false;
+      HandlerResult refused = LoadLive(conn, *live, hello, &turned_away);
+      if (refused || turned_away) {
         lock.unlock();
         std::lock_guard<std::mutex> map_lock(mu_);
         live->evicted = true;
         if (lives_[assignment] == live) lives_.erase(assignment);
-        return;
+        return refused;
       }
     } else if (live->row.worker_id != worker) {
-      return Error(conn, "wrong_worker", "this assignment belongs to another worker", true);
+      return ClientError{C::kWrongWorker, "this assignment belongs to another worker"};
     }
     if (live->conn && live->conn != conn) {
       // A second tab (or a reconnect racing its own old socket) takes over.
@@ -215,7 +257,10 @@ void HitService::HandleHello(const ConnPtr& conn, const Json& msg) {
       session = *id;
       return Status::Ok();
     });
-    if (!s.ok()) return Error(conn, "store_failed", "could not record the session: " + s.message(), true);
+    if (!s.ok()) {
+      FromStatus(s, StatusSource::kStore);  // logged
+      return ClientError{C::kHelloFailed, "could not record the session"};
+    }
     live->session_id = session;
     metrics_.Increment("gda_sessions_total");
     {
@@ -224,13 +269,13 @@ void HitService::HandleHello(const ConnPtr& conn, const Json& msg) {
       if (it != conns_.end()) it->second->live = live;
     }
     if (Status e = EnsureDialog(*live); !e.ok() && e.code() != StatusCode::kUnsupported)
-      Error(conn, "agent_failed", e.message());
+      Send(conn, FromStatus(e, StatusSource::kAgent));
     conn->Send(StateMessage(*live).dump(-1, ' ', false, Json::error_handler_t::replace));
-    return;
+    return std::nullopt;
   }
 }
 
-bool HitService::LoadLive(const ConnPtr& conn, Live& live, const Json& hello) {
+HandlerResult HitService::LoadLive(const ConnPtr& conn, Live& live, const Json& hello, bool* turned_away) {
   const std::string assignment = Field(hello, "assignment_id"), worker = Field(hello, "worker_id");
   const std::string mode = Field(hello, "mode"), phase_name = Field(hello, "phase");
   std::string submit_to = Field(hello, "turk_submit_to");
@@ -239,14 +284,14 @@ bool HitService::LoadLive(const ConnPtr& conn, Live& live, const Json& hello) {
   while (!submit_to.empty() && submit_to.back() == '/') submit_to.pop_back();
   if (mode == "mturk" && !options_.allow_any_submit_host && submit_to != "https://www.mturk.com" &&
       submit_to != "https://workersandbox.mturk.com") {
-    Error(conn, "bad_hello", "turk_submit_to must be https://www.mturk.com or https://workersandbox.mturk.com", true);
-    return false;
+    return ClientError{C::kBadHello, "turk_submit_to must be https://www.mturk.com or https://workersandbox.mturk.com"};
   }
   if (mode == "mturk" && submit_to.rfind("http", 0) != 0) {
-    Error(conn, "bad_hello", "turk_submit_to must be an http(s) URL", true);
-    return false;
+    return ClientError{C::kBadHello, "turk_submit_to must be an http(s) URL"};
   }
-  std::string refusal_code, refusal;
+  std::optional<ClientErrorCode> refusal_code;
+  bool repeat_worker = false;
+  std::string refusal;
   std::vector<store::TurnRow> turns;
   uint64_t seed = std::random_device{}();
   seed = (seed << 32) ^ std::random_device{}();
@@ -256,12 +301,12 @@ bool HitService::LoadLive(const ConnPtr& conn, Live& live, const Json& hello) {
     if (*found) {
       live.row = **found;
       if (live.row.worker_id != worker) {
-        refusal_code = "wrong_worker", refusal = "this assignment belongs to another worker";
+        refusal_code = C::kWrongWorker, refusal = "this assignment belongs to another worker";
         return Status::Ok();
       }
     } else {
       if (mode == "pilot" && !pilot_limiter_.Allow(address)) {
-        refusal_code = "pilot_rate_limited";
+        refusal_code = C::kPilotRateLimited;
         refusal = "too many new pilot assignments from your address; try again later";
         return Status::Ok();
       }
@@ -276,21 +321,21 @@ bool HitService::LoadLive(const ConnPtr& conn, Live& live, const Json& hello) {
         for (const auto& p : *all)
           if (p.status == "open") {
             if (phase) {
-              refusal_code = "no_phase", refusal = "several phases are open; the HIT link must name one (phase=...)";
+              refusal_code = C::kNoPhase, refusal = "several phases are open; the HIT link must name one (phase=...)";
               return Status::Ok();
             }
             phase = p;
           }
       }
       if (!phase || phase->status != "open") {
-        refusal_code = "closed", refusal = "This study is not taking new workers right now. Please return the HIT.";
+        refusal_code = C::kClosed, refusal = "This study is not taking new workers right now. Please return the HIT.";
         return Status::Ok();
       }
       if (phase->turn_away_repeat) {
         auto other = store::WorkerHasOtherAssignment(db, worker, assignment);
         if (!other.ok()) return other.status();
         if (*other) {
-          refusal_code = "turned_away";
+          repeat_worker = true;
           refusal = "Thank you for your interest! You have already taken part in this study, and it needs people "
                     "who have not seen the robot before. Please return this HIT.";
           return Status::Ok();
@@ -333,25 +378,23 @@ bool HitService::LoadLive(const ConnPtr& conn, Live& live, const Json& hello) {
   });
   if (!s.ok()) {
     spdlog::error("hello {}: {}", assignment, s.message());
-    Error(conn, "store_failed", "could not load the assignment: " + s.message(), true);
-    return false;
+    return ClientError{C::kHelloFailed, "could not load the assignment"};
   }
-  if (!refusal_code.empty()) {
-    if (refusal_code == "turned_away") {
-      metrics_.Increment("gda_errors_total", "code=\"turned_away\"");
-      conn->Send(Json({{"type", "turned_away"}, {"message", refusal}}).dump());
-      conn->Close("turned away");
-    } else {
-      Error(conn, refusal_code, refusal, true);
-    }
-    return false;
+  if (repeat_worker) {
+    // Not an error: its own message type, so that the page words it kindly.
+    *turned_away = true;
+    metrics_.Increment("gda_errors_total", "code=\"turned_away\"");
+    conn->Send(Json({{"type", "turned_away"}, {"message", refusal}}).dump());
+    conn->Close("turned away");
+    return std::nullopt;
   }
+  if (refusal_code) return ClientError{*refusal_code, refusal};
   live.transcript = Json::array();
   for (const store::TurnRow& t : turns)
     live.transcript.push_back({{"turn", t.turn}, {"input", t.input}, {"output", t.output}});
   live.agent = live.phase.shape == "init" ? nullptr : agents_(live.row.snapshot_id);
   live.loaded = true;
-  return true;
+  return std::nullopt;
 }
 
 void HitService::SendToLive(Live& live, const std::string& text) {

@@ -12,10 +12,12 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <vector>
 
 #include "agent/dialog/dialog.h"
 #include "agent/world/world.h"
 #include "server/hit/address_rate_limiter.h"
+#include "server/hit/client_error.h"
 #include "server/hit/work_check.h"
 #include "server/hit/worker_pool.h"
 #include "server/http/metrics.h"
@@ -59,16 +61,26 @@ class HitService : public http::WebSocketHandler {
   using ConnPtr = std::shared_ptr<http::WebSocketConnection>;
   using Json = nlohmann::json;
 
-  void Error(const ConnPtr& conn, const std::string& code, const std::string& message, bool fatal = false);
-  void HandleHello(const ConnPtr& conn, const Json& msg);
-  void HandleBegin(const ConnPtr& conn, const std::shared_ptr<Live>& live);
-  void HandleSay(const ConnPtr& conn, const std::shared_ptr<Live>& live, const Json& msg);
-  void HandleInitAnswer(const ConnPtr& conn, const std::shared_ptr<Live>& live, const Json& msg);
-  void HandleNext(const ConnPtr& conn, const std::shared_ptr<Live>& live);
-  void HandleSurvey(const ConnPtr& conn, const std::shared_ptr<Live>& live, const Json& msg);
+  struct MessageType;
+  static const std::vector<MessageType>& MessageTypes();
 
-  // With live->mu held: loads (or creates) the assignment; errors are sent.
-  bool LoadLive(const ConnPtr& conn, Live& live, const Json& hello);
+  // Sends `error` as its table entry says (counted; the socket closes if fatal).
+  void Send(const ConnPtr& conn, const ClientError& error);
+  // StatusToClientError, with the Status's own text logged.
+  static ClientError FromStatus(const Status& status, StatusSource source);
+  // Parses and routes one message; the error to send, if any.
+  HandlerResult Dispatch(const ConnPtr& conn, const std::string& text);
+  // The handlers (one MessageType entry each), on the pool. `live` is null for hello.
+  HandlerResult HandleHello(const ConnPtr& conn, const std::shared_ptr<Live>& live, const Json& msg);
+  HandlerResult HandleBegin(const ConnPtr& conn, const std::shared_ptr<Live>& live, const Json& msg);
+  HandlerResult HandleSay(const ConnPtr& conn, const std::shared_ptr<Live>& live, const Json& msg);
+  HandlerResult HandleInitAnswer(const ConnPtr& conn, const std::shared_ptr<Live>& live, const Json& msg);
+  HandlerResult HandleNext(const ConnPtr& conn, const std::shared_ptr<Live>& live, const Json& msg);
+  HandlerResult HandleSurvey(const ConnPtr& conn, const std::shared_ptr<Live>& live, const Json& msg);
+
+  // With live->mu held: loads (or creates) the assignment. A refusal is
+  // returned; a repeat worker is sent turned_away here (*turned_away set).
+  HandlerResult LoadLive(const ConnPtr& conn, Live& live, const Json& hello, bool* turned_away);
   // With live->mu held: makes sure the current task's dialog is live,
   // starting it (and storing its opening) or restoring it from its state.
   Status EnsureDialog(Live& live);

@@ -155,6 +155,12 @@ try {
   assert.equal(v.valid, false);
   assert.equal((await fetch(`${base}/admin/api/phases`)).status, 401);
   const phases = await (await fetch(`${base}/admin/api/phases`, auth)).json();
+  // the admin API's errors, mapped in one place
+  const post = (path, body) => fetch(`${base}${path}`, { method: 'POST', headers: auth.headers, body });
+  assert.equal((await post('/admin/api/phases', '{not json')).status, 400);
+  assert.equal((await post('/admin/api/phases', JSON.stringify({ ...phases[0], progress: undefined }))).status, 409);
+  assert.equal((await post('/admin/api/phases/open', JSON.stringify({ name: 'nope' }))).status, 404);
+  assert.equal((await post('/admin/api/phases/open', '{}')).status, 400);
   assert.equal(phases[0].progress.submitted, 1);
   assert.equal(phases[0].progress.dialogs.delivery.agent_done, 1);
 
