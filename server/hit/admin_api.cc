@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "server/hit/completion_code.h"
-#include "server/hit/sha256.h"
+#include "server/hit/crypto.h"
 #include "server/store/hit_tables.h"
 #include "server/store/phase_tables.h"
 

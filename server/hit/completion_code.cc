@@ -10,7 +10,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "server/hit/sha256.h"
+#include "server/hit/crypto.h"
 
 namespace gda::hit {
 
@@ -74,12 +74,9 @@ Result<std::string> LoadOrCreateSecret(const std::string& path, int64_t codes_is
     return Status::InvalidArgument(path + " is missing but the database holds " + std::to_string(codes_issued) +
                                    " completion code(s) made with it: restore the file from a backup; a new secret "
                                    "would make every code already given out fail to verify, so none is made");
-  std::ifstream urandom("/dev/urandom", std::ios::binary);
-  char raw[32];
-  if (!urandom.read(raw, sizeof raw)) return Status::IoError("cannot read /dev/urandom for a new secret");
-  Digest d{};
-  for (int i = 0; i < 32; ++i) d[i] = static_cast<uint8_t>(raw[i]);
-  std::string secret = ToHex(d);
+  auto raw = RandomBytes(32);
+  if (!raw.ok()) return raw.status();
+  std::string secret = ToHex(*raw);
   GDA_RETURN_IF_ERROR(WriteFileAtomically(path, secret + "\n"));
   return secret;
 }

@@ -17,7 +17,7 @@ bool VerifyCompletionCode(const std::string& secret, const std::string& assignme
                           const std::string& hit_id, const std::string& code);
 
 // Reads the secret at `path`. A missing file is created (32 random bytes from
-// /dev/urandom, hex, mode 0600: temp file, fsync, rename, fsync of the folder,
+// RAND_bytes, hex, mode 0600: temp file, fsync, rename, fsync of the folder,
 // so a kill leaves no file or a whole one) only when `codes_issued` is 0;
 // otherwise codes made with the lost secret would stop verifying, so it is an
 // error that says so. An empty or short file is an error that says what to do.

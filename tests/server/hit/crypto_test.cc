@@ -1,4 +1,7 @@
-#include "server/hit/sha256.h"
+// libcrypto behind crypto.h against the FIPS 180-4 and RFC 4231 vectors (the
+// same ones the hand-written SHA-256 passed, so codes issued before verify),
+// random bytes, and completion codes bound to their assignment.
+#include "server/hit/crypto.h"
 
 #include <gtest/gtest.h>
 
@@ -24,6 +27,21 @@ TEST(HmacSha256, MatchesRfc4231) {
   // Test case 6: a key longer than the block is hashed first.
   EXPECT_EQ(ToHex(HmacSha256(std::string(131, '\xaa'), "Test Using Larger Than Block-Size Key - Hash Key First")),
             "60e431591ee0b67f0d8a26aacbf5b77f8e0bc6213728c5140546040f0ee37f54");
+}
+
+TEST(RandomBytes, AreFreshEachTime) {
+  auto a = RandomBytes(32), b = RandomBytes(32);
+  ASSERT_TRUE(a.ok() && b.ok());
+  EXPECT_EQ(a->size(), 32u);
+  EXPECT_NE(*a, *b);
+  EXPECT_EQ(ToHex(*a).size(), 64u);
+}
+
+TEST(ConstantTimeEquals, ComparesWholeStrings) {
+  EXPECT_TRUE(ConstantTimeEquals("Bearer abc", "Bearer abc"));
+  EXPECT_FALSE(ConstantTimeEquals("Bearer abc", "Bearer abd"));
+  EXPECT_FALSE(ConstantTimeEquals("Bearer ab", "Bearer abc"));
+  EXPECT_TRUE(ConstantTimeEquals("", ""));
 }
 
 TEST(CompletionCode, VerifiesOnlyItsAssignment) {
