@@ -139,12 +139,13 @@ Result<DialogOutput> TaskDialog::Respond(const DialogInput& input) {
   return out;
 }
 
-Understanding TaskDialog::UnderstandText(const std::string& text, std::optional<Role> asked_role) {
+Understanding TaskDialog::UnderstandText(const std::string& text, std::optional<Role> asked_role, bool command) {
   std::lock_guard<std::mutex> lock(model_->parse_mutex());
   grounding::Grounder grounder = MakeGrounder();
   UnderstandingOptions options;
   options.k = model_->config().parse_k;
   options.asked_role = asked_role;
+  options.command = command;
   options.extra_entries = &extra_entries_;
   Understanding u = Understand(model_->parser(), grounder, model_->kb(), text, options);
   // Words learnt in this dialog are known now.
@@ -206,7 +207,7 @@ void TaskDialog::Deny(Role role, const std::string& value) {
 void TaskDialog::HandleTaskText(const std::string& text) {
   std::optional<Role> asked;
   if (pending_.kind == QuestionKind::kOpenRole) asked = pending_.role;
-  Understanding u = UnderstandText(text, asked);
+  Understanding u = UnderstandText(text, asked, IsTaskQuestion(pending_.kind));
   const AgentConfig& config = model_->config();
   if (new_words_asked_ < config.max_new_words) {
     std::optional<NewWord> nw;

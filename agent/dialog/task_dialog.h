@@ -51,7 +51,11 @@ class TaskDialog : public Dialog {
 
   Status CheckInputFits(const DialogInput& input) const;
   // Understands free text (the caller holds no lock).
-  Understanding UnderstandText(const std::string& text, std::optional<Role> asked_role);
+  // `command`: the text answers a question about the whole task (IsTaskQuestion).
+  Understanding UnderstandText(const std::string& text, std::optional<Role> asked_role, bool command = false);
+  static bool IsTaskQuestion(QuestionKind k) {
+    return k == QuestionKind::kOpenTask || k == QuestionKind::kRephraseTask;
+  }
   // Yes or no from buttons or from the parser; `u` receives the text's understanding.
   std::optional<bool> YesNo(const DialogInput& input, Understanding* u);
   void ApplyUtterance(const Understanding& u, std::optional<Role> asked_role, double rho);

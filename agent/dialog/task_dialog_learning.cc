@@ -21,9 +21,11 @@ void TaskDialog::HandleNewWordAnswer(bool yes) {
   const std::string word = new_word_->word;
   auto resume = [&] {
     new_word_.reset();
-    FinishTaskText(UnderstandText(stashed_text_, stashed_question_.kind == QuestionKind::kOpenRole
-                                                     ? std::optional<Role>(stashed_question_.role)
-                                                     : std::nullopt),
+    FinishTaskText(UnderstandText(stashed_text_,
+                                  stashed_question_.kind == QuestionKind::kOpenRole
+                                      ? std::optional<Role>(stashed_question_.role)
+                                      : std::nullopt,
+                                  IsTaskQuestion(stashed_question_.kind)),
                    stashed_question_);
   };
   auto ask_neighbour = [&] {

@@ -142,6 +142,15 @@ Understanding Understand(const parser::CkyParser& parser, const grounding::Groun
     }
     u.readings.push_back(std::move(r));
   }
+  if (options.command) {
+    auto is_action = [](const Reading& r) {
+      return r.category == "M" && !r.groundings.empty() && !SplitDenotation(r.groundings.front().first).second.empty();
+    };
+    if (std::any_of(u.readings.begin(), u.readings.end(), is_action))
+      u.readings.erase(std::remove_if(u.readings.begin(), u.readings.end(),
+                                      [&](const Reading& r) { return r.category != "M"; }),
+                       u.readings.end());
+  }
   // Readings share the utterance's belief by a softmax over their parse scores.
   if (!u.readings.empty()) {
     double best = u.readings.front().score, total = 0;

@@ -41,6 +41,11 @@ struct Understanding {
 struct UnderstandingOptions {
   int k = 5;                             // parses considered
   std::optional<Role> asked_role;        // the role an open question asked about, if any
+  // The utterance answers "What should I do?": when some reading is a command
+  // (category M) that grounds to an action, readings of other categories (a
+  // bare place, "the lab") are dropped rather than sharing the belief; a
+  // trained parser scores both close, which left the action unsettled.
+  bool command = false;
   const std::vector<parser::LexicalEntry>* extra_entries = nullptr;  // words learned in this dialog
 };
 

@@ -106,6 +106,7 @@ struct RoundRunner {
       parser::TrainOptions t;
       t.epochs = 1;
       t.seed = options->seed * 1000 + round;
+      t.induction.max_entry_constants = options->max_entry_constants;
       parser::PerceptronTrainer trainer(&trainer_parser, t);
       auto epoch = trainer.Train(training, &model->weights);
       if (!epoch.ok()) return epoch.status();

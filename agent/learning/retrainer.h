@@ -40,6 +40,9 @@ struct RetrainOptions {
   // parser pairs.
   std::set<std::string> labels_already_learnt;
   LatentSearchOptions search;
+  // Content constants a lexical entry induced from workers' commands may hold
+  // (InductionOptions::max_entry_constants): one word, one meaning.
+  int max_entry_constants = 1;
   // Called as work advances: stage ("concepts", "search", "train", "validate"), done, total.
   std::function<void(const std::string& stage, int done, int total)> progress;
 };

@@ -81,6 +81,7 @@ void ScoreCommands(const parser::Lexicon& lexicon, const parser::Weights& weight
   for (const FinishedDialog& d : dialogs) {
     if (!d.performed || d.commands.empty()) continue;
     dialog::UnderstandingOptions options;
+    options.command = true;
     dialog::Understanding u = dialog::Understand(parser, grounder, *kb, d.commands.front(), options);
     eval.AddCommand(d.drawn, dialog::TopAction(u), dialog::BeliefArgmax(u), !u.readings.empty());
   }

@@ -28,6 +28,20 @@ struct LexiconInducer::Search {
 LexiconInducer::LexiconInducer(const CkyParser* parser, InductionOptions options, ParseOptions parse_options)
     : parser_(parser), options_(options), parse_options_(parse_options) {}
 
+// Distinct constants in `t` other than the structural and, a_i, a_l.
+int LexiconInducer::ContentConstants(semantics::TermPool& pool, TermId t) const {
+  std::vector<semantics::ConstId> constants;
+  pool.CollectConstants(t, &constants);
+  std::sort(constants.begin(), constants.end());
+  constants.erase(std::unique(constants.begin(), constants.end()), constants.end());
+  int n = 0;
+  for (semantics::ConstId c : constants) {
+    const std::string& name = parser_->lexicon().ontology().constant(c).name;
+    n += name != "and" && name != "a_i" && name != "a_l";
+  }
+  return n;
+}
+
 void LexiconInducer::Solve(Search* s, int b, int e, CategoryId c, TermId goal, int depth) {
   if (depth > options_.max_depth || ++s->steps > options_.max_steps || goal == kNoTerm) return;
   if (static_cast<int>(s->candidates.size()) >= 4 * options_.max_candidates) return;
@@ -42,7 +56,7 @@ void LexiconInducer::Solve(Search* s, int b, int e, CategoryId c, TermId goal, i
     satisfied |= chart.item(id).category == c && chart.item(id).canonical == goal;
   });
   if (satisfied) return;
-  if (e - b <= options_.max_entry_tokens) {
+  if (e - b <= options_.max_entry_tokens && ContentConstants(pool, goal) <= options_.max_entry_constants) {
     std::vector<std::string> words(res.tokens().begin() + b, res.tokens().begin() + e);
     std::string line = Join(words, " ") + " :- " + cats.ToString(c) + " : " +
                        semantics::WriteTerm(pool, pool.Prettify(goal));

@@ -21,6 +21,12 @@ namespace gda::parser {
 
 struct InductionOptions {
   int max_entry_tokens = 2;   // longest surface of a new entry
+  // Most content constants (not and, a_i, a_l) in a new entry's meaning. The
+  // seed pairs need more (44/44 fall to 42/44 at one); retraining on workers'
+  // commands uses 1, as in every seed lexicon entry: "rogue :- M\PP :
+  // bring(a_i(bean), r)" makes one word mean a whole task, and such entries
+  // took over unrelated commands.
+  int max_entry_constants = 1 << 20;
   int max_depth = 10;         // nesting of reverse-application steps
   int max_candidates = 16;    // candidates tried per round
   int max_rounds = 4;         // rounds of propose-and-reparse (new senses per utterance)
@@ -39,6 +45,7 @@ class LexiconInducer {
  private:
   struct Search;
   void Solve(Search* s, int b, int e, CategoryId c, semantics::TermId goal, int depth);
+  int ContentConstants(semantics::TermPool& pool, semantics::TermId t) const;
 
   const CkyParser* parser_;
   InductionOptions options_;

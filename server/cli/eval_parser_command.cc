@@ -60,6 +60,7 @@ class EvalParserCommand : public Command {
     for (const dialog::CommandPair& pair : *pairs) {
       dialog::UnderstandingOptions options;
       options.k = k_;
+      options.command = true;  // as the first turn reads it
       auto start = std::chrono::steady_clock::now();
       dialog::Understanding u = dialog::Understand(m.parser(), grounder, m.kb(), pair.command, options);
       eval.AddLatency(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
@@ -70,6 +71,7 @@ class EvalParserCommand : public Command {
         auto truth = pair.task.find(a.role);
         if (truth == pair.task.end()) continue;  // asked about a role the task does not have
         options.asked_role = a.role;
+        options.command = false;
         dialog::Understanding ua = dialog::Understand(m.parser(), grounder, m.kb(), a.utterance, options);
         eval.AddAnswer(a.role, truth->second, dialog::TopAnswer(ua, a.role, ontology), !ua.readings.empty());
       }
