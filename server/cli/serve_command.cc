@@ -24,7 +24,9 @@ namespace gda::cli {
 class ServeCommand : public Command {
  public:
   std::string Name() const override { return "serve"; }
-  std::string Synopsis() const override { return "gda serve [--port N] [--host ADDR] [--data-dir DIR]"; }
+  std::string Synopsis() const override {
+    return "gda serve [--port N] [--host ADDR] [--data-dir DIR] [--pilot] [--admin-token T]";
+  }
   std::string Summary() const override { return "run the HIT service (HTTP and WebSocket) on the built-in world"; }
   void DefineFlags(FlagSet& flags) override {
     flags.Add("host", &options_.http.host, "address to listen on (loopback by default; put a TLS proxy in front)");

@@ -25,6 +25,10 @@ if(GDA_NODE_E2E AND EXISTS ${PROJECT_SOURCE_DIR}/node_modules/ws)
   add_test(NAME hit.e2e_browser_headers
            COMMAND ${GDA_NODE_E2E} ${CMAKE_CURRENT_SOURCE_DIR}/browser_headers_e2e_test.mjs $<TARGET_FILE:gda_fake_serve>)
   set_tests_properties(hit.e2e_browser_headers PROPERTIES LABELS e2e TIMEOUT 60)
+  add_test(NAME hit.e2e_crash_campaign
+           COMMAND ${GDA_NODE_E2E} ${CMAKE_CURRENT_SOURCE_DIR}/crash_campaign_e2e_test.mjs $<TARGET_FILE:gda>
+                   $<TARGET_FILE:gda_fake_serve> 12 6)
+  set_tests_properties(hit.e2e_crash_campaign PROPERTIES LABELS e2e TIMEOUT 180)
   add_test(NAME hit.e2e_work_rule
            COMMAND ${GDA_NODE_E2E} ${CMAKE_CURRENT_SOURCE_DIR}/work_rule_e2e_test.mjs $<TARGET_FILE:gda>)
   set_tests_properties(hit.e2e_work_rule PROPERTIES LABELS e2e TIMEOUT 180)
