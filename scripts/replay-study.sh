@@ -6,7 +6,8 @@
 #
 # usage: scripts/replay-study.sh OUT [STUDY_DIR]
 #   OUT        new folder: OUT/store (the database) and the snapshot folders
-#              initial, after-fold0, after-fold1, trained (cumulative after fold2),
+#              initial, after-fold0, after-fold1, trained (cumulative after fold2;
+#              each retrained from initial on all folds so far),
 #              trained-perception (Trained*: concepts only), trained-all (ICRA + v2)
 #   STUDY_DIR  the studies' data (default: ../shared/data/study beside this tree,
 #              or $GDA_STUDY_DIR)
@@ -44,8 +45,11 @@ echo "== retrain" >&2
 "$gda" snapshot seed --out "$out/initial"
 retrain() { "$gda" retrain "${store[@]}" "${flags[@]}" --json "$@" >>"$out/retrain.jsonl"; }
 retrain --from icra-fold0 --base "$out/initial" --out "$out/after-fold0"
-retrain --from icra-fold0,icra-fold1 --base "$out/after-fold0" --out "$out/after-fold1"
-retrain --from icra-fold0,icra-fold1,icra-fold2 --base "$out/after-fold1" --out "$out/trained"
+# Cumulative as in the paper: each agent is retrained from the Initial agent on
+# the seed pairs plus everything induced from this fold and all earlier ones
+# (chaining parsers compounds the errors of each round's induced entries).
+retrain --from icra-fold0,icra-fold1 --base "$out/initial" --out "$out/after-fold1"
+retrain --from icra-fold0,icra-fold1,icra-fold2 --base "$out/initial" --out "$out/trained"
 retrain --what perception --from icra-fold0,icra-fold1,icra-fold2 --base "$out/initial" --out "$out/trained-perception"
 all=icra-fold0,icra-fold1,icra-fold2
 for p in "${v2[@]}"; do all="$all,$p"; done
