@@ -53,7 +53,8 @@ class ServeCommand : public Command {
     flags.Add("max-connections-per-address", &max_connections_per_address_,
               "open connections from one peer address; more get 429; 0: no cap (behind a proxy all share its address)");
     flags.Add("ws-pending-mb", &ws_pending_mb_,
-              "MiB that all WebSocket messages still arriving may hold together; a session over it is closed (1013)");
+              "MiB that all WebSocket messages and request bodies still arriving may hold together; over it a "
+              "WebSocket is closed (1013), a request gets 503");
     flags.Add("metrics-address", &options_.metrics_address,
               "HOST:PORT of a second listener serving only /metrics without a token (keep it private); "
               "empty: /metrics on the main port, behind --admin-token");

@@ -98,6 +98,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
  public:
   HttpSession(tcp::socket socket, HttpServerImpl& server, std::shared_ptr<ConnectionTicket> ticket)
       : stream_(std::move(socket)), timer_(stream_.get_executor()), server_(server), ticket_(std::move(ticket)) {}
+  ~HttpSession() { ReleaseBody(); }
   void Start() { DoReadHeader(); }
 
  private:
@@ -135,6 +136,13 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
       Disarm();
       return Handle();
     }
+    // The body will be held until it is whole: take it (or, chunked, the body
+    // limit) from the same global budget as WebSocket messages arriving.
+    const auto length = parser_->content_length();
+    const size_t reserve = length ? static_cast<size_t>(*length) : server_.options.max_body_bytes;
+    if (reserve > server_.options.max_body_bytes) return Refuse(413, "request body too large\n");
+    if (!server_.message_budget->Take(reserve)) return Refuse(503, "server busy: too many request bodies arriving\n");
+    body_reserved_ = reserve;
     Arm(server_.options.body_timeout_s);
     bhttp::async_read(stream_, buffer_, *parser_, beast::bind_front_handler(&HttpSession::OnReadBody, shared_from_this()));
   }
@@ -145,8 +153,14 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
     Handle();
   }
 
+  void ReleaseBody() {
+    server_.message_budget->Give(body_reserved_);
+    body_reserved_ = 0;
+  }
+
   void OnReadError(beast::error_code ec) {
     Disarm();
+    ReleaseBody();
     if (timed_out_) {
       // An idle keep-alive connection (nothing of a next request) closes quietly.
       if (parser_->got_some() || buffer_.size() > 0) return Refuse(408, "request timeout\n");
@@ -176,6 +190,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
     if (q != std::string::npos) req.query = ParseQuery(target.substr(q + 1));
     for (const auto& field : msg) req.headers[ToLower(std::string(field.name_string()))] = std::string(field.value());
     req.body = msg.body();
+    ReleaseBody();  // copied out; the parser's copy goes with the next request
     req.headers.erase("x-gda-remote");  // ours only, never the client's
     beast::error_code ec;
     auto ep = stream_.socket().remote_endpoint(ec);
@@ -201,7 +216,11 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
   }
 
   // Answers a request that cannot be read on; the connection closes after it.
-  void Refuse(int status, const std::string& text) { Reply(HttpResponse::Text(text, status), false, false); }
+  void Refuse(int status, const std::string& text) {
+    Disarm();
+    const bool head = parser_ && parser_->get().method() == bhttp::verb::head;
+    Reply(HttpResponse::Text(text, status), false, head);
+  }
 
   void Reply(HttpResponse res, bool keep_alive, bool head) {
     auto out = std::make_shared<bhttp::response<bhttp::string_body>>(static_cast<bhttp::status>(res.status), 11);
@@ -243,6 +262,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
   std::optional<bhttp::request_parser<bhttp::string_body>> parser_;
   HttpServerImpl& server_;
   std::shared_ptr<ConnectionTicket> ticket_;
+  size_t body_reserved_ = 0;  // bytes of server_.message_budget held for a body arriving
 };
 
 }  // namespace

@@ -34,8 +34,9 @@ struct HttpServerOptions {
   size_t max_header_bytes = 16 * 1024;   // a longer request line + headers get 431
   int header_timeout_s = 10;             // a request's headers must arrive within this, else 408
   int body_timeout_s = 30;               // and its body within this after them, else 408
-  // Bytes all WebSocket sessions together may hold for messages still arriving;
-  // a session that would go over is closed with 1013 (try again later).
+  // Bytes all WebSocket sessions together may hold for messages still arriving,
+  // and HTTP requests for bodies still arriving; a session that would go over
+  // is closed with 1013 (try again later), a request gets 503.
   size_t max_pending_message_bytes = 64 << 20;
   // Added to every response whose handler did not set the same header, e.g. a
   // Content-Security-Policy.

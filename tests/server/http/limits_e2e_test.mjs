@@ -75,6 +75,22 @@ try {
   r = await exchange(s.port, [...'GET /healthz HTTP/1.1\r\nHost: t\r\nX-A: b\r\n\r\n'], { gapMs: 300, timeoutMs: 6000 });
   assert.match(r.data, /^HTTP\/1.1 408 /);
 
+  // --- request bodies arriving share the global budget (here 2 MiB): two that
+  // announce 900 KB each stall and hold it, a third gets 503, a fourth that
+  // announces more than the body limit gets 413 at once.
+  const b = await start(['--ws-pending-mb', '2', '--body-timeout', '5']);
+  const post = (n) => `POST /admin/api/phases HTTP/1.1\r\nHost: t\r\nContent-Length: ${n}\r\n\r\n0123`;
+  const stalled = [exchange(b.port, post(900000), { timeoutMs: 1500 }), exchange(b.port, post(900000), { timeoutMs: 1500 })];
+  await sleep(300);
+  r = await exchange(b.port, post(900000), { timeoutMs: 1000 });
+  assert.match(r.data, /^HTTP\/1.1 503 /, r.data);
+  r = await exchange(b.port, post(2000000), { timeoutMs: 1000 });
+  assert.match(r.data, /^HTTP\/1.1 413 /, r.data);
+  await Promise.all(stalled);
+  await sleep(300);
+  r = await exchange(b.port, post(900000), { timeoutMs: 700 });
+  assert.equal(r.data, '', 'the budget was given back: this one is read (and stalls)');
+
   // --- connection caps: 3 per address, 5 in all (WebSockets hold their places).
   const c = await start(['--max-connections', '5', '--max-connections-per-address', '3']);
   const held = [];
