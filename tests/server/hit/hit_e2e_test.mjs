@@ -50,6 +50,19 @@ try {
     assert.equal(e.code, 'malformed_json');
     assert.match(e.message, /number overflow/);
   }
+  // More of the bad-input corpus: deep nesting, a lone surrogate, a NUL.
+  c.send('{"type":"ping","a":' + '['.repeat(30000) + ']'.repeat(30000) + '}');
+  await c.next('pong');
+  c.send('"\\ud800"');
+  assert.equal((await c.next('error')).code, 'malformed_json');
+  c.send('{"type":"ping","x":"\\u0000"}');
+  await c.next('pong');
+  const badIds = await Client.connect(url);
+  badIds.send('{"type":"hello","mode":"mturk","assignment_id":{"x":1},"hit_id":[1],"worker_id":null}');
+  const badHello = await badIds.next('error');
+  assert.equal(badHello.code, 'bad_hello');
+  assert.equal(badHello.fatal, true);
+  assert.equal((await badIds.next('_closed')).type, '_closed');
   c.send({ type: 'dance' });
   const unknown = await c.next('error');
   assert.equal(unknown.code, 'unknown_type');
