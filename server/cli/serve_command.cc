@@ -2,6 +2,8 @@
 // --data-dir (applying migrations), and serves HTTP until SIGINT or SIGTERM.
 #include <spdlog/spdlog.h>
 
+#include <malloc.h>
+
 #include <algorithm>
 #include <csignal>
 #include <cstdlib>
@@ -67,6 +69,10 @@ class ServeCommand : public Command {
   }
 
   int Run() override {
+    // Buffers of 128 KiB and more (WebSocket messages, request bodies) are
+    // mmapped and go back to the system when freed; glibc would otherwise raise
+    // this threshold after the first free and keep a burst's memory for good.
+    mallopt(M_MMAP_THRESHOLD, 128 * 1024);
     auto world = world_.Load();
     if (!world.ok()) return 1;
     if (options_.admin_token.empty())

@@ -63,6 +63,8 @@ try {
   await c.next('pong', 10000);
   c.close();
   sockets.forEach((k) => k.destroy());
+  await sleep(2000);
+  console.log(`all closed: RSS ${rssMb(s.proc.pid).toFixed(0)} MB`);
   console.log('pending frames e2e: ok');
 } finally {
   s.proc.kill('SIGTERM');
