@@ -14,6 +14,7 @@
 
 #include "agent/perception/context_classifier.h"
 #include "agent/perception/metrics.h"
+#include "agent/util/parallel.h"
 
 namespace gda::perception {
 namespace {
@@ -117,19 +118,6 @@ struct FoldResult {
   double inner_auc = 0;
 };
 
-// Runs `job(i)` for i in [0, n) on `threads` threads.
-template <typename Job>
-void Parallel(int n, int threads, Job job) {
-  threads = std::max(1, std::min(threads, n));
-  std::atomic<int> next{0};
-  auto work = [&] {
-    for (int i; (i = next++) < n;) job(i);
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(work);
-  work();
-  for (std::thread& t : pool) t.join();
-}
 
 }  // namespace
 
@@ -250,7 +238,7 @@ EvaluationReport CrossValidate(const ContextCache& cache, const LabelSet& train_
   const std::set<std::string> names = Predicates(train_labels, test_labels);
   const int rule = std::max(1, cv.min_train_per_class);
   std::vector<FoldResult> results(tests.size());
-  Parallel(static_cast<int>(tests.size()), cv.threads, [&](int i) {
+  gda::ParallelFor(static_cast<int>(tests.size()), cv.threads, [&](int i) {
     std::set<int> train_objects;
     for (int o : objects)
       if (!tests[i].count(o)) train_objects.insert(o);

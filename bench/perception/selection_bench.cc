@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "agent/util/parallel.h"
 #include "agent/perception/concept_store.h"
 #include "agent/perception/context_cache.h"
 #include "agent/perception/evaluation.h"
@@ -26,22 +27,6 @@
 
 using namespace gda;
 using namespace gda::perception;
-
-namespace {
-
-template <typename Job>
-void Parallel(int n, int threads, Job job) {
-  std::atomic<int> next{0};
-  auto work = [&] {
-    for (int i; (i = next++) < n;) job(i);
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(work);
-  work();
-  for (std::thread& t : pool) t.join();
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   int repeats = 10, splits = 30, threads = 2, min_train = 3;
@@ -132,7 +117,7 @@ int main(int argc, char** argv) {
     inner.seed = 77;
     std::printf("\n== selection on all objects: inner 3-fold x %d ==\n", inner_repeats);
     std::vector<double> scores(grid.size());
-    Parallel(static_cast<int>(grid.size()), threads, [&](int i) {
+    gda::ParallelFor(static_cast<int>(grid.size()), threads, [&](int i) {
       scores[i] = CrossValidate(*cache, train, gold, grid[i].options, inner).mean_auc;
     });
     size_t best = 0;
