@@ -83,7 +83,7 @@ class Searcher {
         const double score = p.score + std::log1p(g.confidence);
         if (score > best_score) {
           best_score = score;
-          best = parser::TrainingPair{pair.utterance, pair.category, pr.FormString(p)};
+          best = parser::TrainingPair{pair.utterance, pair.category, pr.FormString(p), 0};
           found_by_parse_ = true;
         }
         break;
@@ -150,7 +150,7 @@ class Searcher {
     if (pair.category == "NP") {
       std::string f = form_for(pair.denotation, /*whole=*/true);
       if (f.empty()) return std::nullopt;
-      return parser::TrainingPair{pair.utterance, "NP", f};
+      return parser::TrainingPair{pair.utterance, "NP", f, 0};
     }
     auto [head, args] = dialog::SplitDenotation(pair.denotation);
     if (args.empty() || dialog::RolesOfAction(head).size() != args.size()) return std::nullopt;
@@ -160,7 +160,7 @@ class Searcher {
       if (f.empty()) return std::nullopt;
       form += (i ? ", " : "") + f;
     }
-    return parser::TrainingPair{pair.utterance, "M", form + ")"};
+    return parser::TrainingPair{pair.utterance, "M", form + ")", 0};
   }
 
   std::unique_ptr<parser::Lexicon> lexicon_;

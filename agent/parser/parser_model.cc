@@ -4,6 +4,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "agent/parser/training_pairs.h"
+#include "agent/semantics/term_reader.h"
 #include "agent/util/strings.h"
 
 namespace gda::parser {
@@ -59,6 +61,27 @@ Status ParserModel::Save(const std::string& dir) const {
   }
   GDA_RETURN_IF_ERROR(lexicon->Save(dir + "/lexicon.lex"));
   return weights.Save(dir + "/weights.bin");
+}
+
+Status ParserModel::CheckSeed(const std::string& data_dir, size_t* entries, size_t* pairs) {
+  auto seed = LoadSeed(data_dir);
+  if (!seed.ok()) return seed.status();
+  if (seed->lexicon->entries().empty())
+    return Status::Corruption(data_dir + "/parsing/lex_bare_nouns.txt: no lexical entries");
+  const std::string pairs_path = data_dir + "/parsing/parser_init_commands.txt";
+  auto seed_pairs = LoadTrainingPairs(pairs_path);
+  if (!seed_pairs.ok()) return seed_pairs.status();
+  if (seed_pairs->empty()) return Status::Corruption(pairs_path + ": no seed pairs");
+  for (const TrainingPair& p : *seed_pairs) {
+    semantics::TermPool pool(&seed->lexicon->pool());
+    auto term = semantics::ReadTerm(&pool, p.form);
+    if (!term.ok()) return Status::AtLine(pairs_path, p.line, term.status().message());
+    if (!seed->lexicon->categories().Parse(p.category).ok())
+      return Status::AtLine(pairs_path, p.line, "unknown category '" + p.category + "'");
+  }
+  if (entries) *entries = seed->lexicon->entries().size();
+  if (pairs) *pairs = seed_pairs->size();
+  return Status::Ok();
 }
 
 Result<ParserModel> ParserModel::Clone() const {

@@ -26,6 +26,11 @@ struct ParserModel {
   // Writes MODEL, ontology.lex, lexicon.lex and weights.bin into dir
   // (created if missing).
   Status Save(const std::string& dir) const;
+  // Checks the seed resources the Initial agent is built from (ont.lex,
+  // lex_bare_nouns.txt, parser_init_commands.txt): every entry and every seed
+  // pair's form reads, the lexicon is not empty. Errors read "path:line: what".
+  // On success *entries and *pairs (if given) get the counts.
+  static Status CheckSeed(const std::string& data_dir, size_t* entries = nullptr, size_t* pairs = nullptr);
   // A deep copy (the lexicon through its text notation, the weights as they are).
   Result<ParserModel> Clone() const;
 

@@ -23,6 +23,7 @@ struct TrainingPair {
   std::string utterance;
   std::string category = "M";
   std::string form;  // gold logical form in the lexicon's notation
+  int line = 0;      // the form's line in its file, when read from one
 };
 
 // Decides whether a candidate analysis is acceptable; may inspect its form

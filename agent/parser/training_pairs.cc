@@ -30,6 +30,7 @@ Result<std::vector<TrainingPair>> ParseTrainingPairs(std::string_view text, cons
     }
     cur.category = std::string(Trim(line.substr(0, sep)));
     cur.form = std::string(Trim(line.substr(sep + 3)));
+    cur.line = static_cast<int>(i + 1);
     out.push_back(cur);
     have_utterance = false;
   }

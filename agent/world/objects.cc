@@ -88,6 +88,15 @@ Result<ObjectSet> ObjectSet::Load(const std::string& dir) {
     if (entry.path().extension() == ".csv") files.push_back(entry.path());
   if (ec) return Status::IoError(dir + "/features: " + ec.message());
   if (files.empty()) return Status::Corruption(dir + "/features: no feature files");
+  // The robot explored every object with each behaviour and modality: a world
+  // missing one would silently ground with 16 contexts instead of 17.
+  for (const char* behavior : {"drop", "grasp", "hold", "lift", "lower", "press", "push"})
+    for (const char* modality : {"audio", "haptics"})
+      if (!fs::exists(dir + "/features/" + behavior + "-" + modality + ".csv"))
+        return Status::NotFound(dir + "/features/" + behavior + "-" + modality + ".csv: feature file missing");
+  for (const char* modality : {"color", "fpfh", "fc7"})
+    if (!fs::exists(dir + "/features/look-" + std::string(modality) + ".csv"))
+      return Status::NotFound(dir + "/features/look-" + std::string(modality) + ".csv: feature file missing");
   std::sort(files.begin(), files.end());
   for (const fs::path& file : files) {
     auto ctx = LoadFeatureContext(file.string(), set.objects_);

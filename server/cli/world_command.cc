@@ -1,6 +1,7 @@
 // `gda world`: loads the built-in world, checks every file, prints a summary.
 #include <iostream>
 
+#include "agent/parser/parser_model.h"
 #include "server/cli/command.h"
 #include "server/cli/commands.h"
 #include "server/cli/world_flags.h"
@@ -20,6 +21,14 @@ class WorldCommand : public Command {
     auto world = world_.Load();
     if (!world.ok()) return 1;
     nlohmann::json s = world->Summary();
+    // The parsing resources gda serve builds the Initial agent from.
+    size_t entries = 0, pairs = 0;
+    if (Status p = parser::ParserModel::CheckSeed(world->paths().data_dir, &entries, &pairs); !p.ok()) {
+      std::cerr << "gda world: " << p.message() << "\n";
+      return 1;
+    }
+    s["seed_lexical_entries"] = entries;
+    s["seed_pairs"] = pairs;
     if (json_) {
       std::cout << s.dump(2) << "\n";
       return 0;
@@ -36,6 +45,7 @@ class WorldCommand : public Command {
     for (const auto& c : s["contexts"])
       std::cout << "  " << c["name"].get<std::string>() << ": " << c["dim"] << " dims, " << c["observations"]
                 << " observations (" << c["trials_per_object"] << " trials per object)\n";
+    std::cout << "seed lexicon: " << entries << " entries  seed pairs: " << pairs << "\n";
     std::cout << "predicates: " << s["predicates"] << "  annotations: " << s["annotations"] << " on "
               << s["annotated_objects"] << " objects\n"
               << "tasks:\n";

@@ -3,7 +3,8 @@
 set -euo pipefail
 gda="$1"
 out=$("$gda" world)
-for want in "rooms: 26  people: 9" "objects: 32" "contexts: 17" "look-fc7: 4096 dims" "predicates: 81"; do
+for want in "rooms: 26  people: 9" "objects: 32" "contexts: 17" "look-fc7: 4096 dims" "predicates: 81" \
+            "seed pairs: 44"; do
   grep -qF "$want" <<<"$out" || { echo "missing '$want' in:"; echo "$out"; exit 1; }
 done
 json=$("$gda" world --json)
@@ -17,4 +18,21 @@ chmod -R u+w "$tmp/data"
 sed -i '12s/.*/lab 3414a/' "$tmp/data/office/static_facts.txt"
 if err=$("$gda" world --world-dir "$tmp/data" 2>&1); then echo "broken world loaded"; exit 1; fi
 grep -q "static_facts.txt:12: expected pred(arg, ...)" <<<"$err" || { echo "unclear error: $err"; exit 1; }
+cp "$src/data/office/static_facts.txt" "$tmp/data/office/static_facts.txt"
+"$gda" world --world-dir "$tmp/data" >/dev/null
+
+# What serve builds the Initial agent from is checked too, by file:line.
+pairs="$tmp/data/parsing/parser_init_commands.txt"
+line=$(grep -n '^M : ' "$pairs" | sed -n 3p | cut -d: -f1)
+sed -i "${line}s/.*/M : walk(a_l(lambda x:l.(office(x)/" "$pairs"
+if err=$("$gda" world --world-dir "$tmp/data" 2>&1); then echo "a broken seed pair loaded"; exit 1; fi
+grep -q "parser_init_commands.txt:$line:" <<<"$err" || { echo "no file:line for the seed pair: $err"; exit 1; }
+cp "$src/data/parsing/parser_init_commands.txt" "$pairs"
+: >"$tmp/data/parsing/lex_bare_nouns.txt"
+if err=$("$gda" world --world-dir "$tmp/data" 2>&1); then echo "an empty seed lexicon loaded"; exit 1; fi
+grep -q "lex_bare_nouns.txt: no lexical entries" <<<"$err" || { echo "unclear error: $err"; exit 1; }
+cp "$src/data/parsing/lex_bare_nouns.txt" "$tmp/data/parsing/lex_bare_nouns.txt"
+rm "$tmp/data/ispy32/features/press-haptics.csv"
+if err=$("$gda" world --world-dir "$tmp/data" 2>&1); then echo "16 contexts were accepted"; exit 1; fi
+grep -q "press-haptics.csv: feature file missing" <<<"$err" || { echo "unclear error: $err"; exit 1; }
 echo "ok"
