@@ -22,6 +22,12 @@ if(CCACHE_PROGRAM)
 endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wno-unused-parameter)
+if(GDA_FUZZ AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  # Every library the fuzzers link is instrumented for coverage and checked
+  # by the address and undefined-behaviour sanitizers, not only the harnesses.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 if(GDA_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)

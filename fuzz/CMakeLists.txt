@@ -1,16 +1,21 @@
-# libFuzzer targets (clang only): configure with -DGDA_FUZZ=ON and
-# CMAKE_CXX_COMPILER=clang++; the top-level CMakeLists must add this folder
-# when GDA_FUZZ is on. Run e.g. ./gda_parser_fuzzer -max_total_time=30.
+# libFuzzer targets (clang only): scripts/fuzz.sh MINUTES configures build-fuzz
+# with -DGDA_FUZZ=ON and clang++, which (top-level CMakeLists) instruments the
+# libraries too, not only these harnesses. Seed corpora are in fuzz/corpus/<name>.
 if(GDA_FUZZ AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-  foreach(target lexicon_reader parser)
-    add_executable(gda_${target}_fuzzer ${target}_fuzzer.cc)
-    target_compile_options(gda_${target}_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
-    target_link_options(gda_${target}_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
-    target_link_libraries(gda_${target}_fuzzer PRIVATE gda_parser)
+  # name, harness source, library it exercises
+  set(GDA_FUZZERS
+      "lexicon_reader lexicon_reader_fuzzer.cc gda_parser"
+      "parser parser_fuzzer.cc gda_parser"
+      "study_log study_log_fuzz.cc gda_learning"
+      "dialog_messages dialog_messages_fuzz.cc gda_dialog")
+  foreach(spec ${GDA_FUZZERS})
+    separate_arguments(parts UNIX_COMMAND "${spec}")
+    list(GET parts 0 name)
+    list(GET parts 1 source)
+    list(GET parts 2 lib)
+    add_executable(gda_${name}_fuzzer ${source})
+    target_compile_options(gda_${name}_fuzzer PRIVATE -fsanitize=fuzzer)
+    target_link_options(gda_${name}_fuzzer PRIVATE -fsanitize=fuzzer)
+    target_link_libraries(gda_${name}_fuzzer PRIVATE ${lib})
   endforeach()
-  # The study-log reader (gda import-study), one target per reader of outside files.
-  add_executable(gda_study_log_fuzzer study_log_fuzz.cc)
-  target_compile_options(gda_study_log_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_link_options(gda_study_log_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_link_libraries(gda_study_log_fuzzer PRIVATE gda_learning)
 endif()

@@ -67,8 +67,7 @@ class Matcher {
       MatchMetaApp(p, t, k);
       return;
     }
-    const TermNode& pn = pool_.node(p);
-    const TermNode& tn = pool_.node(t);
+    const TermNode pn = pool_.node(p), tn = pool_.node(t);  // copies: matching may intern terms
     if (pn.kind != tn.kind || pn.type != tn.type) return;
     switch (pn.kind) {
       case TermKind::kLambda:
@@ -238,7 +237,9 @@ TermId Replace(TermPool& pool, TermId t, TermId a, TermId v, bool* found) {
     *found = true;
     return v;
   }
-  const TermNode& n = pool.node(t);
+  // A copy, not a reference: the recursion below interns terms, and the pool's
+  // node table may move (heap-use-after-free found by the dialog fuzzer under ASan).
+  const TermNode n = pool.node(t);
   if (predicate && (n.kind == TermKind::kApply || n.kind == TermKind::kAnd) && n.type == types.truth()) {
     TermId body = pool.body(a);
     std::vector<TermId> conj;
