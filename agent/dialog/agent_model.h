@@ -70,6 +70,7 @@ class AgentModel {
 
   const std::string& id() const { return id_; }
   const world::World& world() const { return *world_; }
+  std::shared_ptr<const world::World> shared_world() const { return world_; }
   const AgentConfig& config() const { return config_; }
   void set_config(AgentConfig c) { config_ = std::move(c); }
   parser::Lexicon& lexicon() const { return *parser_model_.lexicon; }

@@ -106,9 +106,7 @@ class RetrainCommand : public Command {
     options_.labels_already_learnt = learnt;
     auto base = agent_.Load();
     if (!base.ok()) return Fail(base.status().message());
-    auto world = agent_.world.Load();
-    if (!world.ok()) return Fail(world.status().message());
-    auto shared_world = std::make_shared<const world::World>(std::move(*world));
+    auto shared_world = (*base)->shared_world();  // the world the base agent was loaded with
 
     learning::RetrainReport report;
     auto agent = learning::Retrain(**base, shared_world, *conversations, options_, &report);
