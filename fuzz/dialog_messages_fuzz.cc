@@ -53,7 +53,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     auto parsed = gda::dialog::InputFromJson(input);
     if (!parsed.ok()) continue;  // bad_input
     if (d->done()) break;
-    (void)d->Respond(*parsed);
+    // A refused input is the worker's error (bad_input, with words for the page);
+    // the dialog goes on as the server's does.
+    auto reply = d->Respond(*parsed);
+    if (!reply.ok() && reply.status().message().empty()) __builtin_trap();
     if (n % 4 == 3) {
       auto restored = agent.RestoreDialog(d->SaveState());
       if (!restored.ok()) std::abort();  // a state the agent saved must load

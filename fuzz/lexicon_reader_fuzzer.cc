@@ -31,8 +31,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     if (!again.ok() || *again != *t) __builtin_trap();
     (void)overlay.Canonical(*t);
   }
-  (void)gda::semantics::Ontology::Parse(text, "fuzz");
+  // Whether the bytes read is up to the input; an error must say what is wrong.
+  auto ont = gda::semantics::Ontology::Parse(text, "fuzz");
+  if (!ont.ok() && ont.status().message().empty()) __builtin_trap();
   auto e = lex->ParseLine(text);  // may intern categories and terms in the base
-  (void)e;
+  if (!e.ok() && e.status().message().empty()) __builtin_trap();
   return 0;
 }

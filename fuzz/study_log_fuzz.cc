@@ -17,7 +17,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         (void)gda::learning::TurnRecord(d.turns[i], static_cast<int>(i) + 1)
             .dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
   }
-  (void)gda::learning::ParseWholePythonLiteral(text);
-  (void)gda::learning::ParseTaskLine(text);
+  // Whether the bytes read is up to the input; an error must say what is wrong.
+  auto literal = gda::learning::ParseWholePythonLiteral(text);
+  if (!literal.ok() && literal.status().message().empty()) __builtin_trap();
+  auto task = gda::learning::ParseTaskLine(text);
+  if (!task.ok() && task.status().message().empty()) __builtin_trap();
   return 0;
 }

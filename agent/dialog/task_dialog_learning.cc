@@ -1,4 +1,6 @@
 // TaskDialog: the new-word and active-learning sub-dialogs and re-grounding.
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
 
 #include "agent/dialog/task_dialog.h"
@@ -46,9 +48,10 @@ void TaskDialog::HandleNewWordAnswer(bool yes) {
       std::lock_guard<std::mutex> lock(model_->parse_mutex());
       lines = SynonymEntryLines(word, neighbour, model_->lexicon(), model_->kb());
     }
-    AddEntries(lines);
+    if (Status added = AddEntries(lines); !added.ok()) spdlog::warn("synonym '{}': {}", word, added.message());
     std::string of = concepts_.Canonical(neighbour);
-    if (!of.empty()) concepts_.AddSynonym(word, of);
+    if (Status linked = of.empty() ? Status::Ok() : concepts_.AddSynonym(word, of); !linked.ok())
+      spdlog::warn("synonym '{}' of '{}': {}", word, of, linked.message());
     learned_words_.push_back({word, neighbour});
     return resume();
   }
@@ -58,10 +61,18 @@ void TaskDialog::HandleNewWordAnswer(bool yes) {
     std::lock_guard<std::mutex> lock(model_->parse_mutex());
     semantics::Ontology& ontology = model_->lexicon().ontology();
     auto type = ontology.types().Parse("<i,t>");
-    if (type.ok()) ontology.Add(word, *type, false);
+    if (type.ok()) {
+      // A name the ontology has with another type keeps it; the concept model is still made.
+      if (auto added = ontology.Add(word, *type, false); !added.ok())
+        spdlog::warn("new concept '{}': {}", word, added.status().message());
+    }
   }
-  AddEntries(NewConceptEntryLines(word));
-  if (!concepts_.Has(word)) concepts_.AddPredicate(word);
+  // The lines are built here from a plain word: they always read.
+  if (Status added = AddEntries(NewConceptEntryLines(word)); !added.ok())
+    spdlog::warn("new concept '{}': {}", word, added.message());
+  // Fails only for a word that is not lower-case letters, '_' or '-': logged, the dialog goes on.
+  if (Status made = concepts_.Has(word) ? Status::Ok() : concepts_.AddPredicate(word); !made.ok())
+    spdlog::warn("new concept '{}': {}", word, made.message());
   learned_words_.push_back({word, ""});
   resume();
 }
@@ -86,7 +97,9 @@ void TaskDialog::HandleConceptAnswer(const DialogInput& input) {
     LearnLabel(word, pending_.oidx, *yes);
   }
   ++concept_questions_;
-  concepts_.Train(word);
+  // The label is kept either way; a predicate that cannot train keeps the model it had.
+  if (Status trained = concepts_.Train(word); !trained.ok())
+    spdlog::warn("concept '{}': {}", word, trained.message());
   Reground();
 }
 

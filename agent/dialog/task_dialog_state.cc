@@ -1,4 +1,6 @@
 // TaskDialog: saving the whole dialog state to JSON and restoring it exactly.
+#include <spdlog/spdlog.h>
+
 #include <sstream>
 
 #include "agent/dialog/task_dialog.h"
@@ -142,25 +144,34 @@ Result<std::unique_ptr<TaskDialog>> TaskDialog::Restore(const AgentModel* model,
       std::lock_guard<std::mutex> lock(model->parse_mutex());
       semantics::Ontology& ontology = model->lexicon().ontology();
       auto type = ontology.types().Parse("<i,t>");
-      for (const auto& w : s.at("learned_words"))
-        if (w[1].get<std::string>().empty() && type.ok()) ontology.Add(w[0].get<std::string>(), *type, false);
+      for (const auto& w : s.at("learned_words")) {
+        if (!w[1].get<std::string>().empty() || !type.ok()) continue;
+        // As when the dialog learnt it (task_dialog_learning.cc): a clash is logged, not fatal.
+        if (auto added = ontology.Add(w[0].get<std::string>(), *type, false); !added.ok())
+          spdlog::warn("restoring new concept '{}': {}", w[0].get<std::string>(), added.status().message());
+      }
     }
     GDA_RETURN_IF_ERROR(d->AddEntries(s.at("learned_lines").get<std::vector<std::string>>()));
     for (const auto& w : s.at("learned_words")) {
       const std::string word = w[0], of = w[1];
       d->learned_words_.push_back({word, of});
+      // A failure is logged and the restore goes on, as when the dialog learnt the word.
+      Status relearnt;
       if (of.empty()) {
-        if (!d->concepts_.Has(word)) d->concepts_.AddPredicate(word);
+        if (!d->concepts_.Has(word)) relearnt = d->concepts_.AddPredicate(word);
       } else if (std::string canonical = d->concepts_.Canonical(of); !canonical.empty()) {
-        d->concepts_.AddSynonym(word, canonical);
+        relearnt = d->concepts_.AddSynonym(word, canonical);
       }
+      if (!relearnt.ok()) spdlog::warn("restoring learnt word '{}': {}", word, relearnt.message());
     }
     std::set<std::string> touched;
     for (const auto& l : s.at("labels")) {
       d->LearnLabel(l[0].get<std::string>(), l[1].get<int>(), l[2].get<bool>());
       touched.insert(l[0].get<std::string>());
     }
-    for (const std::string& w : touched) d->concepts_.Train(w);
+    for (const std::string& w : touched)
+      if (Status trained = d->concepts_.Train(w); !trained.ok())
+        spdlog::warn("restoring concept '{}': {}", w, trained.message());
     d->belief_ = std::move(*belief);
     return d;
   } catch (const nlohmann::json::exception& e) {

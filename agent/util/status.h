@@ -2,7 +2,8 @@
 // (a malformed file, an unknown word, a missing session). It is OK or carries a
 // code and a message; messages for file errors read "path:line: what is wrong".
 // Result<T> holds either a value or a non-OK Status. Both are cheap to move and
-// are not thread-safe to mutate concurrently.
+// are not thread-safe to mutate concurrently. Both are [[nodiscard]]: a caller
+// that means to ignore one says so with a comment at the call.
 #ifndef GDA_AGENT_UTIL_STATUS_H_
 #define GDA_AGENT_UTIL_STATUS_H_
 
@@ -15,7 +16,7 @@ namespace gda {
 
 enum class StatusCode { kOk, kInvalidArgument, kNotFound, kCorruption, kIoError, kUnsupported };
 
-class Status {
+class [[nodiscard]] Status {
  public:
   Status() = default;
   static Status Ok() { return Status(); }
@@ -42,7 +43,7 @@ class Status {
 
 // Either a T or the Status that explains why there is none.
 template <typename T>
-class Result {
+class [[nodiscard]] Result {
  public:
   Result(T value) : value_(std::move(value)) {}  // NOLINT: implicit by design
   Result(Status status) : status_(std::move(status)) { assert(!status_.ok()); }  // NOLINT

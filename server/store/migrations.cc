@@ -66,8 +66,11 @@ Status ApplyMigrations(Database& db, const std::vector<Migration>& migrations, i
       s = record.ok() ? record->Bind(1, int64_t{m.version}).Bind(2, m.name).Run() : record.status();
     }
     if (!s.ok()) {
-      db.Exec("ROLLBACK");
-      return Status::IoError("migration " + m.name + " failed: " + s.message());
+      // SQLite may have rolled back already (a full disk does); a failed
+      // ROLLBACK is then worth a mention, never a reason to hide `s`.
+      Status rollback = db.Exec("ROLLBACK");
+      return Status::IoError("migration " + m.name + " failed: " + s.message() +
+                             (rollback.ok() ? "" : " (rollback: " + rollback.message() + ")"));
     }
     GDA_RETURN_IF_ERROR(db.Exec("COMMIT"));
     ++count;

@@ -1,5 +1,7 @@
 #include "server/store/store_writer.h"
 
+#include <spdlog/spdlog.h>
+
 #include <future>
 #include <vector>
 
@@ -56,8 +58,9 @@ void StoreWriter::Loop() {
       }
     }
     std::vector<Status> results(batch.size());
-    Status begin = db_->Exec("BEGIN IMMEDIATE");
-    for (size_t i = 0; i < batch.size() && begin.ok(); ++i) {
+    const Status begin = db_->Exec("BEGIN IMMEDIATE");
+    Status batch_status = begin;
+    for (size_t i = 0; i < batch.size() && batch_status.ok(); ++i) {
       // A savepoint per job: a failing job leaves no half-written rows and does
       // not take its batch-mates down with it.
       Status sp = db_->Exec("SAVEPOINT job");
@@ -70,11 +73,20 @@ void StoreWriter::Loop() {
       } catch (const std::exception& e) {
         results[i] = Status::IoError(std::string("store job threw: ") + e.what());
       }
-      if (!results[i].ok()) db_->Exec("ROLLBACK TO job");
-      db_->Exec("RELEASE job");
+      // When the savepoint cannot be undone or released, the job's rows may be
+      // half there: the whole batch fails and rolls back rather than commit them.
+      if (!results[i].ok()) {
+        if (Status undo = db_->Exec("ROLLBACK TO job"); !undo.ok()) batch_status = undo;
+      }
+      if (Status release = db_->Exec("RELEASE job"); !release.ok() && batch_status.ok()) batch_status = release;
     }
-    Status commit = begin.ok() ? db_->Exec("COMMIT") : begin;
-    if (!commit.ok()) db_->Exec("ROLLBACK");
+    Status commit = batch_status.ok() ? db_->Exec("COMMIT") : batch_status;
+    if (!commit.ok() && begin.ok()) {
+      // Every job is told `commit`. A failed ROLLBACK (SQLite may have rolled
+      // back already, e.g. on a full disk) leaves nothing more to undo: logged.
+      if (Status rollback = db_->Exec("ROLLBACK"); !rollback.ok())
+        spdlog::warn("store: rollback after '{}': {}", commit.message(), rollback.message());
+    }
     {
       std::lock_guard<std::mutex> lock(mu_);
       if (commit.ok()) {

@@ -296,9 +296,12 @@ Result<StudyImportCounts> ImportStudyFolders(Database& db, const std::vector<std
       StudyImportCounts before = counts;
       Status s = writer.Write(*session, assignment_id, f.name + "/" + files.uid);
       if (!s.ok()) {
-        db.Exec("ROLLBACK");
+        // The worker's rows go with the transaction; a failed ROLLBACK is
+        // reported beside the error, which stays the one that matters.
+        Status rollback = db.Exec("ROLLBACK");
         counts = before;
-        return Status::IoError(assignment_id + ": " + s.message());
+        return Status::IoError(assignment_id + ": " + s.message() +
+                               (rollback.ok() ? "" : " (rollback: " + rollback.message() + ")"));
       }
       GDA_RETURN_IF_ERROR(db.Exec("COMMIT"));
     }
