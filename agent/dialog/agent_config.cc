@@ -7,6 +7,8 @@ nlohmann::json AgentConfig::ToJson() const {
           {"action_unknown_prior", belief.action_unknown_prior},
           {"rho", belief.rho},
           {"rho_first", belief.rho_first},
+          {"denial_keep", belief.denial_keep},
+          {"name_share", belief.name_share},
           {"confirm_threshold", policy.confirm_threshold},
           {"open_asks_before_choice", policy.open_asks_before_choice},
           {"max_choice_options", policy.max_choice_options},
@@ -30,6 +32,8 @@ Result<AgentConfig> AgentConfig::FromJson(const nlohmann::json& j) {
     c.belief.action_unknown_prior = j.value("action_unknown_prior", c.belief.action_unknown_prior);
     c.belief.rho = j.value("rho", c.belief.rho);
     c.belief.rho_first = j.value("rho_first", c.belief.rho_first);
+    c.belief.denial_keep = j.value("denial_keep", c.belief.denial_keep);
+    c.belief.name_share = j.value("name_share", c.belief.name_share);
     c.policy.confirm_threshold = j.value("confirm_threshold", c.policy.confirm_threshold);
     c.policy.open_asks_before_choice = j.value("open_asks_before_choice", c.policy.open_asks_before_choice);
     c.policy.max_choice_options = j.value("max_choice_options", c.policy.max_choice_options);
@@ -47,7 +51,7 @@ Result<AgentConfig> AgentConfig::FromJson(const nlohmann::json& j) {
     return Status::InvalidArgument(std::string("agent config: ") + e.what());
   }
   for (double p : {c.belief.unknown_prior, c.belief.action_unknown_prior, c.belief.rho, c.belief.rho_first,
-                   c.policy.confirm_threshold})
+                   c.belief.denial_keep, c.belief.name_share, c.policy.confirm_threshold})
     if (p < 0 || p > 1) return Status::InvalidArgument("agent config: probabilities and rates must be in [0, 1]");
   return c;
 }

@@ -4,7 +4,7 @@
 
 namespace gda::dialog {
 
-BeliefState::BeliefState(const RoleCandidates& candidates, const BeliefConfig& config) {
+BeliefState::BeliefState(const RoleCandidates& candidates, const BeliefConfig& config) : config_(config) {
   for (Role role : kAllRoles) {
     const auto& values = candidates.For(role);
     double unknown = role == Role::kAction ? config.action_unknown_prior : config.unknown_prior;
@@ -19,7 +19,14 @@ void BeliefState::Update(const RoleDistributions& bx, double rho) {
     if (confirmed(role) || dist.empty()) continue;
     RoleDistribution& d = roles_[role];
     for (auto& [value, mass] : d) mass *= (1.0 - rho);
-    for (const auto& [value, mass] : dist) d[value] += rho * mass;
+    for (const auto& [value, mass] : dist) {
+      d[value] += rho * mass;
+      if (value == kUnknownValue || mass <= config_.name_share) continue;
+      // Named: a worker who says it again after a wrong "no" gets it back.
+      if (auto den = denied_.find(role); den != denied_.end()) den->second.erase(value);
+      std::vector<std::string>& named = named_[role];
+      if (std::find(named.begin(), named.end(), value) == named.end()) named.push_back(value);
+    }
     Renormalise(role);
   }
 }
@@ -29,11 +36,14 @@ void BeliefState::Confirm(Role role, const std::string& value) {
   for (auto& [v, mass] : d) mass = 0;
   d[value] = 1.0;
   confirmed_.insert(role);
+  if (auto den = denied_.find(role); den != denied_.end()) den->second.erase(value);
 }
 
 void BeliefState::Deny(Role role, const std::string& value) {
   denied_[role].insert(value);
   confirmed_.erase(role);
+  RoleDistribution& d = roles_[role];
+  if (auto it = d.find(value); it != d.end()) it->second *= config_.denial_keep;
   Renormalise(role);
 }
 
@@ -42,10 +52,13 @@ bool BeliefState::denied(Role role, const std::string& value) const {
   return it != denied_.end() && it->second.count(value);
 }
 
+std::vector<std::string> BeliefState::named(Role role) const {
+  auto it = named_.find(role);
+  return it == named_.end() ? std::vector<std::string>{} : it->second;
+}
+
 void BeliefState::Renormalise(Role role) {
   RoleDistribution& d = roles_[role];
-  for (auto& [v, mass] : d)
-    if (denied(role, v)) mass = 0;
   double total = 0;
   for (const auto& [v, mass] : d) total += mass;
   if (total <= 0) {
@@ -59,7 +72,7 @@ void BeliefState::Renormalise(Role role) {
 std::pair<std::string, double> BeliefState::Top(Role role) const {
   std::pair<std::string, double> best{kUnknownValue, 0.0};
   for (const auto& [v, mass] : roles_.at(role))
-    if (v != kUnknownValue && mass > best.second) best = {v, mass};
+    if (v != kUnknownValue && mass > best.second && !denied(role, v)) best = {v, mass};
   return best;
 }
 
@@ -69,11 +82,17 @@ double BeliefState::Mass(Role role, const std::string& value) const {
   return it == d.end() ? 0.0 : it->second;
 }
 
-std::vector<std::pair<std::string, double>> BeliefState::Ranked(Role role) const {
-  std::vector<std::pair<std::string, double>> out;
-  for (const auto& [v, mass] : roles_.at(role))
-    if (v != kUnknownValue && !denied(role, v)) out.push_back({v, mass});
-  std::stable_sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
+std::vector<std::pair<std::string, double>> BeliefState::Ranked(Role role, bool with_denied) const {
+  std::vector<std::pair<std::string, double>> out, denied_values;
+  for (const auto& [v, mass] : roles_.at(role)) {
+    if (v == kUnknownValue) continue;
+    if (!denied(role, v)) out.push_back({v, mass});
+    else if (with_denied) denied_values.push_back({v, mass});
+  }
+  auto by_mass = [](const auto& a, const auto& b) { return a.second > b.second; };
+  std::stable_sort(out.begin(), out.end(), by_mass);
+  std::stable_sort(denied_values.begin(), denied_values.end(), by_mass);
+  out.insert(out.end(), denied_values.begin(), denied_values.end());
   return out;
 }
 
@@ -83,13 +102,15 @@ nlohmann::json BeliefState::ToJson() const {
     nlohmann::json r = {{"mass", dist}, {"confirmed", confirmed(role)}};
     auto den = denied_.find(role);
     r["denied"] = den == denied_.end() ? std::vector<std::string>{} : std::vector<std::string>(den->second.begin(), den->second.end());
+    r["named"] = named(role);
     j[RoleName(role)] = r;
   }
   return j;
 }
 
-Result<BeliefState> BeliefState::FromJson(const nlohmann::json& j) {
+Result<BeliefState> BeliefState::FromJson(const nlohmann::json& j, const BeliefConfig& config) {
   BeliefState b;
+  b.config_ = config;
   try {
     for (auto it = j.begin(); it != j.end(); ++it) {
       auto role = RoleFromName(it.key());
@@ -97,6 +118,8 @@ Result<BeliefState> BeliefState::FromJson(const nlohmann::json& j) {
       b.roles_[*role] = it->at("mass").get<RoleDistribution>();
       if (it->at("confirmed").get<bool>()) b.confirmed_.insert(*role);
       for (const auto& v : it->at("denied")) b.denied_[*role].insert(v.get<std::string>());
+      if (it->contains("named"))  // absent in states saved before it existed
+        for (const auto& v : it->at("named")) b.named_[*role].push_back(v.get<std::string>());
     }
   } catch (const nlohmann::json::exception& e) {
     return Status::InvalidArgument(std::string("belief: ") + e.what());

@@ -2,8 +2,10 @@
 // distribution over the constants that can fill it plus the unknown value ∅.
 // An utterance's grounded parses give per-role distributions B_x and each
 // mentioned role moves to (1-ρ)B + ρB_x; a confirmed value takes all of its
-// role's mass; a denied value gets zero (and stays zero) and the rest is
-// renormalised. Plain value; saves to and restores from JSON exactly.
+// role's mass. A denial lowers a value (to zero by default, as the paper) and
+// keeps it out of Top() and confirmations, but does not bury it: an utterance
+// that names it again, or a pick of it, lifts the denial, and choice lists
+// still offer it (last). Plain value; saves to and restores from JSON exactly.
 #ifndef GDA_AGENT_DIALOG_BELIEF_STATE_H_
 #define GDA_AGENT_DIALOG_BELIEF_STATE_H_
 
@@ -22,6 +24,11 @@ struct BeliefConfig {
   double action_unknown_prior = 0.5;  // mass on ∅ for the action
   double rho = 0.5;                   // interpolation weight of a clarification's B_x
   double rho_first = 0.5;             // ... of the opening command's B_x
+  double denial_keep = 0.0;           // share of its mass a denied value keeps (the paper: 0)
+  // Share of an utterance's B_x for a role at which the utterance names that
+  // value: a named value is offered in every choice list of its role, and a
+  // denied one named again is no longer denied.
+  double name_share = 0.5;
 };
 
 class BeliefState {
@@ -31,30 +38,39 @@ class BeliefState {
   BeliefState(const RoleCandidates& candidates, const BeliefConfig& config);
 
   // B <- (1-rho) B + rho B_x for each role in `bx` (whose values sum to 1).
-  // Confirmed roles do not move; denied values stay at zero.
+  // Confirmed roles do not move. A value holding at least name_share of a
+  // role's B_x is named: it joins named(role) and loses any denial.
   void Update(const RoleDistributions& bx, double rho);
+  // All of the role's mass on `value`; a denial of it is lifted.
   void Confirm(Role role, const std::string& value);
+  // Scales `value`'s mass by denial_keep, renormalises, unconfirms the role.
   void Deny(Role role, const std::string& value);
 
-  // The most believed value other than ∅ and its mass (("", 0) when none).
+  // The most believed value other than ∅ that is not denied, and its mass (("", 0) when none).
   std::pair<std::string, double> Top(Role role) const;
   double Mass(Role role, const std::string& value) const;
   double UnknownMass(Role role) const { return Mass(role, kUnknownValue); }
   const RoleDistribution& Of(Role role) const { return roles_.at(role); }
-  // Values of `role` other than ∅ ranked by mass, best first, skipping denied ones.
-  std::vector<std::pair<std::string, double>> Ranked(Role role) const;
+  // Values of `role` other than ∅ ranked by mass, best first: values not
+  // denied, then (with `with_denied`) the denied ones, also by mass.
+  std::vector<std::pair<std::string, double>> Ranked(Role role, bool with_denied = false) const;
   bool confirmed(Role role) const { return confirmed_.count(role) > 0; }
   bool denied(Role role, const std::string& value) const;
+  // Values an utterance named for `role`, in the order first named.
+  std::vector<std::string> named(Role role) const;
 
   nlohmann::json ToJson() const;
-  static Result<BeliefState> FromJson(const nlohmann::json& j);
+  // `config` gives denial_keep and name_share (they are the agent's, not the state's).
+  static Result<BeliefState> FromJson(const nlohmann::json& j, const BeliefConfig& config = BeliefConfig{});
 
  private:
   void Renormalise(Role role);
 
+  BeliefConfig config_;
   std::map<Role, RoleDistribution> roles_;
   std::set<Role> confirmed_;
   std::map<Role, std::set<std::string>> denied_;
+  std::map<Role, std::vector<std::string>> named_;
 };
 
 }  // namespace gda::dialog

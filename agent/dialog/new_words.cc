@@ -46,7 +46,7 @@ bool IsConceptWord(const std::string& word, const parser::Lexicon& lexicon, cons
 std::optional<NewWord> FindNewWord(const std::vector<std::string>& unknown, const std::set<std::string>& seen,
                                    const parser::Lexicon& lexicon, const parser::SimilarityIndex* similarity,
                                    const grounding::KnowledgeBase& kb, int max_neighbours, double min_similarity,
-                                   const std::set<std::string>& names) {
+                                   const std::set<std::string>& names, const WordRelations* relations) {
   if (!similarity) return std::nullopt;
   for (const std::string& w : unknown) {
     const bool plural_of_function_word = w.back() == 's' && kFunctionWords.count(w.substr(0, w.size() - 1));
@@ -56,12 +56,15 @@ std::optional<NewWord> FindNewWord(const std::vector<std::string>& unknown, cons
     // Ask only when the word's nearest known words are concept words: "grab" is
     // nearest to "take", so it is a verb to borrow, not a property to ask about.
     NewWord nw{w, {}};
+    bool near_a_concept = false;
     for (const parser::Neighbour& n : similarity->Nearest(w, kNeighboursLookedAt)) {
       if (n.similarity < min_similarity) break;
-      if (IsConceptWord(n.word, lexicon, kb)) nw.neighbours.push_back(n.word);
-      if (static_cast<int>(nw.neighbours.size()) >= max_neighbours) break;
+      if (!IsConceptWord(n.word, lexicon, kb)) continue;
+      near_a_concept = true;
+      if (relations && relations->Contrasting(w, n.word)) continue;  // a sibling or an antonym
+      if (static_cast<int>(nw.neighbours.size()) < max_neighbours) nw.neighbours.push_back(n.word);
     }
-    if (!nw.neighbours.empty()) return nw;
+    if (near_a_concept) return nw;
   }
   return std::nullopt;
 }

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "agent/dialog/word_relations.h"
 #include "agent/grounding/knowledge_base.h"
 #include "agent/parser/lexicon.h"
 #include "agent/parser/similarity_index.h"
@@ -24,11 +25,14 @@ struct NewWord {
 
 // The first of `unknown` worth a new-word sub-dialog, skipping `seen` and
 // `names` (words of people's names such as "ward" or "maroon": they name
-// people, they are not properties of things).
+// people, they are not properties of things). Its neighbours leave out words
+// `relations` (may be null) calls contrasting: 'red' is near 'yellow' and
+// 'blue' but means neither, so a colour word may come with no neighbour to
+// ask about and be learnt as a new concept.
 std::optional<NewWord> FindNewWord(const std::vector<std::string>& unknown, const std::set<std::string>& seen,
                                    const parser::Lexicon& lexicon, const parser::SimilarityIndex* similarity,
                                    const grounding::KnowledgeBase& kb, int max_neighbours, double min_similarity,
-                                   const std::set<std::string>& names);
+                                   const std::set<std::string>& names, const WordRelations* relations = nullptr);
 
 // The lower-case words of the people's display names ("robert", "bob", "brown", ...).
 std::set<std::string> NameWords(const world::Office& office);

@@ -57,6 +57,13 @@ Question Ask(QuestionKind kind, Role role, const std::map<Role, std::string>& kn
   return q;
 }
 
+// Appends the values the worker named for `role` that `options` lacks (a
+// denied one too: the worker may have said "no" by mistake).
+void AddNamed(const BeliefState& belief, Role role, std::vector<std::string>* options) {
+  for (const std::string& v : belief.named(role))
+    if (std::find(options->begin(), options->end(), v) == options->end()) options->push_back(v);
+}
+
 // Open question for `role`, a short list when the belief sits on a few values,
 // or the full ranked list once open questions failed often enough.
 Question OpenOrChoose(Role role, const BeliefState& belief, const PolicyConfig& config, const PolicyMemory& memory,
@@ -65,15 +72,18 @@ Question OpenOrChoose(Role role, const BeliefState& belief, const PolicyConfig& 
   if (std::vector<std::string> few = ShortList(belief, role, config); !few.empty()) {
     Question q = Ask(QuestionKind::kChooseRole, role, known);
     q.options = few;
+    AddNamed(belief, role, &q.options);
     q.variant = 1;  // "Which of these do you mean?"
     return q;
   }
   if (failed >= config.open_asks_before_choice) {
     Question q = Ask(QuestionKind::kChooseRole, role, known);
-    for (const auto& [value, mass] : belief.Ranked(role)) {
+    // Denied values too (last): one wrong "no" must not leave the list without the right value.
+    for (const auto& [value, mass] : belief.Ranked(role, /*with_denied=*/true)) {
       if (static_cast<int>(q.options.size()) >= config.max_choice_options) break;
       q.options.push_back(value);
     }
+    AddNamed(belief, role, &q.options);
     return q;
   }
   Question q = Ask(QuestionKind::kOpenRole, role, known);

@@ -2,7 +2,8 @@
 // the paper's Table I. It settles the action first, then the least-confident
 // role the action needs; a role whose top value has enough mass is confirmed,
 // otherwise asked openly; after two failed open questions for a role it offers
-// a choice list ranked by belief; when every role is confident it confirms the
+// a choice list ranked by belief (denied values last, every value the worker
+// named included); when every role is confident it confirms the
 // whole task; when every role is confirmed it is done. Stateless; the memory
 // it needs travels in PolicyMemory (part of the dialog's saved state).
 #ifndef GDA_AGENT_DIALOG_POLICY_H_

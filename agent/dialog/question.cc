@@ -257,8 +257,10 @@ DialogOutput Render(const Question& q, const std::string& preface) {
       break;
     }
     case QuestionKind::kNewWordIsPerceptual:
+      // In plain words, for nouns ("jar") as for adjectives: the paper's "Does it
+      // refer to properties of things...?" left workers unsure what a noun was.
       t << "I haven't heard the word '" << q.word
-        << "' before. Does it refer to properties of things, like a color, shape, or weight?";
+        << "' before. Can it describe an object, the way 'can', 'yellow' or 'heavy' do?";
       out.expects = Expects::kYesNo;
       break;
     case QuestionKind::kNewWordSynonym:

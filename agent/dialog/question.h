@@ -23,7 +23,7 @@ enum class QuestionKind {
   kConfirmRole,          // You want me to deliver something to <r>this person</r>?
   kConfirmTask,          // You want me to move <p>this</p> from <s>here</s> to <g>there</g>?
   kChooseRole,           // Which of these should I deliver? (a list, ranked by belief)
-  kNewWordIsPerceptual,  // Does 'X' refer to properties of things, like a color, shape, or weight?
+  kNewWordIsPerceptual,  // Can 'X' describe an object, the way 'can', 'yellow' or 'heavy' do?
   kNewWordSynonym,       // Does 'X' mean the same thing as 'Y'?
   kConceptShow,          // Among these nearby objects, could you show me one you would use the word 'W' ...?
   kConceptYesNo,         // Would you use the word 'W' when describing <p>this</p> object?

@@ -12,6 +12,7 @@ constexpr const char* kConceptFraming =
     "I'm still learning the meanings of some words. I'm going to ask you a few questions about these nearby "
     "objects before we continue.";
 constexpr const char* kBackToTask = "Thanks. Now, back to business.";
+constexpr const char* kThanks = "Thanks!";
 constexpr const char* kYesNoReask = "Sorry, I didn't understand that. Please answer yes or no.";
 
 Expects ExpectsOf(QuestionKind kind) { return Render(Question{kind}).expects; }
@@ -25,6 +26,8 @@ TaskDialog::TaskDialog(const AgentModel* model, DialogContext context)
   for (const world::Room& r : model_->world().office().rooms()) candidates_.rooms.push_back(r.id);
   belief_ = BeliefState(candidates_, model_->config().belief);
   asked_.insert(context_.asked_before.begin(), context_.asked_before.end());
+  framed_before_ = std::any_of(context_.asked_before.begin(), context_.asked_before.end(),
+                               [](const std::string& k) { return StartsWith(k, "concept_"); });
 }
 
 std::vector<std::string> ConceptQuestionsAsked(const nlohmann::json& saved_state) {
@@ -175,15 +178,39 @@ void TaskDialog::ApplyUtterance(const Understanding& u, std::optional<Role> aske
   e.asked_role = asked_role;
   e.readings = u.readings;
   events_.push_back(std::move(e));
+  std::vector<std::pair<Role, std::string>> denied;
+  for (const auto& [role, dist] : u.bx)
+    for (const auto& [value, mass] : dist)
+      if (belief_.denied(role, value)) denied.push_back({role, value});
   belief_.Update(u.bx, rho);
+  // A denied value named again: the "no" was a slip, and the worker takes it
+  // back. The denial is dropped from the history and the belief recomputed,
+  // so the value has what it had before the "no" plus this utterance (the
+  // lifted denial alone would leave it below the confirmation threshold).
+  bool retracted = false;
+  for (const auto& [role, value] : denied) {
+    if (belief_.denied(role, value)) continue;
+    const std::string v = value;
+    const Role r = role;
+    events_.erase(std::remove_if(events_.begin(), events_.end(),
+                                 [&](const BeliefEvent& ev) {
+                                   return ev.kind == BeliefEvent::Kind::kDeny && ev.role == r && ev.value == v;
+                                 }),
+                  events_.end());
+    retracted = true;
+  }
+  if (retracted) Replay(/*reground=*/false);
 }
 
 void TaskDialog::Confirm(Role role, const std::string& value) {
   events_.push_back({BeliefEvent::Kind::kConfirm, role, value, 0, std::nullopt, {}});
   belief_.Confirm(role, value);
   // A denied task all of whose roles but one are now confirmed as they were:
-  // the remaining one was what was wrong.
-  for (const auto& task : denied_tasks_) {
+  // the remaining one was what was wrong. The inference is drawn once per
+  // denied task: a worker who names that value again (the "no" was a slip)
+  // gets it back, and later confirmations do not deny it a second time.
+  for (auto it = denied_tasks_.begin(); it != denied_tasks_.end();) {
+    const auto& task = *it;
     std::optional<Role> differs;
     int unconfirmed = 0;
     for (const auto& [r, v] : task) {
@@ -195,7 +222,13 @@ void TaskDialog::Confirm(Role role, const std::string& value) {
       differs = r;
       ++unconfirmed;
     }
-    if (unconfirmed == 1 && !belief_.denied(*differs, task.at(*differs))) Deny(*differs, task.at(*differs));
+    if (unconfirmed == 1) {
+      const std::string value = task.at(*differs);
+      it = denied_tasks_.erase(it);
+      if (!belief_.denied(*differs, value)) Deny(*differs, value);
+      continue;
+    }
+    ++it;
   }
 }
 
@@ -214,7 +247,8 @@ void TaskDialog::HandleTaskText(const std::string& text) {
     {
       std::lock_guard<std::mutex> lock(model_->parse_mutex());
       nw = FindNewWord(u.unknown_words, words_seen_, model_->lexicon(), model_->similarity(), model_->kb(),
-                       config.max_new_word_neighbours, config.new_word_min_similarity, model_->name_words());
+                       config.max_new_word_neighbours, config.new_word_min_similarity, model_->name_words(),
+                       WordRelations::Default());
     }
     if (nw) {
       words_seen_.insert(nw->word);
@@ -246,7 +280,6 @@ void TaskDialog::FinishTaskText(const Understanding& u, const Question& answered
   if (!opening_answered_) {
     opening_answered_ = true;
     on_topic_ = u.perceptual_predicates;
-    in_concept_questions_ = config.max_concept_questions > 0 && !context_.nearby.empty();
   }
 }
 
@@ -287,34 +320,57 @@ void TaskDialog::HandleConfirmation(const DialogInput& input) {
   ApplyUtterance(u, pending_.kind == QuestionKind::kConfirmRole ? std::optional<Role>(pending_.role) : std::nullopt, rho);
 }
 
-DialogOutput TaskDialog::Next() {
+std::optional<Question> TaskDialog::ConceptQuestionFor(const Question& task_question) {
   const AgentConfig& config = model_->config();
-  if (in_concept_questions_) {
-    if (concept_questions_ < config.max_concept_questions) {
-      ConceptQuestionContext ctx{&concepts_, context_.nearby, config.items, on_topic_, config.off_topic_questions, &asked_};
-      if (std::optional<Question> q = NextConceptQuestion(ctx, &rng_)) {
-        std::string preface = concept_framing_said_ ? "" : kConceptFraming;
-        concept_framing_said_ = true;
-        return Ask(*q, preface);
-      }
-    }
-    in_concept_questions_ = false;
-    if (concept_framing_said_) preface_ = kBackToTask;
-  }
-  Question q = NextQuestion(belief_, config.policy, memory_);
+  // The command is tried first: the opening question and one task question
+  // (what the agent made of the command) come before any concept question.
+  if (!opening_answered_ || context_.nearby.empty() || concept_questions_ >= config.max_concept_questions ||
+      task_questions_ < 2)
+    return std::nullopt;
+  const bool about_patient = (task_question.kind == QuestionKind::kOpenRole ||
+                              task_question.kind == QuestionKind::kChooseRole) &&
+                             task_question.role == Role::kPatient;
+  const bool settled = task_question.kind == QuestionKind::kDone;
+  // On-topic words serve while the object is what the agent cannot find;
+  // other words only once the task is settled, when a question costs the
+  // worker little (the robot is about to go).
+  if (!(about_patient && !on_topic_.empty()) && !settled) return std::nullopt;
+  ConceptQuestionContext ctx{&concepts_, context_.nearby, config.items, on_topic_,
+                             settled && config.off_topic_questions, &asked_};
+  return NextConceptQuestion(ctx, &rng_);
+}
+
+DialogOutput TaskDialog::Next() {
+  Question q = NextQuestion(belief_, model_->config().policy, memory_);
   // Never the same question twice in a row: an open question is rephrased.
   if (q.Key() == last_key_) {
     if (q.kind == QuestionKind::kOpenTask) q.kind = QuestionKind::kRephraseTask;
     else q.variant = pending_.variant + 1;
   }
+  if (std::optional<Question> concept_question = ConceptQuestionFor(q)) {
+    // Framed once per HIT: a session's earlier dialog that asked one framed it.
+    std::string preface = concept_framing_said_ || framed_before_ ? "" : kConceptFraming;
+    concept_framing_said_ = true;
+    in_concept_questions_ = true;
+    return Ask(*concept_question, preface);
+  }
   std::string preface = preface_;
   preface_.clear();
+  if (in_concept_questions_) {
+    in_concept_questions_ = false;
+    preface = q.kind == QuestionKind::kDone ? kThanks : kBackToTask;
+    // Not "Thanks. Now, back to business. Sorry, I didn't understand that."
+    if (q.kind == QuestionKind::kOpenRole) q.variant = 0;
+  }
   return Ask(q, preface);
 }
 
 DialogOutput TaskDialog::Ask(Question q, const std::string& preface) {
   if (q.kind == QuestionKind::kOpenTask || q.kind == QuestionKind::kRephraseTask || q.kind == QuestionKind::kOpenRole)
     ++memory_.open_asked[q.role];
+  if (q.kind != QuestionKind::kConceptShow && q.kind != QuestionKind::kConceptYesNo &&
+      q.kind != QuestionKind::kNewWordIsPerceptual && q.kind != QuestionKind::kNewWordSynonym)
+    ++task_questions_;
   pending_ = q;
   last_key_ = q.Key();
   asked_.insert(last_key_);

@@ -71,9 +71,14 @@ class TaskDialog : public Dialog {
   void HandleConceptAnswer(const DialogInput& input);
   void LearnLabel(const std::string& word, int oidx, bool applies);
   Status AddEntries(const std::vector<std::string>& lines);
-  void Reground();
-  // Picks and renders the next question (sub-dialog or policy).
+  void Reground();  // Replay(true)
+  // Recomputes the belief from events_, grounding each reading again with the
+  // current concept models when `reground` (else with the groundings kept).
+  void Replay(bool reground);
+  // Picks and renders the next question (a concept question or the policy's).
   DialogOutput Next();
+  // A concept question to ask before `task_question`, when one serves now.
+  std::optional<Question> ConceptQuestionFor(const Question& task_question);
   DialogOutput Ask(Question q, const std::string& preface);
   grounding::Grounder MakeGrounder() const;
 
@@ -114,6 +119,8 @@ class TaskDialog : public Dialog {
   std::vector<parser::LexicalEntry> extra_entries_;  // learned_lines_ parsed (terms in the model's pool)
   std::optional<DialogOutput> reply_;  // set by a handler that answers itself (a re-ask, a sub-dialog)
   bool concept_framing_said_ = false;
+  bool framed_before_ = false;  // an earlier dialog of the session framed the concept questions
+  int task_questions_ = 0;      // task (policy) questions asked, the opening one included
   nlohmann::json record_;
 };
 

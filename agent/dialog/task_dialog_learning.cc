@@ -36,8 +36,31 @@ void TaskDialog::HandleNewWordAnswer(bool yes) {
     q.neighbour = new_word_->neighbours[neighbour_index_];
     reply_ = Ask(q, "");
   };
+  auto learn_new_concept = [&] {
+    // None of the neighbours (or none to ask: its near words were all siblings
+    // or antonyms): a new concept with its own (untrained) model.
+    {
+      std::lock_guard<std::mutex> lock(model_->parse_mutex());
+      semantics::Ontology& ontology = model_->lexicon().ontology();
+      auto type = ontology.types().Parse("<i,t>");
+      if (type.ok()) {
+        // A name the ontology has with another type keeps it; the concept model is still made.
+        if (auto added = ontology.Add(word, *type, false); !added.ok())
+          spdlog::warn("new concept '{}': {}", word, added.status().message());
+      }
+    }
+    // The lines are built here from a plain word: they always read.
+    if (Status added = AddEntries(NewConceptEntryLines(word)); !added.ok())
+      spdlog::warn("new concept '{}': {}", word, added.message());
+    // Fails only for a word that is not lower-case letters, '_' or '-': logged, the dialog goes on.
+    if (Status made = concepts_.Has(word) ? Status::Ok() : concepts_.AddPredicate(word); !made.ok())
+      spdlog::warn("new concept '{}': {}", word, made.message());
+    learned_words_.push_back({word, ""});
+    resume();
+  };
   if (pending_.kind == QuestionKind::kNewWordIsPerceptual) {
     if (!yes) return resume();  // not a property of things: leave it to similar-word borrowing
+    if (new_word_->neighbours.empty()) return learn_new_concept();
     return ask_neighbour();
   }
   const std::string neighbour = pending_.neighbour;
@@ -56,29 +79,18 @@ void TaskDialog::HandleNewWordAnswer(bool yes) {
     return resume();
   }
   if (++neighbour_index_ < new_word_->neighbours.size()) return ask_neighbour();
-  // None of the neighbours: a new concept with its own (untrained) model.
-  {
-    std::lock_guard<std::mutex> lock(model_->parse_mutex());
-    semantics::Ontology& ontology = model_->lexicon().ontology();
-    auto type = ontology.types().Parse("<i,t>");
-    if (type.ok()) {
-      // A name the ontology has with another type keeps it; the concept model is still made.
-      if (auto added = ontology.Add(word, *type, false); !added.ok())
-        spdlog::warn("new concept '{}': {}", word, added.status().message());
-    }
-  }
-  // The lines are built here from a plain word: they always read.
-  if (Status added = AddEntries(NewConceptEntryLines(word)); !added.ok())
-    spdlog::warn("new concept '{}': {}", word, added.message());
-  // Fails only for a word that is not lower-case letters, '_' or '-': logged, the dialog goes on.
-  if (Status made = concepts_.Has(word) ? Status::Ok() : concepts_.AddPredicate(word); !made.ok())
-    spdlog::warn("new concept '{}': {}", word, made.message());
-  learned_words_.push_back({word, ""});
-  resume();
+  learn_new_concept();
 }
 
 void TaskDialog::LearnLabel(const std::string& word, int oidx, bool applies) {
   if (concepts_.AddLabel(word, oidx, applies, /*retrain=*/false).ok()) labels_.push_back({word, oidx, applies});
+  // The worker has told us about (word, object): a yes/no about it later in the
+  // HIT would ask the same thing again (the HIT's next dialogs start from the
+  // snapshot's labels, so only this key remembers it).
+  Question same(QuestionKind::kConceptYesNo);
+  same.word = word;
+  same.oidx = oidx;
+  asked_.insert(same.Key());
 }
 
 void TaskDialog::HandleConceptAnswer(const DialogInput& input) {
@@ -103,7 +115,9 @@ void TaskDialog::HandleConceptAnswer(const DialogInput& input) {
   Reground();
 }
 
-void TaskDialog::Reground() {
+void TaskDialog::Reground() { Replay(/*reground=*/true); }
+
+void TaskDialog::Replay(bool reground) {
   BeliefState belief(candidates_, model_->config().belief);
   std::lock_guard<std::mutex> lock(model_->parse_mutex());
   grounding::Grounder grounder = MakeGrounder();
@@ -119,6 +133,7 @@ void TaskDialog::Reground() {
     }
     semantics::TermPool pool(&model_->lexicon().pool());
     for (Reading& r : e.readings) {
+      if (!reground) break;
       auto term = semantics::ReadTerm(&pool, r.form);
       if (!term.ok()) continue;  // keeps the groundings it had
       auto groundings = grounder.Ground(&pool, *term);

@@ -82,6 +82,8 @@ nlohmann::json TaskDialog::SaveState() const {
           {"in_concept_questions", in_concept_questions_},
           {"concept_questions", concept_questions_},
           {"concept_framing_said", concept_framing_said_},
+          {"task_questions", task_questions_},
+          {"framed_before", framed_before_},
           {"on_topic", on_topic_},
           {"labels", labels},
           {"synonymy", synonymy},
@@ -96,7 +98,7 @@ Result<std::unique_ptr<TaskDialog>> TaskDialog::Restore(const AgentModel* model,
     auto d = std::make_unique<TaskDialog>(model, context);
     std::istringstream rng(s.at("rng").get<std::string>());
     rng >> d->rng_;
-    auto belief = BeliefState::FromJson(s.at("belief"));
+    auto belief = BeliefState::FromJson(s.at("belief"), model->config().belief);
     if (!belief.ok()) return belief.status();
     d->memory_ = PolicyMemory::FromJson(s.at("memory"));
     for (const auto& t : s.at("denied_tasks")) {
@@ -136,6 +138,9 @@ Result<std::unique_ptr<TaskDialog>> TaskDialog::Restore(const AgentModel* model,
     d->in_concept_questions_ = s.at("in_concept_questions").get<bool>();
     d->concept_questions_ = s.at("concept_questions").get<int>();
     d->concept_framing_said_ = s.at("concept_framing_said").get<bool>();
+    // States saved before the count existed: past the opening, the command has been tried.
+    d->task_questions_ = s.value("task_questions", d->turns_ > 0 ? 2 : 1);
+    d->framed_before_ = s.value("framed_before", false);
     d->on_topic_ = s.at("on_topic").get<std::vector<std::string>>();
     for (const auto& sy : s.at("synonymy")) d->synonymy_.push_back({sy[0], sy[1], sy[2]});
     d->record_ = s.at("record");

@@ -40,10 +40,53 @@ TEST(BeliefState, DenialZeroesAndRenormalises) {
   EXPECT_DOUBLE_EQ(b.Mass(Role::kRecipient, "b"), 0.0);
   EXPECT_DOUBLE_EQ(b.Mass(Role::kRecipient, "m"), 0.125 / 0.375);
   EXPECT_DOUBLE_EQ(b.UnknownMass(Role::kRecipient), 0.25 / 0.375);
-  // A later utterance naming b again cannot bring a denied value back.
-  b.Update({{Role::kRecipient, {{"b", 1.0}}}}, 0.5);
-  EXPECT_DOUBLE_EQ(b.Mass(Role::kRecipient, "b"), 0.0);
+  EXPECT_EQ(b.Top(Role::kRecipient).first, "m");
   EXPECT_EQ(b.Ranked(Role::kRecipient).size(), 1u);
+  // Lists still offer it, last.
+  auto all = b.Ranked(Role::kRecipient, /*with_denied=*/true);
+  ASSERT_EQ(all.size(), 2u);
+  EXPECT_EQ(all.back().first, "b");
+}
+
+// Regression: one wrong "no" buried the right value for the rest of the dialog;
+// naming it again (even in a whole command) never brought it back.
+TEST(BeliefState, NamingADeniedValueAgainBringsItBack) {
+  BeliefState b(Small(), BeliefConfig{});
+  b.Update({{Role::kRecipient, {{"b", 1.0}}}}, 0.5);
+  b.Deny(Role::kRecipient, "b");
+  b.Update({{Role::kRecipient, {{"b", 0.9}, {kUnknownValue, 0.1}}}}, 0.5);
+  EXPECT_FALSE(b.denied(Role::kRecipient, "b"));
+  EXPECT_EQ(b.Top(Role::kRecipient).first, "b");
+  EXPECT_GE(b.Mass(Role::kRecipient, "b"), 0.45);
+  EXPECT_EQ(b.named(Role::kRecipient), std::vector<std::string>{"b"});
+}
+
+TEST(BeliefState, AVagueUtteranceDoesNotLiftADenial) {
+  BeliefState b(Small(), BeliefConfig{});
+  b.Deny(Role::kGoal, "3402");
+  b.Update({{Role::kGoal, {{"3402", 0.5}, {"3510", 0.5}}}}, 0.5);  // "the room" over two rooms
+  EXPECT_TRUE(b.denied(Role::kGoal, "3402"));
+  EXPECT_EQ(b.Top(Role::kGoal).first, "3510");
+  EXPECT_TRUE(b.named(Role::kGoal).empty());
+}
+
+TEST(BeliefState, PickingADeniedValueConfirmsIt) {
+  BeliefState b(Small(), BeliefConfig{});
+  b.Deny(Role::kPatient, "oidx_6");
+  b.Confirm(Role::kPatient, "oidx_6");
+  EXPECT_FALSE(b.denied(Role::kPatient, "oidx_6"));
+  EXPECT_EQ(b.Top(Role::kPatient).first, "oidx_6");
+  EXPECT_TRUE(b.confirmed(Role::kPatient));
+}
+
+TEST(BeliefState, ADenialKeepsTheConfiguredShare) {
+  BeliefConfig config;
+  config.denial_keep = 0.5;
+  BeliefState b(Small(), config);
+  b.Update({{Role::kRecipient, {{"b", 1.0}}}}, 0.5);  // b 0.625, m 0.125, unknown 0.25
+  b.Deny(Role::kRecipient, "b");
+  EXPECT_DOUBLE_EQ(b.Mass(Role::kRecipient, "b"), 0.3125 / 0.6875);
+  EXPECT_EQ(b.Top(Role::kRecipient).first, "m");  // lowered, and not offered for confirmation again
 }
 
 TEST(BeliefState, ConfirmationTakesAllTheMassAndHolds) {
@@ -66,6 +109,7 @@ TEST(BeliefState, RoundTripsThroughJsonExactly) {
   EXPECT_EQ(back->ToJson(), b.ToJson());
   EXPECT_EQ(back->Mass(Role::kPatient, "oidx_11"), b.Mass(Role::kPatient, "oidx_11"));
   EXPECT_TRUE(back->denied(Role::kGoal, "3402"));
+  EXPECT_EQ(back->named(Role::kPatient), std::vector<std::string>{"oidx_11"});
   EXPECT_TRUE(back->confirmed(Role::kAction));
 }
 

@@ -53,6 +53,34 @@ TEST(NextQuestion, TheTaskIsAskedOpenlyAtMostThreeTimes) {
   EXPECT_NE(q.kind, QuestionKind::kRephraseTask);
 }
 
+// Regression: after one wrong "no" the right value was missing from every list.
+TEST(NextQuestion, AChoiceListStillOffersADeniedValueLast) {
+  BeliefState b(Small(), BeliefConfig{});
+  b.Confirm(Role::kAction, "bring");
+  b.Confirm(Role::kRecipient, "m");
+  b.Update({{Role::kPatient, {{"oidx_6", 1.0}}}}, 0.5);
+  b.Deny(Role::kPatient, "oidx_6");
+  PolicyMemory m;
+  m.failed_open[Role::kPatient] = 2;
+  Question q = NextQuestion(b, PolicyConfig{}, m);
+  ASSERT_EQ(q.kind, QuestionKind::kChooseRole);
+  EXPECT_EQ(q.options, (std::vector<std::string>{"oidx_11", "oidx_6"}));
+  b.Confirm(Role::kPatient, "oidx_6");  // the worker picks it
+  EXPECT_EQ(NextQuestion(b, PolicyConfig{}, m).kind, QuestionKind::kDone);
+}
+
+TEST(NextQuestion, AShortListOffersTheValuesTheWorkerNamed) {
+  BeliefState b(Small(), BeliefConfig{});
+  b.Confirm(Role::kAction, "walk");
+  b.Update({{Role::kGoal, {{"3402", 1.0}}}}, 0.5);  // named
+  b.Deny(Role::kGoal, "3402");                      // a slip
+  b.Update({{Role::kGoal, {{"3404", 0.5}, {"3406", 0.5}}}}, 0.5);  // "the lounge"
+  Question q = NextQuestion(b, PolicyConfig{}, PolicyMemory{});
+  ASSERT_EQ(q.kind, QuestionKind::kChooseRole);
+  EXPECT_EQ(q.variant, 1);
+  EXPECT_EQ(q.options, (std::vector<std::string>{"3404", "3406", "3402"}));
+}
+
 TEST(PolicyMemory, RoundTripsAndReadsStatesSavedBeforeTheCount) {
   PolicyMemory m;
   m.failed_open[Role::kGoal] = 1;

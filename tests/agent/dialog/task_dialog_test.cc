@@ -56,20 +56,145 @@ TEST(TaskDialog, ShortListWhenTheBeliefSitsOnAFewValues) {
   EXPECT_TRUE(d.done());
 }
 
+// On-topic concept questions come once the command has been tried (the first
+// reply to it is a task question) and only while the object is what the agent
+// cannot find.
 TEST(TaskDialog, ActiveLearningSubDialog) {
   TaskDialog d(&SeedAgent(), {kFold0, 11, {}});
-  std::string t = RunScript(d, {"bring the yellow can to bob", "object:2", "no", "yes", "the yellow can", "a yellow can", "choice:oidx_11",
-                                "yes"});
+  std::string t = RunScript(d, {"bring the yellow can to bob", "the yellow can", "object:2", "no", "yes", "a yellow can",
+                                "choice:oidx_11", "yes"});
   ExpectGolden("active_learning.txt", t);
   EXPECT_NE(t.find("I'm still learning"), std::string::npos) << t;
   EXPECT_FALSE(d.concepts().Find("yellow")->labels().empty());
 }
 
+// Regression: concept questions came before the agent had tried the command.
+TEST(TaskDialog, OffTopicConceptQuestionsWaitUntilTheTaskIsSettled) {
+  TaskDialog d(&SeedAgent(), {kFold0, 11, {}});
+  d.Open();
+  DialogOutput out = *d.Respond(Input("go to walter 's office"));
+  EXPECT_EQ(out.question.kind, "confirm_task") << out.text;
+  out = *d.Respond(Input("yes"));
+  EXPECT_NE(out.question.kind.find("concept_"), std::string::npos) << out.text;
+  EXPECT_NE(out.text.find("I'm still learning"), std::string::npos) << out.text;
+  int concept_questions = 0;
+  while (!out.done && concept_questions < 10) {
+    ++concept_questions;
+    out = *d.Respond(Input(out.expects == Expects::kObject ? "none" : "no"));
+    if (!out.done) {
+      EXPECT_EQ(out.text.find("I'm still learning"), std::string::npos) << "framed once: " << out.text;
+    }
+  }
+  EXPECT_EQ(concept_questions, 3);  // the budget
+  EXPECT_EQ(out.text, "Thanks! I will go to this room.");
+  ASSERT_TRUE(out.action);
+  EXPECT_EQ(out.action->ToString(), "action:walk;goal:3422");
+}
+
 TEST(TaskDialog, NewWordSubDialog) {
   TaskDialog d(&SeedAgent(), NoConceptQuestions());
-  std::string t = RunScript(d, {"bring the golden can to bob", "yes", "yes", "the golden can", "a can", "choice:oidx_11",
-                                "yes"});
+  std::string t = RunScript(d, {"bring the transparent can to bob", "yes", "yes", "the transparent can", "a can",
+                                "choice:oidx_11", "yes"});
   ExpectGolden("new_word.txt", t);
+}
+
+// Regression: "I haven't heard the word 'red'" was followed by "Does 'red' mean
+// the same thing as 'yellow'?", then 'blue', then 'white': colour words are
+// WordNet siblings, not synonyms. A word whose near words are all siblings is
+// learnt as a new concept without synonym questions.
+TEST(TaskDialog, NewWordSynonymQuestionsSkipSiblingsAndAntonyms) {
+  for (const std::string command : {"bring the red can to bob", "bring the golden can to bob"}) {
+    TaskDialog d(&SeedAgent(), NoConceptQuestions());
+    std::string t = RunScript(d, {command, "yes"});
+    EXPECT_NE(t.find("I haven't heard the word"), std::string::npos) << t;
+    EXPECT_EQ(t.find("mean the same thing as"), std::string::npos) << t;
+    nlohmann::json words = d.SaveState()["learned_words"];
+    ASSERT_EQ(words.size(), 1u) << t;
+    EXPECT_EQ(words[0][1], "") << "a new concept, not a synonym: " << t;
+  }
+}
+
+TEST(TaskDialog, ThePropertyQuestionIsInPlainWords) {
+  TaskDialog d(&SeedAgent(), NoConceptQuestions());
+  d.Open();
+  DialogOutput out = *d.Respond(Input("bring the jar to bob"));
+  ASSERT_EQ(out.question.kind, "new_word_is_perceptual");
+  EXPECT_EQ(out.text, "I haven't heard the word 'jar' before. Can it describe an object, the way 'can', 'yellow' or "
+                      "'heavy' do?");
+}
+
+// One wrong "no" is never a dead end: for each role, the worker denies the
+// right value once (a slip), then names it again or picks it, and the dialog
+// ends with the right task. Regression: a denied value was zero for the rest
+// of the dialog, missing from every list, and naming it again did nothing.
+void ExpectAction(const std::string& transcript, const std::string& action) {
+  EXPECT_NE(transcript.find("action=" + action + "]"), std::string::npos) << transcript;
+}
+
+TEST(TaskDialog, AWronglyDeniedGoalNamedAgainComesBack) {
+  TaskDialog d(&SeedAgent(), NoConceptQuestions());
+  std::string t = RunScript(d, {"go to walter 's office", "no", "yes", "walter 's office", "yes"});
+  ExpectGolden("denied_goal_named_again.txt", t);
+  EXPECT_TRUE(d.done()) << t;
+  ExpectAction(t, "action:walk;goal:3422");
+}
+
+TEST(TaskDialog, AWronglyDeniedGoalNamedInAWholeCommandComesBack) {
+  TaskDialog d(&SeedAgent(), NoConceptQuestions());
+  std::string t = RunScript(d, {"go to walter 's office", "no", "yes", "go to walter 's office", "yes"});
+  EXPECT_TRUE(d.done()) << t;
+  ExpectAction(t, "action:walk;goal:3422");
+}
+
+TEST(TaskDialog, AWronglyDeniedRecipientNamedAgainComesBack) {
+  TaskDialog d(&SeedAgent(), NoConceptQuestions());
+  std::string t = RunScript(d, {"bring the yellow can to bob", "the yellow can", "the can", "choice:oidx_11", "no",
+                                "yes", "bob", "yes"});
+  ExpectGolden("denied_recipient_named_again.txt", t);
+  EXPECT_TRUE(d.done()) << t;
+  ExpectAction(t, "action:bring;patient:oidx_11;recipient:b");
+}
+
+TEST(TaskDialog, AWronglyDeniedActionNamedAgainComesBack) {
+  TaskDialog d(&SeedAgent(), NoConceptQuestions());
+  // "None of these" to the full list of objects says the action is wrong: the slip here.
+  std::string t = RunScript(d, {"bring the yellow can to bob", "the yellow can", "the can", "none",
+                                "bring the can to bob", "the can", "a can", "choice:oidx_11", "yes"});
+  ExpectGolden("denied_action_named_again.txt", t);
+  EXPECT_TRUE(d.done()) << t;
+  ExpectAction(t, "action:bring;patient:oidx_11;recipient:b");
+}
+
+// The worker of the relocation below: knows the task, says "no" once to the
+// whole task (a slip), then answers truthfully; an open question about a room
+// gets that room's name; a list gets the right pick.
+TEST(TaskDialog, AWronglyDeniedRelocationRoomNamedAgainComesBack) {
+  const std::map<std::string, std::string> truth = {
+      {"action", "move"}, {"patient", "oidx_11"}, {"source", "3520"}, {"goal", "3510"}};
+  const std::map<std::string, std::string> names = {{"source", "the kitchen"}, {"goal", "bob 's office"},
+                                                    {"patient", "a can"}};
+  TaskDialog d(&SeedAgent(), NoConceptQuestions());
+  DialogOutput out = d.Open();
+  std::string t = Describe(out) + "\n";
+  bool slipped = false;
+  for (int turn = 0; turn < 20 && !out.done; ++turn) {
+    const QuestionInfo& q = out.question;
+    std::string in;
+    if (q.kind == "open_task") in = "move the yellow can from the kitchen to bob 's office";
+    else if (q.kind == "open_role") in = names.count(q.role) ? names.at(q.role) : "a can";
+    else if (q.kind == "choose_role") in = "choice:" + truth.at(q.role);
+    else if (q.kind == "confirm_task") in = slipped ? "yes" : "no", slipped = true;
+    else if (q.kind == "confirm_role") in = truth.at(q.role) == q.value ? "yes" : "no";
+    else in = "no";
+    t += "WORKER: " + in + "\n";
+    auto next = d.Respond(Input(in));
+    ASSERT_TRUE(next.ok()) << next.status().message() << "\n" << t;
+    out = *next;
+    t += Describe(out) + "\n";
+  }
+  EXPECT_TRUE(slipped) << t;
+  EXPECT_TRUE(d.done()) << t;
+  ExpectAction(t, "action:move;patient:oidx_11;source:3520;goal:3510");
 }
 
 TEST(TaskDialog, InputThatDoesNotFitIsRefusedAndChangesNothing) {
@@ -101,17 +226,25 @@ TEST(TaskDialog, SaveAndRestoreMidDialogContinuesIdentically) {
   EXPECT_EQ(a.SaveState(), (*b)->SaveState());
 }
 
+// Regression: a worker was asked the same word about the same object in task 1
+// and task 3 of a HIT, and the "I'm still learning" framing came in every task.
 TEST(TaskDialog, ConceptQuestionsOfEarlierDialogsAreNotAskedAgain) {
   TaskDialog first(&SeedAgent(), {kFold0, 11, {}});
-  DialogOutput out = first.Open();
-  out = *first.Respond(Input("bring the yellow can to bob"));
-  ASSERT_EQ(out.question.kind, "concept_show");
+  first.Open();
+  ASSERT_TRUE(first.Respond(Input("bring the yellow can to bob")).ok());
+  DialogOutput out = *first.Respond(Input("the yellow can"));
+  ASSERT_EQ(out.question.kind, "concept_show") << out.text;
+  ASSERT_EQ(out.question.word, "yellow");
+  ASSERT_TRUE(first.Respond(Input("object:2")).ok());  // yellow: object 2
   std::vector<std::string> asked = ConceptQuestionsAsked(first.SaveState());
   ASSERT_FALSE(asked.empty());
   TaskDialog second(&SeedAgent(), {kFold0, 11, asked});
-  second.Open();
-  DialogOutput next = *second.Respond(Input("bring the yellow can to bob"));
-  EXPECT_FALSE(next.question.kind == "concept_show" && next.question.word == "yellow") << next.text;
+  std::string t = RunScript(second, {"bring the yellow can to bob", "the yellow can", "none", "no", "no", "no"});
+  EXPECT_EQ(t.find("I'm still learning"), std::string::npos) << "framed once per HIT:\n" << t;
+  EXPECT_EQ(t.find("show me one you would use the word 'yellow'"), std::string::npos) << t;
+  EXPECT_EQ(t.find("'yellow' when describing this object? [yes_no patient=oidx_2]"), std::string::npos) << t;
+  EXPECT_EQ(t.find("'yellow' when describing this object? [yes_no patient=oidx_10]"), std::string::npos)
+      << "asked in the first dialog:\n" << t;
 }
 
 TEST(TaskDialog, TurnRecordsCarryWhatLearningNeeds) {

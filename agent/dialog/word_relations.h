@@ -1,0 +1,46 @@
+// WordRelations answers, from WordNet's database files (Debian wordnet-base,
+// the files scripts/build-word-vectors.sh builds the word vectors from),
+// whether two words that word vectors put close together contrast rather than
+// mean the same: siblings under one hypernym ("red" and "yellow" are both
+// chromatic colours), satellites of one adjective head, antonyms ("heavy",
+// "light"). New-word questions use it so that they never ask whether 'red'
+// means 'yellow'. Reads the files on each query (binary search in the sorted
+// index, a seek into the data file); no state, safe from any thread.
+#ifndef GDA_AGENT_DIALOG_WORD_RELATIONS_H_
+#define GDA_AGENT_DIALOG_WORD_RELATIONS_H_
+
+#include <memory>
+#include <string>
+
+#include "agent/util/status.h"
+
+namespace gda::dialog {
+
+class WordRelations {
+ public:
+  static constexpr const char* kDefaultDir = "/usr/share/wordnet";
+  static constexpr int kSensesPerPart = 2;      // a word's first senses per part of speech that are compared
+  static constexpr int kSensesForSynonyms = 8;  // ... that are looked at for a shared synset
+
+  // NotFound when `wordnet_dir` lacks index.noun, index.adj, data.noun or data.adj.
+  static Result<std::unique_ptr<WordRelations>> Open(const std::string& wordnet_dir);
+
+  // True when `a` and `b` are siblings, antonyms or values of one attribute in
+  // their first senses and share no synset in any sense (words of one synset are
+  // synonyms, never contrasting; nor is a satellite adjective and its head).
+  // Words WordNet does not know contrast with nothing.
+  bool Contrasting(const std::string& a, const std::string& b) const;
+
+  // The relations at kDefaultDir, opened on first use and shared by every
+  // dialog; null (and one warning logged) when WordNet is not installed.
+  static const WordRelations* Default();
+
+ private:
+  explicit WordRelations(std::string dir) : dir_(std::move(dir)) {}
+  bool ContrastingIn(const std::string& a, const std::string& b) const;
+  std::string dir_;
+};
+
+}  // namespace gda::dialog
+
+#endif  // GDA_AGENT_DIALOG_WORD_RELATIONS_H_
