@@ -59,6 +59,13 @@ std::optional<DialogInput> SimulatedWorker::Reply(const dialog::DialogOutput& ou
   const world::Task& task = command_.task;
   auto text = [](std::string t) { return DialogInput{InputKind::kText, std::move(t), -1, ""}; };
   auto yes_no = [](bool yes) { return DialogInput{yes ? InputKind::kYes : InputKind::kNo, "", -1, ""}; };
+  auto confirm = [&](bool right) {
+    if (right && wrong_noes_ > 0) {
+      --wrong_noes_;
+      return yes_no(false);
+    }
+    return yes_no(right);
+  };
   auto value_of = [&](const std::string& role) {
     if (role == "action") return task.action;
     auto it = task.roles.find(role);
@@ -75,12 +82,12 @@ std::optional<DialogInput> SimulatedWorker::Reply(const dialog::DialogOutput& ou
     bool listed = std::find(out.options.begin(), out.options.end(), want) != out.options.end();
     return DialogInput{InputKind::kChoice, "", -1, listed ? want : ""};
   }
-  if (q.kind == "confirm_role") return yes_no(value_of(q.role) == q.value);
+  if (q.kind == "confirm_role") return confirm(value_of(q.role) == q.value);
   if (q.kind == "confirm_task") {
     bool right = q.task.count("action") && q.task.at("action") == task.action;
     for (const std::string& role : world::RolesOf(task.action))
       right = right && q.task.count(role) && q.task.at(role) == value_of(role);
-    return yes_no(right);
+    return confirm(right);
   }
   if (q.kind == "new_word_is_perceptual") {
     const auto& preds = world_->predicates();

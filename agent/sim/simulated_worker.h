@@ -27,6 +27,9 @@ class SimulatedWorker {
   // The reply to the agent's output; nullopt when the worker gives up.
   std::optional<dialog::DialogInput> Reply(const dialog::DialogOutput& out);
   int turns() const { return turns_; }
+  // A hurried worker's slip: the first `n` confirmations whose value is right
+  // are answered "no" (then truthfully). 0 by default.
+  void set_wrong_noes(int n) { wrong_noes_ = n; }
 
  private:
   std::string NameFor(const std::string& role) const;  // a name from the world for the task's value
@@ -36,6 +39,7 @@ class SimulatedWorker {
   const world::World* world_;
   StudyCommand command_;
   int turns_ = 0;
+  int wrong_noes_ = 0;
   size_t rephrasings_used_ = 0;
   std::map<std::string, size_t> answers_used_;  // role -> role_answers given so far
   std::map<std::pair<int, std::string>, bool> labels_;  // annotations: (oidx, word) -> applies

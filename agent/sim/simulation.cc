@@ -18,6 +18,7 @@ SimulationReport Simulate(const dialog::AgentModel& model, const std::vector<Stu
     outcome.type = TaskType(command.task);
     dialog::TaskDialog dialog(&model, {options.nearby, options.seed + i, {}});
     SimulatedWorker worker(&model.world(), command);
+    worker.set_wrong_noes(options.wrong_noes);
     dialog::DialogOutput out = dialog.Open();
     outcome.transcript = "task: " + command.task.ToString() + "\n";
     auto say = [&](const dialog::DialogOutput& o) {

@@ -38,6 +38,7 @@ struct SimulationReport {
 struct SimulationOptions {
   std::vector<int> nearby = {10, 3, 27, 7, 18, 2, 20, 17};  // fold0's training objects
   uint64_t seed = 1;
+  int wrong_noes = 0;  // per dialog, confirmations of a right value the worker first answers "no"
 };
 
 // Runs one dialog per command with the agent in `model`.

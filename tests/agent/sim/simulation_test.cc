@@ -55,6 +55,22 @@ TEST(Simulation, SameSeedSameFigures) {
   for (size_t i = 0; i < a.dialogs.size(); ++i) EXPECT_EQ(a.dialogs[i].transcript, b.dialogs[i].transcript);
 }
 
+// Regression: one wrong "no" was a dead end (the denied value never came
+// back) and dialogs ran to the 30-turn exit. A truthful worker who slips once
+// per dialog still gets every task done.
+TEST(Simulation, OneWrongNoPerDialogIsNoDeadEnd) {
+  SimulationOptions options;
+  options.wrong_noes = 1;
+  SimulationReport r = Simulate(dialog::SeedAgent(), Commands(), options);
+  int denied = 0;
+  for (const DialogOutcome& d : r.dialogs) {
+    EXPECT_TRUE(d.success) << d.transcript;
+    EXPECT_FALSE(d.gave_up) << d.transcript;
+    denied += d.transcript.find("\"kind\":\"no\"") != std::string::npos;
+  }
+  EXPECT_GT(denied, 50) << "most dialogs exercised a wrong no";
+}
+
 TEST(Simulation, MalformedCommandsFileNamesTheLine) {
   const std::string path = testing::TempDir() + "/bad_commands.jsonl";
   std::ofstream(path) << "{\"task\": {\"action\": \"walk\", \"goal\": \"3402\"}, \"command\": \"go\"}\n{\"task\": 3}\n";
