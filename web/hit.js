@@ -16,6 +16,12 @@ const SURVEY_TEXT = {
 };
 const TASK_TITLES = { walking: 'Navigation', delivery: 'Delivery', relocation: 'Relocation' };
 let ws = null, state = null, world = { people: [], rooms: [] }, stopped = false, retry = 0, pending = null, lastOutput = null;
+// When the newest agent output was shown (grids are drawn once per output).
+let shownAt = 0;
+// An answer button's handler: the second click of a double click (detail 2,
+// counted by the browser even when the first click's reply has already put
+// the next question's buttons under the pointer) sends nothing.
+const once = (fn) => (e) => { if (e && e.detail > 1) return; fn(); };
 
 function el(tag, attrs = {}, ...children) {
   const e = document.createElement(tag);
@@ -29,17 +35,42 @@ function show(section) {
   for (const id of ['loading', 'instructions', 'tasks', 'survey', 'done']) $(id).hidden = id !== section;
 }
 function person(id) { return world.people.find((p) => p.id === id); }
+function room(id) { return world.rooms.find((r) => r.id === id); }
+function kindOf(c) {
+  if (/^oidx_\d+$/.test(c)) return 'object';
+  if (person(c)) return 'person';
+  return room(c) ? 'map' : '';
+}
 function pictureOf(c) {
-  if (/^oidx_\d+$/.test(c)) return `/objects/${c}.jpg?w=128`;
+  if (/^oidx_\d+$/.test(c)) return `/objects/${c}.jpg?w=256`;
   const p = person(c);
   if (p) return p.picture;
-  const r = world.rooms.find((x) => x.id === c);
+  const r = room(c);
   return r ? r.map : '';
 }
+// What the worker knows a value by: a person's name, a room's kind and number;
+// objects have no name (the worker describes them), so '' for them.
 function labelOf(c) {
-  if (/^oidx_\d+$/.test(c)) return 'object ' + c.slice(5);
+  if (/^oidx_\d+$/.test(c)) return '';
   const p = person(c);
-  return p ? p.name : 'room ' + c;
+  if (p) return p.name;
+  const r = room(c);
+  if (!r) return c;
+  const kind = (r.types && r.types[0]) || 'room';
+  return kind.charAt(0).toUpperCase() + kind.slice(1) + ' ' + r.id;
+}
+const ACTION_WORDS = { walk: 'go somewhere', bring: 'deliver something to someone', move: 'move something from one place to another' };
+// A picture with its caption (a person's name, or `caption`); a click enlarges it.
+function figure(c, caption, cls = '') {
+  const kind = kindOf(c);
+  const img = el('img', { src: pictureOf(c), class: [kind, cls].filter(Boolean).join(' '), alt: caption || labelOf(c) || 'the object' });
+  img.addEventListener('load', keepNewestInView);
+  const text = caption !== undefined ? caption : (kind === 'person' ? labelOf(c) : '');
+  return el('figure', {}, img, ...(text ? [el('figcaption', { text })] : []));
+}
+function enlarge(src) {
+  $('lightbox-img').src = src.replace(/\?w=\d+$/, '?w=512');
+  $('lightbox').hidden = false;
 }
 
 function hello() {
@@ -79,9 +110,9 @@ function onMessage(m) {
   if (m.type === 'taken_over' || m.type === 'turned_away') return stop(m.message);
   if (m.type === 'error') {
     $('thinking').hidden = true;
-    // `text` is the error table's words for the worker; bad_input's message
-    // is the robot's own (what it asked for).
-    const words = m.code === 'bad_input' ? m.message : (m.text || m.message);
+    // `text` is the error table's words for the worker; `message` can be
+    // protocol detail ("this input would be turn 3 ...") and is never shown.
+    const words = m.text || 'Something went wrong; please try again.';
     if (m.fatal) return stop(m.code === 'closed' ? words : 'Sorry: ' + words);
     pending = null;
     chatNote(words);
@@ -97,56 +128,94 @@ function stop(text) {
 function renderState(s) {
   state = s;
   $('progress').textContent = s.stage === 'tasks' ? `Task ${s.task_index + 1} of ${s.tasks.length}` : '';
-  if (s.stage === 'instructions') { show('instructions'); $('begin').hidden = false; return; }
+  if (s.stage === 'instructions') { show('instructions'); $('begin').hidden = false; $('begin').disabled = false; return; }
   if (s.stage === 'survey') return renderSurvey();
   if (s.stage === 'submitted') return renderDone();
   show('tasks');
   const task = s.tasks[s.task_index];
   $('task-title').textContent = TASK_TITLES[task.type] || task.type;
   $('task-text').textContent = task.text;
-  $('task-pictures').replaceChildren(...task.pictures.map((p) => el('figure', { class: p.kind },
-    el('img', { src: p.kind === 'object' ? p.url + '?w=256' : p.url, alt: p.caption }), el('figcaption', { text: p.caption }))));
+  $('task-pictures').replaceChildren(...task.pictures.map((p) => {
+    const img = el('img', { src: p.kind === 'object' ? p.url + '?w=256' : p.url, alt: p.caption });
+    const who = p.kind === 'person' ? world.people.find((x) => x.picture === p.url) : null;
+    const caption = el('figcaption', { text: p.caption });
+    if (who) caption.append(': ', el('b', { text: who.name }));
+    return el('figure', { class: p.kind }, img, caption);
+  }));
   $('chat').replaceChildren();
   for (const t of s.transcript) appendTurn(t);
   if (!s.agent_ready) chatNote('The robot is not ready yet. Please return this HIT and try again later.');
   // A message sent just before a drop that the server never stored is sent again.
-  if (pending && s.transcript.length && s.transcript[s.transcript.length - 1].turn === pending.turn - 1) sendSay(pending.input);
+  if (pending && s.transcript.length && s.transcript[s.transcript.length - 1].turn === pending.turn - 1) {
+    $('chat').append(inputRow(pending.input));
+    $('thinking').hidden = false;
+    send({ type: 'say', turn: pending.turn, input: pending.input });
+  } else {
+    pending = null;
+  }
   updateControls();
 }
 
-function chatNote(text) { $('chat').append(el('div', { class: 'msg note', text })); scrollChat(); }
-function scrollChat() { $('chat').scrollTop = $('chat').scrollHeight; }
-function describeInput(i) {
-  if (!i) return '';
-  if (i.kind === 'text') return i.text;
-  if (i.kind === 'yes') return 'Yes'; if (i.kind === 'no') return 'No';
-  if (i.kind === 'none') return '(none of them)';
-  if (i.kind === 'object') return '(points at an object)';
-  return labelOf(i.choice);
+function chatNote(text) { $('chat').append(el('div', { class: 'msg note', text })); keepNewestInView(); }
+// The newest question stays in view: the chat scrolls to its end, and on a
+// phone (the page itself scrolls) the question and what answers it are brought
+// on screen, the question first. Called again when pictures load or grids open.
+function keepNewestInView() {
+  const chat = $('chat');
+  chat.scrollTop = chat.scrollHeight;
+  if (document.documentElement.scrollWidth <= 720 || window.innerWidth <= 720) {
+    const controls = $('controls'), newest = chat.querySelector('.msg.robot.newest');
+    controls.scrollIntoView({ block: 'nearest' });
+    if (newest) newest.scrollIntoView({ block: 'nearest' });
+  }
+}
+// The worker's own line: their words, or the picture and name of what they picked.
+function inputRow(i) {
+  const body = el('span', { class: 'body' }), row = el('div', { class: 'msg you' }, el('span', { class: 'who', text: 'YOU' }), body);
+  if (!i) return row;
+  if (i.kind === 'text') body.textContent = i.text;
+  else if (i.kind === 'yes') body.textContent = 'Yes';
+  else if (i.kind === 'no') body.textContent = 'No';
+  else if (i.kind === 'none') body.textContent = 'None of them';
+  else if (i.kind === 'object') {
+    body.textContent = 'This one:';
+    row.append(el('div', { class: 'refs' }, figure('oidx_' + i.oidx, '', 'chosen')));
+  } else if (i.kind === 'choice') {
+    if (!i.choice) body.textContent = 'None of these';
+    else if (ACTION_WORDS[i.choice]) body.textContent = ACTION_WORDS[i.choice];
+    else {
+      body.textContent = kindOf(i.choice) === 'object' ? 'This one:' : labelOf(i.choice);
+      row.append(el('div', { class: 'refs' }, figure(i.choice, kindOf(i.choice) === 'object' ? '' : labelOf(i.choice), 'chosen')));
+    }
+  }
+  return row;
 }
 function appendTurn(t) {
-  if (t.input) {
-    const row = el('div', { class: 'msg you' }, el('span', { class: 'who', text: 'YOU' }), el('span', { text: describeInput(t.input) }));
-    if (t.input.kind === 'object') row.append(el('div', { class: 'refs' }, el('img', { src: pictureOf('oidx_' + t.input.oidx), alt: 'object' })));
-    $('chat').append(row);
-  }
+  if (t.input) $('chat').append(inputRow(t.input));
   const o = t.output;
   lastOutput = o;
+  shownAt = Date.now();
   // Spans are byte offsets into the UTF-8 text.
   const bytes = new TextEncoder().encode(o.text), dec = new TextDecoder();
-  const body = el('span'), refs = el('div', { class: 'refs' });
+  const body = el('span', { class: 'body' }), refs = el('div', { class: 'refs' });
+  const spans = [...o.spans].sort((a, b) => a.begin - b.begin);
+  const moving = spans.some((s) => s.role === 'source');
   let at = 0;
-  for (const s of [...o.spans].sort((a, b) => a.begin - b.begin)) {
+  for (const s of spans) {
     if (s.begin < at || s.end > bytes.length) continue;
     body.append(dec.decode(bytes.slice(at, s.begin)));
     body.append(el('span', { class: 'role role-' + s.role, text: dec.decode(bytes.slice(s.begin, s.end)) }));
-    const src = pictureOf(s.referent);
-    if (src) refs.append(el('img', { src, class: 'role-' + s.role, alt: s.role, title: s.role }));
+    if (pictureOf(s.referent)) {
+      // Two maps in one message: which is where from and where to.
+      const caption = s.role === 'source' ? 'from' : s.role === 'goal' && moving ? 'to' : undefined;
+      refs.append(figure(s.referent, caption, 'role-' + s.role));
+    }
     at = s.end;
   }
   body.append(dec.decode(bytes.slice(at)));
-  $('chat').append(el('div', { class: 'msg robot' }, el('span', { class: 'who', text: 'ROBOT' }), body, refs));
-  scrollChat();
+  for (const old of document.querySelectorAll('#chat .msg.robot.newest')) old.classList.remove('newest');
+  $('chat').append(el('div', { class: 'msg robot newest' }, el('span', { class: 'who', text: 'ROBOT' }), body, refs));
+  keepNewestInView();
 }
 
 function updateControls() {
@@ -158,62 +227,70 @@ function updateControls() {
   $('objects').hidden = expects !== 'object';
   $('choices').hidden = expects !== 'choice';
   $('init-form').hidden = !init;
-  for (const b of document.querySelectorAll('#controls button, #controls input')) b.disabled = busy;
-  if (expects === 'object') {
+  // Grids are drawn once per question (redrawing them would re-enable them mid-reply).
+  if (expects === 'object' && $('objects').dataset.for !== String(shownAt)) {
+    $('objects').dataset.for = String(shownAt);
     const ids = o.objects.length ? o.objects : s.nearby;
     $('objects').replaceChildren(...ids.map((n) => {
-      const b = el('button', { type: 'button', title: 'object ' + n }, el('img', { src: `/objects/oidx_${n}.jpg?w=128`, alt: 'object ' + n }));
-      b.onclick = () => sendSay({ kind: 'object', oidx: n });
+      const b = el('button', { type: 'button', title: 'object ' + n, 'data-oidx': String(n) },
+        el('img', { src: `/objects/oidx_${n}.jpg?w=256`, alt: 'object ' + n }));
+      b.onclick = once(() => sendSay({ kind: 'object', oidx: n }, o));
       return b;
-    }), Object.assign(el('button', { type: 'button', class: 'none', text: 'None of them' }), { onclick: () => sendSay({ kind: 'none' }) }));
+    }), Object.assign(el('button', { type: 'button', class: 'none', text: 'None of them' }), { onclick: once(() => sendSay({ kind: 'none' }, o)) }));
+    for (const img of $('objects').querySelectorAll('img')) img.addEventListener('load', keepNewestInView);
   }
   // A choice list shows each option as what the worker knows it by: the object's
-  // photo, the person's picture and name, the room's map.
-  if (expects === 'choice') {
+  // photo, the person's picture and name, the room's map and name.
+  if (expects === 'choice' && $('choices').dataset.for !== String(shownAt)) {
+    $('choices').dataset.for = String(shownAt);
     $('choices').replaceChildren(...o.options.map((c) => {
-      const action = { walk: 'go somewhere', bring: 'deliver something to someone', move: 'move something from one place to another' }[c];
-      const b = el('button', { type: 'button', title: action || labelOf(c), 'data-choice': c },
-        ...(action ? [] : [el('img', { src: pictureOf(c), alt: labelOf(c) })]),
-        el('span', { text: action || (/^oidx_/.test(c) ? '' : labelOf(c)) }));
-      b.onclick = () => sendSay({ kind: 'choice', choice: c });
+      const action = ACTION_WORDS[c], kind = kindOf(c);
+      const b = el('button', { type: 'button', title: action || labelOf(c) || 'this object', 'data-choice': c },
+        ...(action ? [] : [el('img', { src: pictureOf(c), class: kind, alt: labelOf(c) || 'an object' })]),
+        el('span', { text: action || labelOf(c) }));
+      b.onclick = once(() => sendSay({ kind: 'choice', choice: c }, o));
       return b;
     }), Object.assign(el('button', { type: 'button', class: 'none', text: 'None of these' }),
-      { onclick: () => sendSay({ kind: 'choice', choice: '' }) }));
+      { onclick: once(() => sendSay({ kind: 'choice', choice: '' }, o)) }));
+    for (const img of $('choices').querySelectorAll('img')) img.addEventListener('load', keepNewestInView);
   }
+  // While a reply is pending nothing can be sent (after drawing the grids, so they are covered too).
+  for (const b of document.querySelectorAll('#controls button, #controls input')) b.disabled = busy;
   const finished = s.task_status === 'done' || s.task_status === 'answered';
   const canExit = !init && open && s.user_turns >= s.max_turns;
   $('next').hidden = !(finished || canExit);
+  $('next').disabled = false;
   $('next').textContent = s.task_index + 1 < s.tasks.length ? (canExit && !finished ? 'End task and go on' : 'Next task')
     : (canExit && !finished ? 'End task and take survey' : 'Go to the survey');
   if (!$('text-form').hidden && !busy) $('text').focus();
-  // The controls may have grown (a picture grid): keep the newest message in view.
-  scrollChat();
+  // The controls may have grown (a picture grid): keep the newest question in view.
+  keepNewestInView();
 }
 
 let lastInput = null;
-function sendSay(input) {
+// Sends one input for the output `forOutput` (the one its button was drawn
+// for). Nothing is sent while a reply is pending or for an output that is no
+// longer the newest: the server only ever sees one input per question.
+function sendSay(input, forOutput = lastOutput) {
+  if (pending || forOutput !== lastOutput) return;
   const turn = state.transcript.length ? state.transcript[state.transcript.length - 1].turn + 1 : 1;
   pending = { turn, input }; lastInput = input;
-  if (input.kind === 'text' || input.kind === 'yes' || input.kind === 'no' || input.kind === 'none' || input.kind === 'choice' || input.kind === 'object')
-    appendTurnInputOnly(input);
+  $('chat').append(inputRow(input));
   $('thinking').hidden = false;
   send({ type: 'say', turn, input });
   updateControls();
-}
-function appendTurnInputOnly(input) {
-  const row = el('div', { class: 'msg you' }, el('span', { class: 'who', text: 'YOU' }), el('span', { text: describeInput(input) }));
-  if (input.kind === 'object') row.append(el('div', { class: 'refs' }, el('img', { src: pictureOf('oidx_' + input.oidx), alt: 'object' })));
-  $('chat').append(row); scrollChat();
 }
 // agent replies render the worker's line already shown; appendTurn only adds the robot's.
 
 function renderSurvey() {
   show('survey');
-  const rows = state.survey_items.map((item) => {
-    const cells = [1, 2, 3, 4, 5, 6, 7].map((v) => el('td', {}, el('label', {}, el('input', { type: 'radio', name: item, value: String(v), required: '' }), ' ' + v)));
-    return el('tr', {}, el('td', { class: 'q', text: SURVEY_TEXT[item] || item }), ...cells);
+  // One block per sentence, the 7 points in a row that wraps on a phone, both ends labelled.
+  const items = state.survey_items.map((item) => {
+    const points = [1, 2, 3, 4, 5, 6, 7].map((v) => el('label', {}, el('input', { type: 'radio', name: item, value: String(v), required: '' }), ' ' + v));
+    return el('fieldset', { class: 'item' }, el('legend', { text: SURVEY_TEXT[item] || item }),
+      el('div', { class: 'scale' }, el('span', { class: 'end', text: 'strongly disagree' }), ...points, el('span', { class: 'end', text: 'strongly agree' })));
   });
-  $('likert').replaceChildren(...rows);
+  $('likert').replaceChildren(...items);
 }
 // Why no code was given (the server's work report): the tasks that did not count.
 function noCodeText(work) {
@@ -227,6 +304,7 @@ function renderDone() {
   stopped = true;
   show('done');
   $('code').textContent = state.completion_code || '—';
+  $('copy-code').hidden = !state.completion_code;
   if (!state.completion_code) {
     $('done-text').textContent = noCodeText(state.work);
     $('submit-form').hidden = true;
@@ -245,9 +323,27 @@ function renderDone() {
 
 $('begin').onclick = () => send({ type: 'begin' });
 $('text-form').onsubmit = (e) => { e.preventDefault(); const t = $('text').value.trim(); if (t) { $('text').value = ''; sendSay({ kind: 'text', text: t }); } };
-$('yes').onclick = () => sendSay({ kind: 'yes' });
-$('no').onclick = () => sendSay({ kind: 'no' });
-$('next').onclick = () => { $('next').hidden = true; send({ type: 'next' }); };
+$('yes').onclick = once(() => sendSay({ kind: 'yes' }));
+$('no').onclick = once(() => sendSay({ kind: 'no' }));
+$('next').onclick = once(() => { if ($('next').disabled) return; $('next').disabled = true; $('next').hidden = true; send({ type: 'next' }); });
+$('begin').addEventListener('click', () => { $('begin').disabled = true; });
+$('copy-code').onclick = async () => {
+  const code = $('code').textContent;
+  try { await navigator.clipboard.writeText(code); } catch {
+    // No clipboard API (an insecure frame): select the code for Ctrl+C.
+    const range = document.createRange(); range.selectNodeContents($('code'));
+    const sel = getSelection(); sel.removeAllRanges(); sel.addRange(range);
+    try { document.execCommand('copy'); } catch {}
+  }
+  $('copied').hidden = false;
+};
+// Pictures in the task and the chat enlarge on a click; a click anywhere closes.
+document.addEventListener('click', (e) => {
+  const img = e.target.closest && e.target.closest('.refs img, .pictures img');
+  if (img) enlarge(img.src);
+});
+$('lightbox').onclick = () => { $('lightbox').hidden = true; };
+new ResizeObserver(() => { $('chat').scrollTop = $('chat').scrollHeight; }).observe($('chat'));
 $('init-form').onsubmit = (e) => {
   e.preventDefault();
   send({ type: 'init_answer', command: $('init-command').value.trim(), rephrasing: $('init-rephrasing').value.trim() });
@@ -260,12 +356,13 @@ $('survey-form').onsubmit = (e) => {
   send({ type: 'survey', answers, comment: $('comment').value });
 };
 
-fetch('/api/world').then((r) => r.json()).then((w) => {
+// The directory first (names and pictures for what the chat shows), then the HIT.
+const directory = fetch('/api/world').then((r) => r.json()).then((w) => {
   world = w;
   $('people').replaceChildren(...w.people.map((p) => el('li', {}, el('img', { src: p.picture, alt: '' }), `${p.name}` + (p.office ? ` (office ${p.office})` : ''))));
 }).catch(() => {});
 if (params.get('assignmentId') === 'ASSIGNMENT_ID_NOT_AVAILABLE') {
   show('instructions'); $('preview-note').hidden = false; $('begin').hidden = true;
 } else {
-  connect();
+  directory.finally(connect);
 }

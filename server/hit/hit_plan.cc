@@ -55,7 +55,11 @@ nlohmann::json TaskView(const world::World& world, const store::DialogRow& d) {
     if (it == d.task.end() || !it->is_string()) continue;
     const std::string c = it->get<std::string>();
     std::string kind = c.rfind("oidx_", 0) == 0 ? "object" : world.office().FindPerson(c) ? "person" : "map";
-    pictures.push_back({{"role", role}, {"kind", kind}, {"url", PictureUrl(world, c)}, {"caption", Caption(world, c)}});
+    std::string caption = Caption(world, c);
+    // Relocation shows two maps: say which is where from and where to.
+    if (std::string(role) == "source") caption = "From: " + caption;
+    else if (std::string(role) == "goal" && d.task.contains("source")) caption = "To: " + caption;
+    pictures.push_back({{"role", role}, {"kind", kind}, {"url", PictureUrl(world, c)}, {"caption", caption}});
   }
   std::string text;
   if (d.task_type == "walking") text = "Get the robot to go to the room marked with the red X on the map.";

@@ -45,5 +45,19 @@ TEST(TaskView, DeliveryShowsObjectPhotoAndPersonPicture) {
   EXPECT_EQ(v["pictures"][1]["caption"], "this person");  // no names handed to the worker
 }
 
+// Regression: relocation's two maps were both captioned "the room marked X".
+TEST(TaskView, RelocationCaptionsItsMapsFromAndTo) {
+  store::DialogRow d;
+  d.task_type = "relocation";
+  d.task = {{"action", "move"}, {"patient", "oidx_6"}, {"source", "3520"}, {"goal", "3510"}};
+  auto v = TaskView(TheWorld(), d);
+  ASSERT_EQ(v["pictures"].size(), 3u);
+  EXPECT_EQ(v["pictures"][1]["caption"], "From: the room marked X");
+  EXPECT_EQ(v["pictures"][2]["caption"], "To: the room marked X");
+  d.task_type = "walking";
+  d.task = {{"action", "walk"}, {"goal", "3510"}};
+  EXPECT_EQ(TaskView(TheWorld(), d)["pictures"][0]["caption"], "the room marked X");
+}
+
 }  // namespace
 }  // namespace gda::hit
