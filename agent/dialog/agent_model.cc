@@ -12,6 +12,7 @@
 #include "agent/parser/perceptron_trainer.h"
 #include "agent/parser/training_pairs.h"
 #include "agent/parser/wordnet_vectors.h"
+#include "agent/util/crypto.h"
 
 namespace gda::dialog {
 namespace fs = std::filesystem;
@@ -29,13 +30,36 @@ Result<std::string> ReadFile(const std::string& path) {
   return s.str();
 }
 
-// FNV-1a over each file's name and bytes: names a snapshot by what it holds.
+// A snapshot's content id: SHA-256 (libcrypto, the hash the HIT's codes use)
+// over each file in kFiles order as "name NUL size NUL bytes" (a missing file
+// is size 0), as 64 hex digits. The framing keeps a byte from moving between a
+// name and a file unnoticed.
+std::string ContentId(const std::string& dir) {
+  Sha256Stream h;
+  for (const char* f : kFiles) {
+    auto bytes = ReadFile(dir + "/" + f);
+    const std::string content = bytes.ok() ? *bytes : "";
+    h.Update(f);
+    h.Update(std::string_view("\0", 1));
+    h.Update(std::to_string(content.size()));
+    h.Update(std::string_view("\0", 1));
+    h.Update(content);
+  }
+  return ToHex(h.Finish());
+}
+
+// Snapshots written before the SHA-256 ids carry 16 hex digits of FNV-1a over
+// each file's name and bytes. Kept only to check those manifests, so that
+// installed snapshots, and the phases and assignments naming them, keep
+// loading; a new snapshot never gets one.
+constexpr size_t kLegacyIdSize = 16;
+
 uint64_t Fnv1a(uint64_t h, const std::string& bytes) {
   for (unsigned char c : bytes) h = (h ^ c) * 1099511628211ull;
   return h;
 }
 
-std::string ContentId(const std::string& dir) {
+std::string LegacyFnvContentId(const std::string& dir) {
   uint64_t h = 1469598103934665603ull;
   for (const char* f : kFiles) {
     auto bytes = ReadFile(dir + "/" + f);
@@ -134,8 +158,10 @@ Result<std::unique_ptr<AgentModel>> AgentModel::Load(const std::string& dir, std
   if (!concepts.ok()) return concepts.status();
   m->concepts_ = std::make_unique<perception::ConceptStore>(std::move(*concepts));
   GDA_RETURN_IF_ERROR(m->Finish(word_vectors));
-  m->id_ = manifest.value("id", ContentId(dir));
-  if (m->id_ != ContentId(dir)) return Status::Corruption(dir + ": files do not match the manifest's content id");
+  const std::string computed = ContentId(dir);
+  m->id_ = manifest.value("id", computed);
+  const std::string expected = m->id_.size() == kLegacyIdSize ? LegacyFnvContentId(dir) : computed;
+  if (m->id_ != expected) return Status::Corruption(dir + ": files do not match the manifest's content id");
   return m;
 }
 

@@ -3,7 +3,8 @@
 // concept models, and the configuration. It is immutable in use except for
 // what dialogs add under parse_mutex() (new words' entries in the shared term
 // pool and ontology); dialogs copy the concept store before learning.
-// Snapshots on disk are immutable folders named by their content id.
+// Snapshots on disk are immutable folders named by their content id (64 hex
+// digits of SHA-256 over the files; 16-hex FNV ids of older snapshots still load).
 #ifndef GDA_AGENT_DIALOG_AGENT_MODEL_H_
 #define GDA_AGENT_DIALOG_AGENT_MODEL_H_
 

@@ -5,8 +5,8 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
+#include "agent/util/crypto.h"
 #include "server/hit/completion_code.h"
-#include "server/hit/crypto.h"
 #include "server/store/hit_tables.h"
 #include "server/store/phase_tables.h"
 

@@ -10,7 +10,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "server/hit/crypto.h"
+#include "agent/util/crypto.h"
 
 namespace gda::hit {
 

@@ -2,8 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include "agent/parser/training_pairs.h"
 #include "agent/semantics/term_reader.h"
@@ -41,12 +43,55 @@ TEST(AgentModel, SnapshotRoundTripKeepsIdAndBehaviour) {
   auto loaded = AgentModel::Load(dir, std::make_shared<const world::World>(m.world()), /*word_vectors=*/true);
   ASSERT_TRUE(loaded.ok()) << loaded.status().message();
   EXPECT_EQ((*loaded)->id(), *id);
+  EXPECT_EQ(id->size(), 64u);  // SHA-256, hex
+  EXPECT_EQ(id->find_first_not_of("0123456789abcdef"), std::string::npos);
   EXPECT_EQ((*loaded)->lexicon().entries().size(), m.lexicon().entries().size());
   auto a = m.parser().Parse("go to walter 's office");
   auto b = (*loaded)->parser().Parse("go to walter 's office");
   ASSERT_TRUE(a.ok() && b.ok());
   EXPECT_DOUBLE_EQ((*a)->parses()[0].score, (*b)->parses()[0].score);
   // A tampered file no longer matches the manifest's content id.
+  std::ofstream(dir + "/config.json", std::ios::app) << " ";
+  auto tampered = AgentModel::Load(dir, std::make_shared<const world::World>(m.world()), false);
+  ASSERT_FALSE(tampered.ok());
+  EXPECT_NE(tampered.status().message().find("content id"), std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
+// The 16-hex FNV-1a id snapshots had before SHA-256 (the same construction as
+// agent_model.cc's legacy check, written out here so that a change there shows).
+std::string LegacyFnvId(const std::string& dir) {
+  uint64_t h = 1469598103934665603ull;
+  auto mix = [&h](const std::string& bytes) {
+    for (unsigned char c : bytes) h = (h ^ c) * 1099511628211ull;
+  };
+  for (const char* f : {"parser/MODEL", "parser/ontology.lex", "parser/lexicon.lex", "parser/weights.bin",
+                        "concepts.json", "config.json"}) {
+    std::ifstream in(dir + "/" + f, std::ios::binary);
+    mix(f);
+    mix(std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()));
+  }
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+TEST(AgentModel, SnapshotWithAnOldFnvIdStillLoads) {
+  AgentModel& m = SeedAgent();
+  const std::string dir = (std::filesystem::temp_directory_path() / "gda_snapshot_fnv_test").string();
+  std::filesystem::remove_all(dir);
+  ASSERT_TRUE(m.Save(dir, "test").ok());
+  // Rewrite the manifest as a snapshot from before the SHA-256 ids would have it.
+  std::ifstream in(dir + "/manifest.json");
+  nlohmann::json manifest = nlohmann::json::parse(in);
+  in.close();
+  const std::string old_id = LegacyFnvId(dir);
+  manifest["id"] = old_id;
+  std::ofstream(dir + "/manifest.json") << manifest.dump(2) << "\n";
+  auto loaded = AgentModel::Load(dir, std::make_shared<const world::World>(m.world()), false);
+  ASSERT_TRUE(loaded.ok()) << loaded.status().message();
+  EXPECT_EQ((*loaded)->id(), old_id);
+  // The old id is still checked against the files.
   std::ofstream(dir + "/config.json", std::ios::app) << " ";
   auto tampered = AgentModel::Load(dir, std::make_shared<const world::World>(m.world()), false);
   ASSERT_FALSE(tampered.ok());

@@ -1,4 +1,4 @@
-#include "server/hit/crypto.h"
+#include "agent/util/crypto.h"
 
 #include <openssl/crypto.h>
 #include <openssl/err.h>
@@ -6,12 +6,29 @@
 #include <openssl/hmac.h>
 #include <openssl/rand.h>
 
-namespace gda::hit {
+namespace gda {
 
 Digest Sha256(std::string_view data) {
   Digest d{};
   unsigned int len = 0;
   EVP_Digest(data.data(), data.size(), d.data(), &len, EVP_sha256(), nullptr);
+  return d;
+}
+
+Sha256Stream::Sha256Stream() : ctx_(EVP_MD_CTX_new()) {
+  EVP_DigestInit_ex(static_cast<EVP_MD_CTX*>(ctx_), EVP_sha256(), nullptr);
+}
+
+Sha256Stream::~Sha256Stream() { EVP_MD_CTX_free(static_cast<EVP_MD_CTX*>(ctx_)); }
+
+void Sha256Stream::Update(std::string_view data) {
+  EVP_DigestUpdate(static_cast<EVP_MD_CTX*>(ctx_), data.data(), data.size());
+}
+
+Digest Sha256Stream::Finish() {
+  Digest d{};
+  unsigned int len = 0;
+  EVP_DigestFinal_ex(static_cast<EVP_MD_CTX*>(ctx_), d.data(), &len);
   return d;
 }
 
@@ -48,4 +65,4 @@ Result<std::string> RandomBytes(size_t n) {
   return out;
 }
 
-}  // namespace gda::hit
+}  // namespace gda

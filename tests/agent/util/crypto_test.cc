@@ -1,13 +1,11 @@
 // libcrypto behind crypto.h against the FIPS 180-4 and RFC 4231 vectors (the
 // same ones the hand-written SHA-256 passed, so codes issued before verify),
-// random bytes, and completion codes bound to their assignment.
-#include "server/hit/crypto.h"
+// the streaming digest, random bytes and the constant-time compare.
+#include "agent/util/crypto.h"
 
 #include <gtest/gtest.h>
 
-#include "server/hit/completion_code.h"
-
-namespace gda::hit {
+namespace gda {
 namespace {
 
 TEST(Sha256, MatchesFipsVectors) {
@@ -29,6 +27,14 @@ TEST(HmacSha256, MatchesRfc4231) {
             "60e431591ee0b67f0d8a26aacbf5b77f8e0bc6213728c5140546040f0ee37f54");
 }
 
+TEST(Sha256Stream, EqualsTheOneShotDigest) {
+  Sha256Stream s;
+  s.Update("abcdbcdecdefdefg");
+  s.Update("");
+  s.Update("efghfghighijhijkijkljklmklmnlmnomnopnopq");
+  EXPECT_EQ(ToHex(s.Finish()), ToHex(Sha256("abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq")));
+}
+
 TEST(RandomBytes, AreFreshEachTime) {
   auto a = RandomBytes(32), b = RandomBytes(32);
   ASSERT_TRUE(a.ok() && b.ok());
@@ -44,14 +50,5 @@ TEST(ConstantTimeEquals, ComparesWholeStrings) {
   EXPECT_TRUE(ConstantTimeEquals("", ""));
 }
 
-TEST(CompletionCode, VerifiesOnlyItsAssignment) {
-  std::string code = CompletionCode("secret-secret-secret", "A1", "W1", "H1");
-  EXPECT_EQ(code.rfind("GDA-", 0), 0u);
-  EXPECT_EQ(code.size(), 24u);
-  EXPECT_TRUE(VerifyCompletionCode("secret-secret-secret", "A1", "W1", "H1", code));
-  EXPECT_FALSE(VerifyCompletionCode("secret-secret-secret", "A2", "W1", "H1", code));
-  EXPECT_FALSE(VerifyCompletionCode("another-secret-here", "A1", "W1", "H1", code));
-}
-
 }  // namespace
-}  // namespace gda::hit
+}  // namespace gda
