@@ -16,21 +16,27 @@ using nlohmann::json;
 
 using Kind = AdminError::Kind;
 
-AdminApi::AdminApi(store::StoreWriter& store, std::string token, std::string secret, WorkRule rule)
+AdminApi::AdminApi(store::Store& store, std::string token, std::string secret, WorkRule rule)
     : store_(store), token_(std::move(token)), secret_(std::move(secret)), rule_(rule) {}
 
-void AdminApi::Register(http::HttpServer& server) {
-  auto guard = [this](auto body) {
+std::vector<AdminApi::Route> AdminApi::Routes() {
+  auto guard = [this](auto body) -> http::HttpHandler {
     return [this, body](const http::HttpRequest& req) {
       if (auto refused = Check(req)) return Respond({refused, nullptr});
       return Respond(body(req));
     };
   };
-  server.Route("GET", "/admin/api/phases", guard([this](const http::HttpRequest&) { return ListPhases(); }));
-  server.Route("POST", "/admin/api/phases", guard([this](const http::HttpRequest& r) { return CreatePhase(r); }));
-  server.Route("POST", "/admin/api/phases/open", guard([this](const http::HttpRequest& r) { return SetStatus(r, "open"); }));
-  server.Route("POST", "/admin/api/phases/close", guard([this](const http::HttpRequest& r) { return SetStatus(r, "closed"); }));
-  server.Route("GET", "/admin/api/verify", guard([this](const http::HttpRequest& r) { return Verify(r); }));
+  return {
+      {"GET", "/admin/api/phases", guard([this](const http::HttpRequest&) { return ListPhases(); })},
+      {"POST", "/admin/api/phases", guard([this](const http::HttpRequest& r) { return CreatePhase(r); })},
+      {"POST", "/admin/api/phases/open", guard([this](const http::HttpRequest& r) { return SetStatus(r, "open"); })},
+      {"POST", "/admin/api/phases/close", guard([this](const http::HttpRequest& r) { return SetStatus(r, "closed"); })},
+      {"GET", "/admin/api/verify", guard([this](const http::HttpRequest& r) { return Verify(r); })},
+  };
+}
+
+void AdminApi::Register(http::HttpServer& server) {
+  for (Route& r : Routes()) server.Route(r.method, r.path, std::move(r.handler));
 }
 
 http::HttpResponse AdminApi::Respond(const AdminResult& result) {

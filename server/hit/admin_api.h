@@ -10,11 +10,12 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "server/hit/address_rate_limiter.h"
 #include "server/hit/work_check.h"
 #include "server/http/http_server.h"
-#include "server/store/store_writer.h"
+#include "server/store/store.h"
 
 namespace gda::hit {
 
@@ -34,8 +35,15 @@ struct AdminResult {
 class AdminApi {
  public:
   // `rule` is what verify reports each task against (the service's rule).
-  AdminApi(store::StoreWriter& store, std::string token, std::string secret, WorkRule rule);
-  // Registers GET/POST /admin/api/phases, POST /admin/api/phases/open|close, GET /admin/api/verify.
+  AdminApi(store::Store& store, std::string token, std::string secret, WorkRule rule);
+  // GET/POST /admin/api/phases, POST /admin/api/phases/open|close and GET
+  // /admin/api/verify, each behind the token check: what Register installs,
+  // and what the tests call without a socket.
+  struct Route {
+    std::string method, path;
+    http::HttpHandler handler;
+  };
+  std::vector<Route> Routes();
   void Register(http::HttpServer& server);
   // nullopt when `req` carries the token; otherwise the 401/403 to send, or
   // 429 once its address made 10 wrong attempts (then one per 6 s): guessing
@@ -56,7 +64,7 @@ class AdminApi {
   AdminResult SetStatus(const http::HttpRequest& req, const std::string& status) const;
   AdminResult Verify(const http::HttpRequest& req) const;
 
-  store::StoreWriter& store_;
+  store::Store& store_;
   std::string token_, secret_;
   WorkRule rule_;
   AddressRateLimiter wrong_tokens_{1.0 / 6, 10};  // wrong attempts per address

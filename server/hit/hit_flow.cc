@@ -16,8 +16,8 @@ namespace {
 
 using C = ClientErrorCode;
 
-double MsSince(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+double MsBetween(std::chrono::steady_clock::time_point t0, std::chrono::steady_clock::time_point t1) {
+  return std::chrono::duration<double, std::milli>(t1 - t0).count();
 }
 
 nlohmann::json ActionJson(const std::optional<world::Task>& action) {
@@ -35,7 +35,7 @@ Status HitService::EnsureDialog(Live& live) {
     return Status::Ok();
   if (!live.agent) return Status::Unsupported("agent not ready");
   if (d->turns == 0) {
-    const auto t0 = std::chrono::steady_clock::now();
+    const auto t0 = options_.clock();
     dialog::DialogContext context{live.phase.nearby, static_cast<uint64_t>(live.row.seed) * 31 + d->position, {}};
     // The session's earlier dialogs' concept questions are not asked again.
     for (const store::DialogRow& earlier : live.dialogs)
@@ -53,7 +53,7 @@ Status HitService::EnsureDialog(Live& live) {
     w.record = dlg->TurnRecord();
     w.state = dlg->SaveState();
     w.received_at = store::NowIso();
-    w.agent_ms = MsSince(t0);
+    w.agent_ms = MsBetween(t0, options_.clock());
     w.dialog_status = out.done ? "done" : "open";
     GDA_RETURN_IF_ERROR(store_.Run([&w](store::Database& db) { return store::InsertTurn(db, w); }));
     d->turns = 1;
@@ -117,7 +117,7 @@ HandlerResult HitService::HandleBegin(const ConnPtr& conn, const std::shared_ptr
 }
 
 HandlerResult HitService::HandleSay(const ConnPtr& conn, const std::shared_ptr<Live>& live, const Json& msg) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const auto t0 = options_.clock();
   const std::string received_at = store::NowIso();
   std::unique_lock<std::mutex> lock(live->mu);
   if (live->conn != conn) return ClientError{C::kTakenOver, "this HIT continues in another tab"};
@@ -157,7 +157,7 @@ HandlerResult HitService::HandleSay(const ConnPtr& conn, const std::shared_ptr<L
   w->record = dlg->TurnRecord();
   w->state = dlg->SaveState();
   w->received_at = received_at;
-  w->agent_ms = MsSince(t0);
+  w->agent_ms = MsBetween(t0, options_.clock());
   w->dialog_status = out->done ? "done" : "open";
   w->chosen = ActionJson(out->action);
   store_.Submit([w](store::Database& db) { return store::InsertTurn(db, *w); },
@@ -182,7 +182,7 @@ HandlerResult HitService::HandleSay(const ConnPtr& conn, const std::shared_ptr<L
                                   {"max_turns", live->phase.max_turns}, {"task_status", cur->status}};
                     SendToLive(*live, reply.dump(-1, ' ', false, Json::error_handler_t::replace));
                     metrics_.Increment("gda_turns_total");
-                    metrics_.Observe("gda_turn_latency_seconds", MsSince(t0) / 1000.0);
+                    metrics_.Observe("gda_turn_latency_seconds", MsBetween(t0, options_.clock()) / 1000.0);
                   });
                 });
   return std::nullopt;

@@ -47,10 +47,15 @@ using C = ClientErrorCode;
 
 }  // namespace
 
-HitService::HitService(const world::World& world, store::StoreWriter& store, http::Metrics& metrics,
+uint64_t RandomSeed() {
+  std::random_device device;
+  return (static_cast<uint64_t>(device()) << 32) ^ device();
+}
+
+HitService::HitService(const world::World& world, store::Store& store, http::Metrics& metrics,
                        AgentProvider agents, HitOptions options)
     : world_(world), store_(store), metrics_(metrics), agents_(std::move(agents)), options_(std::move(options)),
-      pilot_limiter_(options_.pilot_per_hour / 3600.0, 5), pool_(options_.pool_threads) {
+      pilot_limiter_(options_.pilot_per_hour / 3600.0, 5, options_.clock), pool_(options_.pool_threads) {
   metrics_.Describe("gda_connections_active", "gauge", "open WebSocket connections");
   metrics_.Describe("gda_sessions_total", "counter", "hello handshakes completed (one session row each)");
   metrics_.Describe("gda_turns_total", "counter", "dialog turns stored and answered");
@@ -293,8 +298,7 @@ HandlerResult HitService::LoadLive(const ConnPtr& conn, Live& live, const Json& 
   bool repeat_worker = false;
   std::string refusal;
   std::vector<store::TurnRow> turns;
-  uint64_t seed = std::random_device{}();
-  seed = (seed << 32) ^ std::random_device{}();
+  const uint64_t seed = options_.seed_source();
   Status s = store_.Run([&](store::Database& db) -> Status {
     auto found = store::FindAssignment(db, assignment);
     if (!found.ok()) return found.status();

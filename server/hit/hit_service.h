@@ -7,6 +7,8 @@
 #ifndef GDA_SERVER_HIT_HIT_SERVICE_H_
 #define GDA_SERVER_HIT_HIT_SERVICE_H_
 
+#include <chrono>
+#include <cstdint>
 #include <functional>
 #include <map>
 #include <memory>
@@ -22,13 +24,19 @@
 #include "server/hit/worker_pool.h"
 #include "server/http/metrics.h"
 #include "server/http/websocket.h"
-#include "server/store/store_writer.h"
+#include "server/store/store.h"
 
 namespace gda::hit {
 
 // The agent for a snapshot id, or nullptr while none is loaded ("agent not
 // ready"); the agent must outlive the service. Called on pool threads.
 using AgentProvider = std::function<const dialog::Agent*(const std::string& snapshot_id)>;
+// The service's monotonic time (turn latencies, the pilot rate limit).
+using Clock = std::function<std::chrono::steady_clock::time_point()>;
+// A new assignment's seed: it picks the condition, draws the tasks and seeds
+// the dialogs. The real one reads 64 bits from std::random_device.
+using SeedSource = std::function<uint64_t()>;
+uint64_t RandomSeed();
 
 struct HitOptions {
   std::string secret;                 // HMAC key for completion codes
@@ -37,11 +45,14 @@ struct HitOptions {
   WorkRule work_rule;                 // which HITs earn a completion code
   double pilot_per_hour = 20;         // new pilot assignments per peer address per hour (burst: 5)
   bool allow_any_submit_host = false; // tests only: accept a turkSubmitTo other than MTurk's two hosts
+  // Seams for tests (LevelDB's Env); the defaults are the real ones.
+  Clock clock = [] { return std::chrono::steady_clock::now(); };
+  SeedSource seed_source = RandomSeed;
 };
 
 class HitService : public http::WebSocketHandler {
  public:
-  HitService(const world::World& world, store::StoreWriter& store, http::Metrics& metrics, AgentProvider agents,
+  HitService(const world::World& world, store::Store& store, http::Metrics& metrics, AgentProvider agents,
              HitOptions options);
   ~HitService() override;
 
@@ -91,7 +102,7 @@ class HitService : public http::WebSocketHandler {
   void SendToLive(Live& live, const std::string& text);
 
   const world::World& world_;
-  store::StoreWriter& store_;
+  store::Store& store_;
   http::Metrics& metrics_;
   AgentProvider agents_;
   HitOptions options_;

@@ -2,7 +2,8 @@
 // Database and runs submitted jobs in order. Jobs queued together share one
 // transaction (group commit), each inside its own savepoint, and every job's
 // callback runs only after that transaction has committed, so a reply sent
-// from a callback is never ahead of the disk. Submit/Run are thread-safe.
+// from a callback is never ahead of the disk (the Store the service runs on).
+// Submit/Run are thread-safe.
 #ifndef GDA_SERVER_STORE_STORE_WRITER_H_
 #define GDA_SERVER_STORE_STORE_WRITER_H_
 
@@ -15,23 +16,18 @@
 
 #include "agent/util/status.h"
 #include "server/store/database.h"
+#include "server/store/store.h"
 
 namespace gda::store {
 
-class StoreWriter {
+class StoreWriter : public Store {
  public:
-  using Job = std::function<Status(Database&)>;
-  // Called on the writer thread with the job's status (or the commit's, when
-  // the commit fails). Keep it short: post work elsewhere.
-  using Done = std::function<void(const Status&)>;
-
   // Takes ownership of `db` and starts the writer thread.
   explicit StoreWriter(std::unique_ptr<Database> db);
-  ~StoreWriter();  // drains the queue, then joins
+  ~StoreWriter() override;  // drains the queue, then joins
 
-  void Submit(Job job, Done done);
-  // Submits and waits; for callers off the I/O threads (CLI, worker pool).
-  Status Run(Job job);
+  void Submit(Job job, Done done) override;
+  Status Run(Job job) override;
   // Jobs committed so far (for tests and metrics).
   uint64_t committed() const;
   uint64_t transactions() const;

@@ -1,21 +1,29 @@
 // HitService in C++, without a network: a fake WebSocketConnection records
-// what the service sends, the store is a real SQLite file behind StoreWriter,
-// the agent is the scripted FakeAgent. A whole HIT earns a verifiable code; a
-// HIT whose tasks were exited with too few on-task turns earns none; errors
-// come from the table (fatal ones close); the unknown-type error lists the
-// handler table.
+// what the service sends, the store is a real SQLite file behind StoreWriter
+// (wrapped in FaultyStore to inject failures), the clock and the seed source
+// are the test's, the agent is the scripted FakeAgent. A whole HIT earns a
+// verifiable code; a HIT whose tasks were exited with too few on-task turns
+// earns none; errors come from the table (fatal ones close); the seed picks
+// the condition and the tasks; pilot HITs are limited on the service's clock;
+// store failures reach the worker as the table's words; a session a crash
+// left open is closed at restart and the HIT resumes where it was.
 #include "server/hit/hit_service.h"
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <chrono>
 #include <condition_variable>
+#include <thread>
 #include <filesystem>
 
 #include "server/hit/completion_code.h"
 #include "server/store/migrations.h"
 #include "server/store/phase_tables.h"
+#include "server/store/hit_tables.h"
+#include "server/store/store_writer.h"
 #include "tests/server/fake_agent.h"
+#include "tests/server/hit/faulty_store.h"
 
 namespace gda::hit {
 namespace {
@@ -73,7 +81,8 @@ class FakeConnection : public http::WebSocketConnection {
 
 class HitServiceTest : public ::testing::Test {
  protected:
-  void Start(int max_turns = 30, int min_on_task_turns = 5) {
+  // `conditions` name the phase's agent conditions (all served by FakeAgent).
+  void Start(int max_turns = 30, int min_on_task_turns = 5, std::vector<std::string> conditions = {"c"}) {
     auto world = world::World::Load(world::WorldPaths::Default());
     ASSERT_TRUE(world.ok()) << world.status().message();
     world_ = std::make_unique<world::World>(std::move(*world));
@@ -88,33 +97,63 @@ class HitServiceTest : public ::testing::Test {
     store::PhaseRow phase;
     phase.name = "p";
     phase.nearby = {10, 3, 27, 7};
-    phase.conditions = {{"c", "fake"}};
+    for (const std::string& c : conditions) phase.conditions.push_back({c, "fake"});
     phase.max_turns = max_turns;
     ASSERT_TRUE(store::InsertPhase(**db, phase).ok());
     ASSERT_TRUE(store::SetPhaseStatus(**db, "p", "open").ok());
-    store_ = std::make_unique<store::StoreWriter>(std::move(*db));
-    HitOptions options;
-    options.secret = "test-secret-0123456789";
-    options.work_rule.min_on_task_turns = min_on_task_turns;
+    writer_ = std::make_unique<store::StoreWriter>(std::move(*db));
+    store_ = std::make_unique<testing::FaultyStore>(*writer_);
+    options_.secret = "test-secret-0123456789";
+    options_.work_rule.min_on_task_turns = min_on_task_turns;
+    options_.clock = [this] { return std::chrono::steady_clock::time_point(std::chrono::seconds(now_s_.load())); };
+    options_.seed_source = [this] { return next_seed_.fetch_add(1); };
+    MakeService();
+  }
+  void MakeService() {
     service_ = std::make_shared<HitService>(*world_, *store_, metrics_, [this](const std::string&) { return &agent_; },
-                                            options);
+                                            options_);
+  }
+  // What a SIGKILL leaves: the service gone without closing its connections.
+  void Crash() {
+    service_->Shutdown();
+    service_.reset();
+  }
+  // One row of `sql` (a single-column SELECT) from the store, "" when none.
+  std::string Query(const std::string& sql) {
+    std::string out;
+    Status s = writer_->Run([&](store::Database& db) -> Status {
+      auto st = db.Prepare(sql);
+      if (!st.ok()) return st.status();
+      if (st->Step()) out = st->ColumnText(0);
+      return st->status();
+    });
+    EXPECT_TRUE(s.ok()) << s.message();
+    return out;
   }
   void TearDown() override {
     if (service_) service_->Shutdown();
     service_.reset();
     store_.reset();
+    writer_.reset();
   }
   std::shared_ptr<FakeConnection> Open() {
     auto c = std::make_shared<FakeConnection>(next_id_++);
     service_->OnOpen(c);
     return c;
   }
-  json Hello(const std::shared_ptr<FakeConnection>& c, const std::string& assignment = "ASSIGNMENT000001") {
+  json Hello(const std::shared_ptr<FakeConnection>& c, const std::string& assignment = "ASSIGNMENT000001",
+             const std::string& worker = "WORKER0000000001") {
     service_->OnMessage(c, json({{"type", "hello"}, {"mode", "mturk"}, {"assignment_id", assignment},
-                                 {"hit_id", "HIT0000000000001"}, {"worker_id", "WORKER0000000001"},
+                                 {"hit_id", "HIT0000000000001"}, {"worker_id", worker},
                                  {"turk_submit_to", "https://www.mturk.com"}})
                                .dump());
     return c->Next("state");
+  }
+  // Sends a pilot hello on a new connection and returns the connection.
+  std::shared_ptr<FakeConnection> PilotHello(const std::string& assignment) {
+    auto c = Open();
+    service_->OnMessage(c, json({{"type", "hello"}, {"mode", "pilot"}, {"assignment_id", assignment}}).dump());
+    return c;
   }
   json Say(const std::shared_ptr<FakeConnection>& c, int turn, json input) {
     service_->OnMessage(c, json({{"type", "say"}, {"turn", turn}, {"input", input}}).dump());
@@ -128,7 +167,11 @@ class HitServiceTest : public ::testing::Test {
   }
 
   std::unique_ptr<world::World> world_;
-  std::unique_ptr<store::StoreWriter> store_;
+  std::unique_ptr<store::StoreWriter> writer_;
+  std::unique_ptr<testing::FaultyStore> store_;
+  HitOptions options_;
+  std::atomic<int64_t> now_s_{1000};    // the service's clock, in seconds
+  std::atomic<uint64_t> next_seed_{0};  // each new assignment takes the next seed
   http::Metrics metrics_;
   testing::FakeAgent agent_;
   std::shared_ptr<HitService> service_;
@@ -197,6 +240,107 @@ TEST_F(HitServiceTest, ErrorsComeFromTheTable) {
   EXPECT_EQ(e["fatal"], true);
   for (int i = 0; i < 50 && c->closed().empty(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
   EXPECT_EQ(c->closed(), "bad_hello");
+}
+
+TEST_F(HitServiceTest, TheSeedPicksTheConditionAndTheTasks) {
+  Start(30, 5, {"a", "b"});
+  next_seed_ = 6;  // 6 % 2: condition a; 7: condition b
+  auto c1 = Open();
+  json first = Hello(c1, "ASSIGNMENT000001", "WORKER0000000001");
+  auto c2 = Open();
+  json second = Hello(c2, "ASSIGNMENT000002", "WORKER0000000002");
+  ASSERT_FALSE(first.is_null());
+  ASSERT_FALSE(second.is_null());
+  EXPECT_EQ(Query("SELECT condition FROM assignments WHERE assignment_id = 'ASSIGNMENT000001'"), "a");
+  EXPECT_EQ(Query("SELECT condition FROM assignments WHERE assignment_id = 'ASSIGNMENT000002'"), "b");
+  EXPECT_EQ(Query("SELECT seed FROM assignments WHERE assignment_id = 'ASSIGNMENT000001'"), "3");  // seed >> 1
+  // The same seed draws the same tasks.
+  next_seed_ = 6;
+  auto c3 = Open();
+  json third = Hello(c3, "ASSIGNMENT000003", "WORKER0000000003");
+  ASSERT_FALSE(third.is_null());
+  EXPECT_EQ(third["tasks"], first["tasks"]);
+}
+
+TEST_F(HitServiceTest, PilotHitsAreLimitedPerAddressOnTheServiceClock) {
+  options_.allow_pilot = true;  // 20 new pilot assignments per address per hour, burst 5
+  Start();
+  for (int i = 0; i < 5; ++i) ASSERT_FALSE(PilotHello("pilot" + std::to_string(i))->Next("state").is_null()) << i;
+  EXPECT_EQ(PilotHello("pilot5")->Next("error")["code"], "pilot_rate_limited");
+  EXPECT_EQ(Query("SELECT COUNT(*) FROM assignments"), "5");
+  now_s_ += 181;  // 20 an hour: one more after 3 minutes
+  EXPECT_FALSE(PilotHello("pilot6")->Next("state").is_null());
+  EXPECT_EQ(PilotHello("pilot7")->Next("error")["code"], "pilot_rate_limited");
+}
+
+TEST_F(HitServiceTest, AStoreFailureAtHelloIsFatalAndNamesNoSqlite) {
+  Start();
+  auto c = Open();
+  store_->FailNext(1);
+  service_->OnMessage(c, json({{"type", "hello"}, {"mode", "mturk"}, {"assignment_id", "ASSIGNMENT000001"},
+                               {"hit_id", "HIT0000000000001"}, {"worker_id", "WORKER0000000001"},
+                               {"turk_submit_to", "https://www.mturk.com"}})
+                             .dump());
+  json e = c->Next("error");
+  EXPECT_EQ(e["code"], "hello_failed");
+  EXPECT_EQ(e["fatal"], true);
+  EXPECT_EQ(e.dump().find("sqlite"), std::string::npos);
+  for (int i = 0; i < 50 && c->closed().empty(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  EXPECT_EQ(c->closed(), "hello_failed");
+  // The store works again: the worker's reload gets the HIT.
+  EXPECT_EQ(Hello(Open())["stage"], "instructions");
+}
+
+TEST_F(HitServiceTest, ATurnTheStoreCouldNotKeepIsSentAgain) {
+  Start();
+  auto c = Open();
+  Hello(c);
+  service_->OnMessage(c, R"({"type":"begin"})");
+  ASSERT_EQ(c->Next("state")["stage"], "tasks");
+  store_->FailNext(1);
+  service_->OnMessage(c, json({{"type", "say"}, {"turn", 1}, {"input", {{"kind", "text"}, {"text", "go to 3512"}}}}).dump());
+  json e = c->Next("error");
+  EXPECT_EQ(e["code"], "store_failed");
+  EXPECT_EQ(e["fatal"], false);
+  EXPECT_EQ(e.dump().find("sqlite"), std::string::npos);
+  EXPECT_EQ(Query("SELECT COUNT(*) FROM turns"), "1");  // the opening only
+  // The same turn again is answered and stored once.
+  EXPECT_EQ(Say(c, 1, {{"kind", "text"}, {"text", "go to 3512"}})["turn"], 1);
+  EXPECT_EQ(Query("SELECT COUNT(*) FROM turns"), "2");
+}
+
+TEST_F(HitServiceTest, ASessionACrashLeftOpenIsClosedAtRestartAndTheHitResumes) {
+  Start();
+  auto c = Open();
+  Hello(c);
+  service_->OnMessage(c, R"({"type":"begin"})");
+  c->Next("state");
+  ASSERT_EQ(Say(c, 1, {{"kind", "text"}, {"text", "go to 3512"}})["turn"], 1);
+  Crash();
+  EXPECT_EQ(Query("SELECT COUNT(*) FROM sessions WHERE ended_at IS NULL"), "1");
+  // What HitApp::Start does before it serves anyone.
+  int64_t closed = 0;
+  ASSERT_TRUE(writer_->Run([&](store::Database& db) -> Status {
+                 auto n = store::CloseSessionsLeftOpen(db);
+                 if (!n.ok()) return n.status();
+                 closed = *n;
+                 return Status::Ok();
+               }).ok());
+  EXPECT_EQ(closed, 1);
+  EXPECT_EQ(Query("SELECT end_reason FROM sessions WHERE id = 1"), "server restart");
+  MakeService();
+  auto back = Open();
+  json state = Hello(back);
+  ASSERT_EQ(state["stage"], "tasks");
+  EXPECT_EQ(state["task_index"], 0);
+  ASSERT_EQ(state["transcript"].size(), 2u);  // the opening and turn 1, from the store
+  EXPECT_EQ(Say(back, 2, {{"kind", "yes"}})["output"]["done"], true);
+  EXPECT_EQ(Query("SELECT COUNT(*) FROM sessions"), "2");
+  // A connection that closes ends its own session with its reason.
+  service_->OnClose(back, "going away");
+  for (int i = 0; i < 100 && Query("SELECT COUNT(*) FROM sessions WHERE ended_at IS NULL") != "0"; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  EXPECT_EQ(Query("SELECT end_reason FROM sessions WHERE id = 2"), "going away");
 }
 
 }  // namespace

@@ -1,0 +1,31 @@
+// A Store runs jobs against the service's database, in the order submitted,
+// each one all or nothing: Submit queues a job and calls `done` once it has
+// committed (or failed); Run submits and waits. StoreWriter is the real one
+// (one SQLite writer thread, group commit); tests wrap it to inject failures.
+// Implementations are thread-safe.
+#ifndef GDA_SERVER_STORE_STORE_H_
+#define GDA_SERVER_STORE_STORE_H_
+
+#include <functional>
+
+#include "agent/util/status.h"
+#include "server/store/database.h"
+
+namespace gda::store {
+
+class Store {
+ public:
+  using Job = std::function<Status(Database&)>;
+  // Called with the job's status (or the commit's, when the commit fails),
+  // on the store's thread: keep it short, post work elsewhere.
+  using Done = std::function<void(const Status&)>;
+
+  virtual ~Store() = default;
+  virtual void Submit(Job job, Done done) = 0;
+  // Submits and waits; for callers off the I/O threads (CLI, worker pool).
+  virtual Status Run(Job job) = 0;
+};
+
+}  // namespace gda::store
+
+#endif  // GDA_SERVER_STORE_STORE_H_
