@@ -10,6 +10,7 @@ packages=(
   build-essential cmake ninja-build ccache pkg-config git curl ca-certificates
   clang                                  # libFuzzer targets
   libboost-dev libboost-system-dev       # Beast and Asio (header-only)
+  libboost-math-dev                      # Student's t for the report's Welch tests (header-only use)
   nlohmann-json3-dev libsqlite3-dev sqlite3 libeigen3-dev
   libssl-dev                             # libcrypto: HMAC-SHA256, random bytes, content ids
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libopencv-ml-dev

@@ -48,10 +48,11 @@ std::string Percent(double x) {
 std::string TallyLine(const std::string& name, const Tally& t, bool command) {
   auto rate = [&](int k) { return t.n ? static_cast<double>(k) / t.n : 0.0; };
   char buf[256];
-  std::snprintf(buf, sizeof buf, "%-10s n=%-5d exact=%s %s%s coverage=%s  role P=%.3f R=%.3f F1=%.3f", name.c_str(),
-                t.n, Percent(rate(t.exact)).c_str(), command ? "belief_exact=" : "",
+  std::snprintf(buf, sizeof buf, "%-10s n=%-5d exact=%s %s%s coverage=%s no_parse=%s  role P=%.3f R=%.3f F1=%.3f",
+                name.c_str(), t.n, Percent(rate(t.exact)).c_str(), command ? "belief_exact=" : "",
                 command ? (Percent(rate(t.belief_exact)) + " action=" + Percent(rate(t.action_right))).c_str() : "",
-                Percent(rate(t.parsed)).c_str(), t.roles.Precision(), t.roles.Recall(), t.roles.F1());
+                Percent(rate(t.parsed)).c_str(), Percent(t.n ? 1.0 - rate(t.parsed) : 0.0).c_str(), t.roles.Precision(),
+                t.roles.Recall(), t.roles.F1());
   return buf;
 }
 
@@ -176,9 +177,11 @@ double RoleCounts::F1() const {
 }
 
 void RoleCounts::Add(const TaskValues& truth, const TaskValues& predicted) {
-  gold += static_cast<int>(truth.size());
-  this->predicted += static_cast<int>(predicted.size());
+  // The action is scored apart (action_right); a walk(x) guess must not earn a role for "walk".
+  gold += static_cast<int>(truth.size() - truth.count(Role::kAction));
+  this->predicted += static_cast<int>(predicted.size() - predicted.count(Role::kAction));
   for (const auto& [role, value] : predicted) {
+    if (role == Role::kAction) continue;
     auto it = truth.find(role);
     if (it != truth.end() && it->second == value) ++correct;
   }
@@ -189,6 +192,7 @@ nlohmann::json Tally::ToJson(bool command) const {
   nlohmann::json j = {{"n", n},
                       {"exact", rate(exact)},
                       {"coverage", rate(parsed)},
+                      {"no_parse", n ? 1.0 - rate(parsed) : 0.0},
                       {"role_precision", roles.Precision()},
                       {"role_recall", roles.Recall()},
                       {"role_f1", roles.F1()}};
@@ -201,10 +205,7 @@ nlohmann::json Tally::ToJson(bool command) const {
 
 void CommandEvaluation::AddCommand(const TaskValues& task, const TaskValues& top, const TaskValues& belief,
                                    bool parsed) {
-  bool belief_right = std::all_of(task.begin(), task.end(), [&](const auto& rv) {
-    auto it = belief.find(rv.first);
-    return it != belief.end() && it->second == rv.second;
-  });
+  const bool belief_right = belief == task;  // every role of the task and no other
   for (const std::string& group : {task.at(Role::kAction), std::string("all")}) {
     Tally& t = commands_[group];
     ++t.n;

@@ -54,6 +54,7 @@ std::string TopAnswer(const Understanding& u, Role role, const semantics::Ontolo
 // out where it is ∅ or tied: what the first turn's belief would name.
 TaskValues BeliefArgmax(const Understanding& u);
 
+// Role counts leave the action out: it is scored as Tally::action_right.
 struct RoleCounts {
   int gold = 0;       // roles the truth fills
   int predicted = 0;  // roles the prediction fills
@@ -68,7 +69,7 @@ struct Tally {  // one group of items (an action type, a role, or all)
   int n = 0;
   int parsed = 0;        // any grounded reading
   int exact = 0;         // every role of the truth predicted and nothing else
-  int belief_exact = 0;  // BeliefArgmax names exactly the truth's roles
+  int belief_exact = 0;  // BeliefArgmax names exactly the truth's roles (none missing, none extra)
   int action_right = 0;  // commands only: the top action's type is the task's
   RoleCounts roles;
   nlohmann::json ToJson(bool command) const;  // belief_exact and action for commands

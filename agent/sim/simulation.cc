@@ -5,6 +5,7 @@
 
 #include "agent/dialog/task_dialog.h"
 #include "agent/sim/simulated_worker.h"
+#include "agent/util/proportion.h"
 #include "agent/util/strings.h"
 
 namespace gda::sim {
@@ -17,7 +18,8 @@ SimulationReport Simulate(const dialog::AgentModel& model, const std::vector<Stu
     DialogOutcome outcome;
     outcome.type = TaskType(command.task);
     dialog::TaskDialog dialog(&model, {options.nearby, options.seed + i, {}});
-    SimulatedWorker worker(&model.world(), command);
+    SimulatedWorker worker(&model.world(), command, options.worker_model,
+                           (options.seed + i) * 0x9E3779B97F4A7C15ULL);
     worker.set_wrong_noes(options.wrong_noes);
     dialog::DialogOutput out = dialog.Open();
     outcome.transcript = "task: " + command.task.ToString() + "\n";
@@ -61,11 +63,13 @@ SimulationReport Simulate(const dialog::AgentModel& model, const std::vector<Stu
 nlohmann::json SimulationReport::Summary() const {
   nlohmann::json out = nlohmann::json::object();
   for (const std::string type : {"walking", "delivery", "relocation", "all"}) {
-    int n = 0, ok = 0;
+    int n = 0, ok = 0, abandoned = 0, acted = 0;
     double clar = 0, perc = 0, turns = 0;
     for (const DialogOutcome& d : dialogs) {
       if (type != "all" && d.type != type) continue;
       ++n;
+      abandoned += d.gave_up;
+      acted += !d.performed.empty();
       perc += d.perception_questions;
       turns += d.turns;
       if (d.success) {
@@ -74,7 +78,13 @@ nlohmann::json SimulationReport::Summary() const {
       }
     }
     if (n == 0) continue;
+    auto [low, high] = WilsonInterval(ok, acted);
     out[type] = {{"dialogs", n},
+                 {"acted", acted},
+                 {"abandoned", abandoned},
+                 {"success", acted ? static_cast<double>(ok) / acted : 0.0},
+                 {"success_low", low},
+                 {"success_high", high},
                  {"success_rate", static_cast<double>(ok) / n},
                  {"clarification_questions", ok ? clar / ok : 0.0},
                  {"perception_questions", perc / n},
@@ -84,14 +94,17 @@ nlohmann::json SimulationReport::Summary() const {
 }
 
 std::string SimulationReport::Table() const {
-  std::string out = "type        dialogs  success  clarification(successful)  perception  turns\n";
+  std::string out =
+      "type        dialogs  abandoned  success  95% interval     of all  clarification(successful)  perception  turns\n";
   nlohmann::json s = Summary();
   for (const std::string type : {"walking", "delivery", "relocation", "all"}) {
     if (!s.contains(type)) continue;
     const auto& r = s[type];
     char line[160];
-    std::snprintf(line, sizeof line, "%-11s %7d  %7.3f  %25.2f  %10.2f  %5.2f\n", type.c_str(), r["dialogs"].get<int>(),
-                  r["success_rate"].get<double>(), r["clarification_questions"].get<double>(),
+    std::snprintf(line, sizeof line, "%-11s %7d  %9d  %7.3f  [%5.3f, %5.3f]  %6.3f  %25.2f  %10.2f  %5.2f\n",
+                  type.c_str(), r["dialogs"].get<int>(), r["abandoned"].get<int>(), r["success"].get<double>(),
+                  r["success_low"].get<double>(), r["success_high"].get<double>(), r["success_rate"].get<double>(),
+                  r["clarification_questions"].get<double>(),
                   r["perception_questions"].get<double>(), r["turns"].get<double>());
     out += line;
   }

@@ -1,7 +1,7 @@
 // A Simulation runs whole dialogs between an agent and simulated workers, one
 // per study command, and tallies the paper's Table II figures per task type:
 // success rate, clarification questions in successful dialogs, perception
-// questions and turns. Deterministic for a seed.
+// questions and turns, with 95 % intervals on success. Deterministic for a seed.
 #ifndef GDA_AGENT_SIM_SIMULATION_H_
 #define GDA_AGENT_SIM_SIMULATION_H_
 
@@ -12,6 +12,7 @@
 
 #include "agent/dialog/agent_model.h"
 #include "agent/sim/study_command.h"
+#include "agent/sim/worker_model.h"
 
 namespace gda::sim {
 
@@ -29,8 +30,10 @@ struct DialogOutcome {
 
 struct SimulationReport {
   std::vector<DialogOutcome> dialogs;
-  // Per task type and "all": dialogs, success_rate, clarification_questions (mean over
-  // successful dialogs), perception_questions (mean), turns (mean).
+  // Per task type and "all": dialogs, acted (ended with an action), abandoned (the worker
+  // quit), success (among acted dialogs, as `gda report` counts) with its 95 % Wilson
+  // interval success_low/success_high, success_rate (of all dialogs), clarification_questions
+  // (mean over successful dialogs), perception_questions (mean), turns (mean).
   nlohmann::json Summary() const;
   std::string Table() const;  // human-readable lines
 };
@@ -38,6 +41,7 @@ struct SimulationReport {
 struct SimulationOptions {
   std::vector<int> nearby = {10, 3, 27, 7, 18, 2, 20, 17};  // fold0's training objects
   uint64_t seed = 1;
+  const WorkerModel* worker_model = nullptr;  // nullptr: the truthful oracle; borrowed
   int wrong_noes = 0;  // per dialog, confirmations of a right value the worker first answers "no"
 };
 

@@ -7,7 +7,7 @@ add_executable(gda main.cc commands.cc agent_flags.cc ${GDA_COMMAND_SOURCES})
 set_target_properties(gda PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_link_libraries(gda PRIVATE gda_cli_flags gda_world gda_store_learning gda_store gda_http)
 # Libraries of the agent join as they appear (parser, grounding, perception, dialog, ...).
-foreach(lib gda_semantics gda_parser gda_grounding gda_perception gda_dialog gda_learning gda_sim gda_hit)
+foreach(lib gda_semantics gda_parser gda_grounding gda_perception gda_dialog gda_learning gda_sim gda_hit gda_report)
   if(TARGET ${lib})
     target_link_libraries(gda PRIVATE ${lib})
   endif()

@@ -16,8 +16,11 @@ std::vector<std::unique_ptr<Command>> AllCommands() {
   GDA_REGISTER(SnapshotCommand);
   GDA_REGISTER(ChatCommand);
   GDA_REGISTER(SimulateCommand);
+  GDA_REGISTER(CalibrateWorkersCommand);
   GDA_REGISTER(PhaseCommand);
   GDA_REGISTER(ExportCommand);
+  GDA_REGISTER(ReportCommand);
+  GDA_REGISTER(ApproveCommand);
   GDA_REGISTER(ImportStudyCommand);
   GDA_REGISTER(EvalPerceptionCommand);
   GDA_REGISTER(EvalParserCommand);

@@ -2,7 +2,9 @@
 // files that pandas and the sqlite3 shell read: assignments, dialogs (one per
 // task, with the task, what the agent did, the init phase's command and
 // rephrasing), turns (input, output, the agent's record, timestamps), concept
-// labels, synonymy answers and surveys. JSON columns stay JSON text in CSV.
+// labels, synonymy answers and surveys (Likert 1..7 as the worker saw them;
+// stored 0..6). Dialogs carry a success column and the worker's turn count,
+// turns the plain text typed and said. JSON columns stay JSON text in CSV.
 // Pilot-mode rows are left out unless --include-pilot.
 #include <filesystem>
 #include <fstream>
@@ -27,12 +29,23 @@ const Table kTables[] = {
     {"assignments",
      "SELECT a.id, a.assignment_id, a.hit_id, a.worker_id, a.phase, a.mode, a.condition, a.snapshot_id, a.stage, "
      "a.completion_code, a.created_at, a.submitted_at FROM assignments a WHERE (?1 IS NULL OR a.phase = ?1) AND (?2 = 1 OR a.mode <> 'pilot') ORDER BY a.id"},
+    // success: 1 the agent performed the drawn task (every role equal, none extra), 0 it
+    // performed another, NULL it performed none. worker_turns: inputs (the opening is no turn).
     {"dialogs",
      "SELECT d.id, a.assignment_id, a.worker_id, a.phase, a.condition, d.position, d.task_type, d.task, d.status, "
-     "d.turns, d.chosen, d.command, d.rephrasing, d.started_at, d.ended_at FROM dialogs d JOIN assignments a ON "
+     "(SELECT COUNT(*) FROM turns t WHERE t.dialog = d.id AND t.turn > 0) AS worker_turns, d.chosen, "
+     "CASE WHEN d.chosen IS NULL THEN NULL WHEN (SELECT COUNT(*) FROM json_each(d.task) WHERE value IS NOT NULL) = "
+     "(SELECT COUNT(*) FROM json_each(d.chosen) WHERE value IS NOT NULL) AND NOT EXISTS (SELECT 1 FROM "
+     "json_each(d.task) k WHERE k.value IS NOT NULL AND json_extract(d.chosen, '$.' || k.key) IS NOT k.value) THEN 1 "
+     "ELSE 0 END AS success, d.command, d.rephrasing, d.started_at, d.ended_at FROM dialogs d JOIN assignments a ON "
      "a.id = d.assignment WHERE (?1 IS NULL OR a.phase = ?1) AND (?2 = 1 OR a.mode <> 'pilot') ORDER BY d.id"},
+    // worker_text / agent_text: what was typed or done and what the agent said, as plain text.
     {"turns",
-     "SELECT t.id, t.dialog, a.assignment_id, d.task_type, t.turn, t.input, t.output, t.record, t.received_at, "
+     "SELECT t.id, t.dialog, a.assignment_id, d.task_type, t.turn, CASE json_extract(t.input, '$.kind') WHEN 'text' "
+     "THEN json_extract(t.input, '$.text') WHEN 'yes' THEN 'yes' WHEN 'no' THEN 'no' WHEN 'none' THEN 'none of them' "
+     "WHEN 'object' THEN 'object ' || json_extract(t.input, '$.oidx') WHEN 'choice' THEN 'choice ' || "
+     "json_extract(t.input, '$.choice') END AS worker_text, json_extract(t.output, '$.text') AS agent_text, t.input, "
+     "t.output, t.record, t.received_at, "
      "t.replied_at, t.agent_ms FROM turns t JOIN dialogs d ON d.id = t.dialog JOIN assignments a ON a.id = "
      "d.assignment WHERE (?1 IS NULL OR a.phase = ?1) AND (?2 = 1 OR a.mode <> 'pilot') ORDER BY t.dialog, t.turn"},
     {"concept_labels",
@@ -44,8 +57,11 @@ const Table kTables[] = {
      "turns t ON t.id = s.turn JOIN dialogs d ON d.id = t.dialog JOIN assignments a ON a.id = d.assignment WHERE (?1 "
      "IS NULL OR a.phase = ?1) AND (?2 = 1 OR a.mode <> 'pilot') ORDER BY s.id"},
     {"surveys",
-     "SELECT a.assignment_id, a.worker_id, a.phase, a.condition, s.tasks_easy, s.understood, s.frustrated, "
-     "s.object_qs, s.use_navigation, s.use_delivery, s.use_relocation, s.comment, s.submitted_at FROM surveys s JOIN "
+     // Likert answers on the 1..7 scale the worker saw (the store keeps 0..6, as the original files).
+     "SELECT a.assignment_id, a.worker_id, a.phase, a.condition, s.tasks_easy + 1 AS tasks_easy, s.understood + 1 AS "
+     "understood, s.frustrated + 1 AS frustrated, s.object_qs + 1 AS object_qs, s.use_navigation + 1 AS "
+     "use_navigation, s.use_delivery + 1 AS use_delivery, s.use_relocation + 1 AS use_relocation, s.comment, "
+     "s.submitted_at FROM surveys s JOIN "
      "assignments a ON a.id = s.assignment WHERE (?1 IS NULL OR a.phase = ?1) AND (?2 = 1 OR a.mode <> 'pilot') ORDER BY a.id"},
 };
 

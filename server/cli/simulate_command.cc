@@ -1,5 +1,7 @@
 // `gda simulate`: whole dialogs between the agent and simulated workers, one
-// per line of a commands file; prints the paper's Table II figures.
+// per line of a commands file; prints the paper's Table II figures with 95 %
+// intervals on success. The workers err and quit as the calibrated model under
+// data/workers/ says real ones did, or never (`--worker-model oracle`).
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
@@ -32,7 +34,8 @@ class SimulateCommand : public Command {
  public:
   std::string Name() const override { return "simulate"; }
   std::string Synopsis() const override {
-    return "gda simulate --commands FILE [--workers N] [--seed S] [--model DIR] [--nearby LIST]";
+    return "gda simulate --commands FILE [--worker-model FILE|oracle] [--workers N] [--seed S] [--model DIR] "
+           "[--nearby LIST] [--transcripts FILE] [--json]";
   }
   std::string Summary() const override { return "run dialogs with simulated workers, print success and question counts"; }
   void DefineFlags(FlagSet& flags) override {
@@ -42,6 +45,9 @@ class SimulateCommand : public Command {
     flags.Add("nearby", &nearby_, "objects near the worker, asked about in concept questions (comma-separated)");
     flags.Add("json", &json_, "print only the final JSON line");
     flags.Add("transcripts", &transcripts_, "write every dialog's transcript to this file");
+    flags.Add("worker-model", &worker_model_,
+              "how the simulated workers answer: a gda calibrate-workers file, or oracle (truthful, never quits); "
+              "default WORLD_DIR/workers/calibrated.json");
     agent_.Define(flags);
   }
   int Run() override {
@@ -62,16 +68,30 @@ class SimulateCommand : public Command {
         sample.push_back((*commands)[std::uniform_int_distribution<size_t>(0, commands->size() - 1)(rng)]);
       *commands = std::move(sample);
     }
+    std::optional<sim::WorkerModel> workers;
+    if (worker_model_ != "oracle") {
+      const std::string path =
+          worker_model_.empty() ? agent_.world.paths.data_dir + "/workers/calibrated.json" : worker_model_;
+      auto loaded = sim::WorkerModel::Load(path);
+      if (!loaded.ok()) {
+        std::cerr << "gda simulate: " << loaded.status().message() << "\n";
+        return 1;
+      }
+      workers = std::move(*loaded);
+      spdlog::info("simulated workers from {} ({} dialogs of {})", path, workers->dialogs, Join(workers->phases, ","));
+    }
     auto model = agent_.Load();
     if (!model.ok()) return 1;
     auto start = std::chrono::steady_clock::now();
-    sim::SimulationReport report = sim::Simulate(**model, *commands, {*nearby, static_cast<uint64_t>(seed_)});
+    sim::SimulationReport report =
+        sim::Simulate(**model, *commands, {*nearby, static_cast<uint64_t>(seed_), workers ? &*workers : nullptr});
     double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     spdlog::info("{} dialogs in {:.2f} s", report.dialogs.size(), seconds);
     if (!transcripts_.empty()) {
       std::ofstream out(transcripts_);
       for (const sim::DialogOutcome& d : report.dialogs)
-        out << d.transcript << "outcome: " << (d.success ? "success" : "failure") << " (" << d.performed << ")\n\n";
+        out << d.transcript << "outcome: " << (d.success ? "success" : d.gave_up ? "abandoned" : "failure") << " ("
+            << d.performed << ")\n\n";
     }
     if (!json_) std::cout << report.Table();
     std::cout << report.Summary().dump() << "\n";
@@ -85,6 +105,7 @@ class SimulateCommand : public Command {
   std::string nearby_ = "10,3,27,7,18,2,20,17";
   bool json_ = false;
   std::string transcripts_;
+  std::string worker_model_;
   AgentFlags agent_;
 };
 

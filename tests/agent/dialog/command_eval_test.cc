@@ -93,6 +93,23 @@ TEST(BeliefArgmax, UnknownIsNotAValue) {
   EXPECT_EQ(BeliefArgmax(u), (TaskValues{{Role::kAction, "walk"}, {Role::kGoal, "3416"}}));
 }
 
+TEST(CommandEvaluation, ARightActionWithAWrongGoalEarnsNoRole) {
+  CommandEvaluation e;
+  TaskValues walk{{Role::kAction, "walk"}, {Role::kGoal, "3422"}};
+  e.AddCommand(walk, {{Role::kAction, "walk"}, {Role::kGoal, "3414"}}, {}, true);
+  EXPECT_EQ(e.Commands("all").roles.correct, 0);
+  EXPECT_DOUBLE_EQ(e.Commands("all").roles.F1(), 0.0);
+  EXPECT_EQ(e.Commands("all").action_right, 1);
+}
+
+TEST(CommandEvaluation, BeliefWithAnExtraRoleIsNotExact) {
+  CommandEvaluation e;
+  TaskValues walk{{Role::kAction, "walk"}, {Role::kGoal, "3422"}};
+  e.AddCommand(walk, {}, {{Role::kAction, "walk"}, {Role::kGoal, "3422"}, {Role::kPatient, "oidx_6"}}, false);
+  e.AddCommand(walk, {}, walk, false);
+  EXPECT_EQ(e.Commands("all").belief_exact, 1);
+}
+
 TEST(CommandEvaluation, CountsByHand) {
   CommandEvaluation e;
   TaskValues walk{{Role::kAction, "walk"}, {Role::kGoal, "3422"}};
@@ -106,12 +123,14 @@ TEST(CommandEvaluation, CountsByHand) {
   EXPECT_EQ(all.exact, 1);
   EXPECT_EQ(all.belief_exact, 1);
   EXPECT_EQ(all.parsed, 3);
-  EXPECT_EQ(all.roles.gold, 10);
-  EXPECT_EQ(all.roles.predicted, 6);
-  EXPECT_EQ(all.roles.correct, 3);
-  EXPECT_DOUBLE_EQ(all.roles.Precision(), 0.5);
-  EXPECT_DOUBLE_EQ(all.roles.Recall(), 0.3);
-  EXPECT_DOUBLE_EQ(all.roles.F1(), 2 * 0.5 * 0.3 / 0.8);
+  // Roles without the action: gold 1 + 1 + 2 + 2, predicted one goal in each of the three parsed.
+  EXPECT_EQ(all.roles.gold, 6);
+  EXPECT_EQ(all.roles.predicted, 3);
+  EXPECT_EQ(all.roles.correct, 1);
+  EXPECT_DOUBLE_EQ(all.roles.Precision(), 1.0 / 3);
+  EXPECT_DOUBLE_EQ(all.roles.Recall(), 1.0 / 6);
+  EXPECT_DOUBLE_EQ(all.roles.F1(), 2 * (1.0 / 3) * (1.0 / 6) / (1.0 / 3 + 1.0 / 6));
+  EXPECT_EQ(all.action_right, 2);
   EXPECT_EQ(e.Commands("walk").n, 2);
   EXPECT_EQ(e.Commands("walk").exact, 1);
   EXPECT_EQ(e.Commands("bring").roles.correct, 0);
@@ -127,7 +146,8 @@ TEST(CommandEvaluation, CountsByHand) {
 
   nlohmann::json j = e.ToJson();
   EXPECT_DOUBLE_EQ(j["commands"]["all"]["exact"].get<double>(), 0.25);
-  EXPECT_DOUBLE_EQ(j["commands"]["walk"]["role_f1"].get<double>(), 0.75);
+  EXPECT_DOUBLE_EQ(j["commands"]["walk"]["role_f1"].get<double>(), 0.5);  // the goal right once of twice
+  EXPECT_DOUBLE_EQ(j["commands"]["all"]["no_parse"].get<double>(), 0.25);
   EXPECT_TRUE(j["answers"].contains("patient"));
 }
 

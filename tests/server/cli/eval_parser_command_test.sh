@@ -20,11 +20,13 @@ tail -n 1 <<<"$out" >"$tmp/initial.json"
 # walter 's office and the lab by the kitchen are exact; the office is
 # ambiguous (walk only); the yellow can ties without labels (bring, peggy);
 # the move keeps its source and goal but not the unknown "jar"; "qzx vvk"
-# does not parse.
+# does not parse. Roles leave the action out (it is "action"): walk's goals 2 of
+# 4, bring's recipient 1 of 2, move's source and goal 2 of 3 (F1 0.8).
 cmake -DJSON_FILE="$tmp/initial.json" -DCHECKS="\
 commands.all.n=6:6;commands.all.exact=0.333:0.334;commands.all.coverage=0.833:0.834;commands.all.action=0.833:0.834;\
-commands.walk.exact=0.5:0.5;commands.walk.role_precision=1:1;commands.walk.role_recall=0.625:0.625;\
-commands.bring.exact=0:0;commands.bring.role_recall=0.666:0.667;commands.move.role_f1=0.857:0.858;\
+commands.all.no_parse=0.166:0.167;commands.walk.exact=0.5:0.5;commands.walk.role_precision=1:1;\
+commands.walk.role_recall=0.5:0.5;commands.bring.exact=0:0;commands.bring.role_recall=0.5:0.5;\
+commands.move.role_f1=0.8:0.8;commands.walk.belief_exact=0.5:0.5;\
 answers.all.n=6:6;answers.recipient.exact=1:1;answers.patient.exact=0:0;answers.goal.exact=0.333:0.334;\
 latency_ms.n=6:6;latency_ms.p99=0:1000" -P "$here/check_json.cmake"
 

@@ -1,0 +1,3 @@
+add_executable(gda_report_tests report_figures_test.cc)
+target_link_libraries(gda_report_tests PRIVATE gda_report GTest::gtest_main)
+gtest_discover_tests(gda_report_tests PROPERTIES LABELS unit)
