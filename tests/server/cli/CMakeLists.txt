@@ -15,3 +15,5 @@ add_test(NAME cli.import_study COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/import_study_
 set_tests_properties(cli.import_study PROPERTIES LABELS db TIMEOUT 60)
 add_test(NAME cli.retrain COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/retrain_command_test.sh $<TARGET_FILE:gda>)
 set_tests_properties(cli.retrain PROPERTIES LABELS db TIMEOUT 120)
+add_test(NAME cli.report COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report_command_test.sh $<TARGET_FILE:gda>)
+set_tests_properties(cli.report PROPERTIES LABELS db TIMEOUT 120)
