@@ -288,7 +288,8 @@ function renderSurvey() {
   const items = state.survey_items.map((item) => {
     const points = [1, 2, 3, 4, 5, 6, 7].map((v) => el('label', {}, el('input', { type: 'radio', name: item, value: String(v), required: '' }), ' ' + v));
     return el('fieldset', { class: 'item' }, el('legend', { text: SURVEY_TEXT[item] || item }),
-      el('div', { class: 'scale' }, el('span', { class: 'end', text: 'strongly disagree' }), ...points, el('span', { class: 'end', text: 'strongly agree' })));
+      el('div', { class: 'scale' }, ...points),
+      el('div', { class: 'ends' }, el('span', { class: 'end', text: '1 = strongly disagree' }), el('span', { class: 'end', text: '7 = strongly agree' })));
   });
   $('likert').replaceChildren(...items);
 }

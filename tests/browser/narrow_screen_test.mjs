@@ -188,7 +188,7 @@ async function hit(width, n) {
   await fits('survey');
   const radios = await page.evaluate(() => [...document.querySelectorAll('#likert input')].map((i) => i.getBoundingClientRect().right));
   for (const r of radios) assert.ok(r <= width, `${width} px: a survey button ends at ${r}`);
-  assert.match(await page.textContent('#likert'), /strongly disagree.*strongly agree/);
+  assert.match(await page.textContent("#likert"), /1 = strongly disagree.*7 = strongly agree/);
   await shot('survey');
   for (const item of state.survey_items) await page.check(`input[name="${item}"][value="5"]`);
   await page.click('#survey-form button');
