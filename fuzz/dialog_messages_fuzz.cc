@@ -30,6 +30,14 @@ const gda::dialog::DialogAgent& Agent() {
 
 }  // namespace
 
+// The Initial agent trains its parser on the seed pairs once (seconds under
+// ASan): done here, before fuzzing starts, so that it does not count against
+// the first input's -timeout.
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  Agent();
+  return 0;
+}
+
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (size > 4096) return 0;  // the server refuses bigger messages long before this
   const gda::dialog::DialogAgent& agent = Agent();
