@@ -34,13 +34,16 @@ class SimulateCommand : public Command {
  public:
   std::string Name() const override { return "simulate"; }
   std::string Synopsis() const override {
-    return "gda simulate --commands FILE [--worker-model FILE|oracle] [--workers N] [--seed S] [--model DIR] "
-           "[--nearby LIST] [--transcripts FILE] [--json]";
+    return "gda simulate --commands FILE [--worker-model FILE|oracle] [--workers N] [--repeats R] [--seed S] "
+           "[--model DIR] [--nearby LIST] [--transcripts FILE] [--json]";
   }
   std::string Summary() const override { return "run dialogs with simulated workers, print success and question counts"; }
   void DefineFlags(FlagSet& flags) override {
     flags.Add("commands", &commands_, "study commands (.jsonl, the format of commands-train.jsonl)");
     flags.Add("workers", &workers_, "sample this many lines with the seed (0: every line, in order)");
+    flags.Add("repeats", &repeats_,
+              "run the (sampled) commands this many times, each dialog with its own seed: calibrated workers "
+              "err at random, so one pass is a noisy figure");
     flags.Add("seed", &seed_, "seeds the sample and every dialog");
     flags.Add("nearby", &nearby_, "objects near the worker, asked about in concept questions (comma-separated)");
     flags.Add("json", &json_, "print only the final JSON line");
@@ -67,6 +70,15 @@ class SimulateCommand : public Command {
       for (int i = 0; i < workers_; ++i)
         sample.push_back((*commands)[std::uniform_int_distribution<size_t>(0, commands->size() - 1)(rng)]);
       *commands = std::move(sample);
+    }
+    if (repeats_ < 1) {
+      std::cerr << "gda simulate: --repeats must be at least 1\n";
+      return 2;
+    }
+    if (repeats_ > 1) {
+      std::vector<sim::StudyCommand> repeated;
+      for (int r = 0; r < repeats_; ++r) repeated.insert(repeated.end(), commands->begin(), commands->end());
+      *commands = std::move(repeated);
     }
     std::optional<sim::WorkerModel> workers;
     if (worker_model_ != "oracle") {
@@ -101,6 +113,7 @@ class SimulateCommand : public Command {
  private:
   std::string commands_;
   int workers_ = 0;
+  int repeats_ = 1;
   int seed_ = 1;
   std::string nearby_ = "10,3,27,7,18,2,20,17";
   bool json_ = false;

@@ -61,6 +61,9 @@ grep -q '"magic": "gda-worker-model"' "$tmp/workers.json" || { echo "no magic in
 "$gda" simulate --commands "$study/commands-sample.jsonl" --workers 6 --worker-model "$tmp/workers.json" \
   --world-dir "$src/data" --json 2>/dev/null | tail -n 1 >"$tmp/sim.json"
 cmake -DJSON_FILE="$tmp/sim.json" -DCHECKS="all.dialogs=6:6;all.success=0:1;all.success_low=0:1" -P "$here/check_json.cmake"
+"$gda" simulate --commands "$study/commands-sample.jsonl" --workers 3 --repeats 2 --worker-model oracle \
+  --world-dir "$src/data" --json 2>/dev/null | tail -n 1 >"$tmp/oracle.json"
+cmake -DJSON_FILE="$tmp/oracle.json" -DCHECKS="all.dialogs=6:6;all.success=1:1;all.abandoned=0:0" -P "$here/check_json.cmake"
 sed -i 's/"version": 1/"version": 99/' "$tmp/workers.json"
 if err=$("$gda" simulate --commands "$study/commands-sample.jsonl" --worker-model "$tmp/workers.json" 2>&1); then
   echo "a newer worker model was accepted"; exit 1
