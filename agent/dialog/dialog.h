@@ -23,6 +23,10 @@ struct DialogContext {
   // Keys of concept questions asked in earlier dialogs of the same session
   // (a HIT's three tasks): the agent never asks them again.
   std::vector<std::string> asked_before;
+  // Keys of concept questions the same worker was asked in their other HITs
+  // (a worker may take several): not asked again either, but the framing of
+  // concept questions is still said once in this HIT.
+  std::vector<std::string> asked_of_worker;
 };
 
 // The concept-question keys a saved dialog state has asked (for the next dialog's context).

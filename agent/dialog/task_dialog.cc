@@ -26,6 +26,7 @@ TaskDialog::TaskDialog(const AgentModel* model, DialogContext context)
   for (const world::Room& r : model_->world().office().rooms()) candidates_.rooms.push_back(r.id);
   belief_ = BeliefState(candidates_, model_->config().belief);
   asked_.insert(context_.asked_before.begin(), context_.asked_before.end());
+  asked_.insert(context_.asked_of_worker.begin(), context_.asked_of_worker.end());
   framed_before_ = std::any_of(context_.asked_before.begin(), context_.asked_before.end(),
                                [](const std::string& k) { return StartsWith(k, "concept_"); });
 }

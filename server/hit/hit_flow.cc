@@ -41,6 +41,7 @@ Status HitService::EnsureDialog(Live& live) {
     for (const store::DialogRow& earlier : live.dialogs)
       if (earlier.position < d->position)
         for (const std::string& key : dialog::ConceptQuestionsAsked(earlier.state)) context.asked_before.push_back(key);
+    context.asked_of_worker = live.asked_of_worker;
     auto started = live.agent->StartDialog(context);
     if (!started.ok()) return started.status();
     std::unique_ptr<dialog::Dialog> dlg = std::move(*started);

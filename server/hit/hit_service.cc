@@ -368,6 +368,12 @@ HandlerResult HitService::LoadLive(const ConnPtr& conn, Live& live, const Json& 
     auto dialogs = store::LoadDialogs(db, live.row.id);
     if (!dialogs.ok()) return dialogs.status();
     live.dialogs = std::move(*dialogs);
+    // The keys follow the worker: what they were asked in earlier HITs is not asked again.
+    auto others = store::DialogStatesOfWorker(db, live.row.worker_id, live.row.assignment_id);
+    if (!others.ok()) return others.status();
+    live.asked_of_worker.clear();
+    for (const nlohmann::json& state : *others)
+      for (std::string& key : dialog::ConceptQuestionsAsked(state)) live.asked_of_worker.push_back(std::move(key));
     if (live.current()) {
       auto t = store::LoadTurns(db, live.current()->id);
       if (!t.ok()) return t.status();

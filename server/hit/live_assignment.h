@@ -25,6 +25,8 @@ struct HitService::Live {
   store::AssignmentRow row;
   store::PhaseRow phase;
   std::vector<store::DialogRow> dialogs;
+  // Concept-question keys this worker was asked in their other HITs (never asked again).
+  std::vector<std::string> asked_of_worker;
   const dialog::Agent* agent = nullptr;    // null: agent not ready
   std::unique_ptr<dialog::Dialog> dialog;  // the current task's, once started or restored
   nlohmann::json transcript = nlohmann::json::array();  // current task: [{turn, input, output}]

@@ -71,6 +71,22 @@ Result<bool> WorkerHasOtherAssignment(Database& db, const std::string& worker_id
   return st->ColumnInt(0) > 0;
 }
 
+Result<std::vector<nlohmann::json>> DialogStatesOfWorker(Database& db, const std::string& worker_id,
+                                                         const std::string& assignment_id) {
+  auto st = db.Prepare(
+      "SELECT d.state FROM dialogs d JOIN assignments a ON d.assignment = a.id "
+      "WHERE a.worker_id = ? AND a.assignment_id <> ? AND d.state IS NOT NULL ORDER BY a.id, d.position");
+  if (!st.ok()) return st.status();
+  st->Bind(1, worker_id).Bind(2, assignment_id);
+  std::vector<nlohmann::json> out;
+  while (st->Step()) {
+    nlohmann::json state = ParseOrNull(st->ColumnText(0));
+    if (!state.is_null()) out.push_back(std::move(state));
+  }
+  if (!st->status().ok()) return st->status();
+  return out;
+}
+
 Status InsertAssignment(Database& db, AssignmentRow& row, std::vector<DialogRow>& dialogs) {
   auto w = db.Prepare("INSERT OR IGNORE INTO workers(id) VALUES (?)");
   if (!w.ok()) return w.status();

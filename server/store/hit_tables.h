@@ -73,6 +73,10 @@ Result<std::optional<AssignmentRow>> FindAssignment(Database& db, const std::str
 // True when `worker_id` holds an assignment other than `assignment_id`.
 Result<bool> WorkerHasOtherAssignment(Database& db, const std::string& worker_id, const std::string& assignment_id);
 // Inserts the worker (if new), the assignment and its dialogs; fills the ids.
+// The saved dialog states (SaveState()) of `worker_id`'s assignments other than
+// `assignment_id`, oldest first: what the worker was asked in other HITs.
+Result<std::vector<nlohmann::json>> DialogStatesOfWorker(Database& db, const std::string& worker_id,
+                                                         const std::string& assignment_id);
 Status InsertAssignment(Database& db, AssignmentRow& row, std::vector<DialogRow>& dialogs);
 Status SetStage(Database& db, int64_t assignment, const std::string& stage, int task_index);
 

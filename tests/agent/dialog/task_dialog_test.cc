@@ -247,6 +247,22 @@ TEST(TaskDialog, ConceptQuestionsOfEarlierDialogsAreNotAskedAgain) {
       << "asked in the first dialog:\n" << t;
 }
 
+// The keys follow the worker into their next HIT: nothing asked there is asked
+// again, but this HIT still frames its concept questions once.
+TEST(TaskDialog, ConceptQuestionsOfTheWorkersOtherHitsAreNotAskedAgain) {
+  TaskDialog first(&SeedAgent(), {kFold0, 11, {}});
+  RunScript(first, {"bring the yellow can to bob", "the yellow can", "object:2"});
+  std::vector<std::string> asked = ConceptQuestionsAsked(first.SaveState());
+  ASSERT_FALSE(asked.empty());
+  DialogContext next_hit{kFold0, 11, {}};
+  next_hit.asked_of_worker = asked;
+  TaskDialog again(&SeedAgent(), next_hit);
+  std::string t = RunScript(again, {"bring the yellow can to bob", "the yellow can", "none", "no", "no", "no"});
+  EXPECT_EQ(t.find("show me one you would use the word 'yellow'"), std::string::npos) << t;
+  EXPECT_EQ(t.find("'yellow' when describing this object? [yes_no patient=oidx_10]"), std::string::npos) << t;
+  EXPECT_NE(t.find("I'm still learning"), std::string::npos) << "a new HIT frames its questions:\n" << t;
+}
+
 TEST(TaskDialog, TurnRecordsCarryWhatLearningNeeds) {
   TaskDialog d(&SeedAgent(), {kFold0, 3, {}});
   d.Open();

@@ -83,6 +83,13 @@ TEST(HitTables, TurnStoresStateLabelsAndResumes) {
   EXPECT_EQ(st->ColumnText(0), "red");
   auto other = WorkerHasOtherAssignment(*db, "W", "B");
   EXPECT_TRUE(*other);
+  // What the worker was asked in their other HITs: assignment A's states seen from B, not from A.
+  auto from_b = DialogStatesOfWorker(*db, "W", "B");
+  ASSERT_TRUE(from_b.ok()) << from_b.status().message();
+  ASSERT_EQ(from_b->size(), 1u);
+  EXPECT_EQ((*from_b)[0]["step"], 1);
+  EXPECT_TRUE(DialogStatesOfWorker(*db, "W", "A")->empty());
+  EXPECT_TRUE(DialogStatesOfWorker(*db, "V", "B")->empty());
 }
 
 }  // namespace
