@@ -13,6 +13,7 @@
 #include "agent/parser/training_pairs.h"
 #include "agent/parser/wordnet_vectors.h"
 #include "agent/util/crypto.h"
+#include "agent/world/world_lexicon.h"
 
 namespace gda::dialog {
 namespace fs = std::filesystem;
@@ -108,6 +109,9 @@ Result<std::unique_ptr<AgentModel>> AgentModel::BuildSeed(std::shared_ptr<const 
   auto seed = parser::ParserModel::LoadSeed(m->world_->paths().data_dir);
   if (!seed.ok()) return seed.status();
   m->parser_model_ = std::move(*seed);
+  if (options.world_names)
+    GDA_RETURN_IF_ERROR(m->lexicon().LoadText(world::WorldLexiconText(m->world_->office()), "world names",
+                                              parser::EntrySource::kSeed));
   GDA_RETURN_IF_ERROR(m->Finish(options.word_vectors));
   auto pairs = parser::LoadTrainingPairs(parsing + options.pairs);
   if (!pairs.ok()) return pairs.status();

@@ -31,6 +31,10 @@ struct SeedOptions {
   std::string pairs = "parser_init_commands.txt";  // under data/parsing/
   int epochs = 10;
   bool word_vectors = true;  // load (or build and cache) the WordNet vectors for unknown words
+  // Add the world's names (people's names, nicknames, last names, picture
+  // letters, possessives without an apostrophe) to the seed lexicon. Off: the
+  // paper's Initial agent exactly (`gda snapshot seed --paper`).
+  bool world_names = true;
 
   static SeedOptions WithVectors(bool on) {
     SeedOptions o;
@@ -44,8 +48,9 @@ class AgentModel {
   static constexpr const char* kFormat = "gda-agent-snapshot";
   static constexpr int kVersion = 1;
 
-  // The Initial agent of the paper: seed lexicon, parser trained on the seed
-  // pairs, the seed perceptual predicates with no labels.
+  // The Initial agent: seed lexicon (plus the world's names unless
+  // options.world_names is off: then exactly the paper's), parser trained on
+  // the seed pairs, the seed perceptual predicates with no labels.
   static Result<std::unique_ptr<AgentModel>> BuildSeed(std::shared_ptr<const world::World> world,
                                                        const SeedOptions& options);
   // Loads a snapshot folder written by Save(); a newer format version is refused.

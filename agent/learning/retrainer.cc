@@ -37,10 +37,9 @@ bool ClosedClass(const std::string& w) {
   return w.size() < 3 || kWords.count(w) > 0;
 }
 
-// Better on the held-out commands: full task first, then action, then coverage.
+// Better on the held-out commands: ValidationFigures::Score, then coverage.
 bool Better(const ValidationFigures& a, const ValidationFigures& b) {
-  if (a.full_task != b.full_task) return a.full_task > b.full_task;
-  if (a.action != b.action) return a.action > b.action;
+  if (a.Score() != b.Score()) return a.Score() > b.Score();
   return a.parsed > b.parsed;
 }
 
@@ -240,6 +239,9 @@ Result<std::unique_ptr<dialog::AgentModel>> Retrain(const dialog::AgentModel& ba
   // The held-out model: learnt from the training workers only, scored on the rest.
   parser::ParserModel held_out;
   perception::ConceptStore held_out_concepts = base.concepts();
+  perception::ConceptModelOptions concept_options = base.concepts().options();
+  if (options.vote_target) concept_options.vote_target = *options.vote_target;
+  held_out_concepts.set_options(concept_options);
   {
     std::lock_guard<std::mutex> lock(base.parse_mutex());
     GDA_ASSIGN_OR_RETURN(held_out, base.CopyParserModel());
@@ -282,6 +284,7 @@ Result<std::unique_ptr<dialog::AgentModel>> Retrain(const dialog::AgentModel& ba
     RetrainReport all;
     parser::ParserModel final_model;
     perception::ConceptStore final_concepts = base.concepts();
+    final_concepts.set_options(concept_options);
     {
       std::lock_guard<std::mutex> lock(base.parse_mutex());
       GDA_ASSIGN_OR_RETURN(final_model, base.CopyParserModel());

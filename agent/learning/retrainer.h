@@ -14,6 +14,7 @@
 #include <functional>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -39,6 +40,9 @@ struct RetrainOptions {
   // ancestry): their votes are not counted twice; their dialogs still give
   // parser pairs.
   std::set<std::string> labels_already_learnt;
+  // When set, how the concept models turn vote counts into targets (else the
+  // base snapshot's own option); see perception::VoteTarget.
+  std::optional<perception::VoteTarget> vote_target;
   LatentSearchOptions search;
   // Content constants a lexical entry induced from workers' commands may hold
   // (InductionOptions::max_entry_constants): one word, one meaning.

@@ -36,7 +36,8 @@ double Auc(const std::vector<std::pair<double, int>>& scored) {
 
 nlohmann::json ValidationFigures::ToJson() const {
   return {{"commands", commands},         {"full_task", full_task},   {"action", action},
-          {"parsed", parsed},             {"concept_auc", concept_auc}, {"concept_predicates", concept_predicates},
+          {"parsed", parsed},             {"role_f1", role_f1},       {"score", Score()},
+          {"concept_auc", concept_auc},   {"concept_predicates", concept_predicates},
           {"full_task_by_action", full_task_by_action}};
 }
 
@@ -91,6 +92,7 @@ void ScoreCommands(const parser::Lexicon& lexicon, const parser::Weights& weight
   out->full_task = rate(all.exact);
   out->action = rate(all.action_right);
   out->parsed = rate(all.parsed);
+  out->role_f1 = all.roles.F1();
   for (const char* action : {"walk", "bring", "move"}) {
     const dialog::Tally& t = eval.Commands(action);
     out->full_task_by_action[action] = t.n ? static_cast<double>(t.exact) / t.n : 0.0;

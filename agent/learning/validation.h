@@ -25,9 +25,15 @@ struct ValidationFigures {
   double full_task = 0;  // share of first commands whose top grounded action is exactly the task
   double action = 0;     // ... whose action is right
   double parsed = 0;     // ... with any grounded reading
+  double role_f1 = 0;    // F1 of the roles (patient, recipient, source, goal) the top actions name
   std::map<std::string, double> full_task_by_action;  // walk, bring, move
   int concept_predicates = 0;  // predicates scored (both classes among the held-out labels)
   double concept_auc = 0.5;    // mean ROC-AUC over them; 0.5 when none
+  // What the rounds are chosen by: the mean of full task, action and role F1.
+  // Full task alone moves by one or two commands of ~120 between rounds (and
+  // is mostly walk: patients need the concept models), so it picks by noise;
+  // every right slot of the first turn is a question the dialog need not ask.
+  double Score() const { return (full_task + action + role_f1) / 3; }
   nlohmann::json ToJson() const;
   // True when `other` is better or equal on every figure measured in both.
   bool NoWorseThan(const ValidationFigures& other) const;

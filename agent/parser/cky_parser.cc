@@ -18,6 +18,33 @@ using semantics::kNoTerm;
 
 namespace {
 
+// True when a and b are one insertion, deletion, substitution or swap of
+// neighbours apart.
+bool OneEditApart(const std::string& a, const std::string& b) {
+  if (a == b) return false;
+  const std::string& s = a.size() <= b.size() ? a : b;  // shorter
+  const std::string& l = a.size() <= b.size() ? b : a;
+  if (l.size() - s.size() > 1) return false;
+  size_t i = 0;
+  while (i < s.size() && s[i] == l[i]) ++i;
+  if (s.size() == l.size()) {
+    if (s.compare(i + 1, std::string::npos, l, i + 1, std::string::npos) == 0) return true;  // substitution
+    return i + 1 < s.size() && s[i] == l[i + 1] && s[i + 1] == l[i] &&
+           s.compare(i + 2, std::string::npos, l, i + 2, std::string::npos) == 0;  // swap
+  }
+  return s.compare(i, std::string::npos, l, i + 1, std::string::npos) == 0;  // one letter more in l
+}
+
+// The singular stems a plural token may have: "cans" can, "boxes" box, "berries" berry.
+std::vector<std::string> SingularStems(const std::string& t) {
+  std::vector<std::string> stems;
+  if (t.size() < 4 || t.back() != 's' || t[t.size() - 2] == 's') return stems;
+  stems.push_back(t.substr(0, t.size() - 1));
+  if (t.size() > 4 && t.compare(t.size() - 2, 2, "es") == 0) stems.push_back(t.substr(0, t.size() - 2));
+  if (t.size() > 4 && t.compare(t.size() - 3, 3, "ies") == 0) stems.push_back(t.substr(0, t.size() - 3) + "y");
+  return stems;
+}
+
 bool HasDigit(const std::string& s) {
   return std::any_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
 }
@@ -152,7 +179,9 @@ class ChartBuilder {
     };
     std::vector<Lent> lent;
     size_t n = 0;
-    for (const Neighbour& nb : sim_->NearestPerSense(tok, opt_.max_neighbours)) {
+    std::vector<Neighbour> lenders = opt_.spelling ? SpellingLenders(tok) : std::vector<Neighbour>{};
+    if (lenders.empty()) lenders = sim_->NearestPerSense(tok, opt_.max_neighbours);
+    for (const Neighbour& nb : lenders) {
       if (nb.similarity < opt_.min_similarity) continue;
       const std::vector<size_t>* ids = lex_->EntriesStartingWith(nb.word);
       if (ids == nullptr) continue;
@@ -178,6 +207,25 @@ class ChartBuilder {
       }
       AddLeaf(i, i + 1, e, static_cast<int32_t>(a.id), Rule::kBorrowed, a.similarity, static_cast<int>(rivals.size()));
     }
+  }
+
+  // Seed words `tok` is a plural of (similarity 0.95) or, when no vector knows
+  // `tok`, one edit away from (0.9). See ParseOptions::spelling.
+  std::vector<Neighbour> SpellingLenders(const std::string& tok) const {
+    std::vector<Neighbour> out;
+    auto seed_word = [&](const std::string& w) {
+      const std::vector<size_t>* ids = lex_->EntriesStartingWith(w);
+      if (ids == nullptr) return false;
+      for (size_t id : *ids)
+        if (lex_->entry(id).tokens.size() == 1 && lex_->entry(id).source == EntrySource::kSeed) return true;
+      return false;
+    };
+    for (const std::string& stem : SingularStems(tok))
+      if (seed_word(stem)) out.push_back(Neighbour{stem, 0.95f, "n"});
+    if (!out.empty() || tok.size() < 4 || sim_->HasVector(tok)) return out;
+    for (const std::string& w : lex_->Words())
+      if (w.size() >= 4 && !HasDigit(w) && OneEditApart(tok, w) && seed_word(w)) out.push_back(Neighbour{w, 0.9f, ""});
+    return out;
   }
 
   bool Spend() {

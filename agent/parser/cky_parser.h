@@ -33,6 +33,12 @@ struct ParseOptions {
   // NearestPerSense) whose similarity is at least min_similarity.
   int max_neighbours = 3;
   float min_similarity = 0.65f;
+  // Unknown tokens also borrow, before any similar word, from a seed word they
+  // are a plural of ("cans", "boxes") or, when the token is no word the
+  // vectors know, one edit away from ("ofice", "loung", "walter" for
+  // "walterr"): Damerau distance 1, both at least 4 letters. Workers type
+  // fast; a misspelt word has no vector, so similarity alone never finds it.
+  bool spelling = true;
   // When set (sorted), items whose meaning mentions another constant are
   // dropped: training uses the gold form's constants to find its derivation.
   const std::vector<semantics::ConstId>* allowed_constants = nullptr;

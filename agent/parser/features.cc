@@ -1,5 +1,6 @@
 #include "agent/parser/features.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace gda::parser {
@@ -79,6 +80,8 @@ void LeafFeatures(Rule rule, uint64_t entry_key, std::string_view token, float s
 void SkipFeatures(std::string_view token, FeatureVector* out) {
   out->push_back({feature::kSkip, 1.0f});
   out->push_back({feature::SkipWordKey(StableStringHash(token)), 1.0f});
+  if (std::any_of(token.begin(), token.end(), [](char c) { return c >= '0' && c <= '9'; }))
+    out->push_back({feature::kSkipNumber, 1.0f});
 }
 
 namespace {

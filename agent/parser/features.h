@@ -45,6 +45,9 @@ inline constexpr uint64_t kSkip = 0x5c1b0001;
 inline constexpr uint64_t kBorrowPenalty = 0x5c1b0002;  // value: 1 - similarity
 inline constexpr uint64_t kConstantName = 0x5c1b0003;
 inline constexpr uint64_t kBorrowRivals = 0x5c1b0004;  // value: ln(1 + rivals)
+// Skipping a token with a digit: room numbers ("office 3420") are what the
+// worker means, never noise (prior -10; see Weights::WithPriors).
+inline constexpr uint64_t kSkipNumber = 0x5c1b0005;
 
 uint64_t Combine(uint64_t a, uint64_t b);
 uint64_t RuleKey(Rule r);

@@ -10,6 +10,7 @@ namespace gda::parser {
 Weights Weights::WithPriors() {
   Weights w;
   w.Set(feature::kSkip, -1.0f);
+  w.Set(feature::kSkipNumber, -10.0f);
   w.Set(feature::kBorrowPenalty, -4.0f);
   w.Set(feature::kBorrowRivals, -1.0f);
   w.Set(feature::RuleKey(Rule::kForwardCompose), -0.5f);

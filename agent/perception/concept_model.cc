@@ -59,6 +59,12 @@ double Logistic(double x) { return 1.0 / (1.0 + std::exp(-x)); }
 TrainingSet ConceptModel::MakeTrainingSet(const ContextCache& cache, const std::map<int, LabelVotes>& labels,
                                           VoteTarget mode) {
   TrainingSet set;
+  if (mode == VoteTarget::kSoftOrRelative) {
+    bool positive = false, negative = false;
+    for (const auto& [oidx, votes] : labels)
+      if (cache.Index(oidx) >= 0) positive |= votes.Majority() > 0, negative |= votes.Majority() < 0;
+    mode = positive && negative ? VoteTarget::kSoft : VoteTarget::kRelative;
+  }
   const bool relative = mode == VoteTarget::kRelative || mode == VoteTarget::kRelativeSoft;
   double pos = 0, all = 0;
   for (const auto& [oidx, votes] : labels)

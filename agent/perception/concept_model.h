@@ -58,6 +58,11 @@ enum class VoteTarget {
   kRelative,
   // kRelative's class, target (rate - b) / max over objects |rate - b|.
   kRelativeSoft,
+  // kSoft where the majorities hold both classes; otherwise kRelative. Most
+  // words asked about in dialog ("white", "pringles") never win a majority on
+  // any object, so kSoft leaves them untrained (confidence 0.5 everywhere) and
+  // grounding cannot use them at all.
+  kSoftOrRelative,
 };
 
 struct ConceptModelOptions {

@@ -84,6 +84,9 @@ class ConceptStore {
   static Result<ConceptStore> Load(const std::string& path, std::shared_ptr<const ContextCache> cache);
 
   const ConceptModelOptions& options() const { return options_; }
+  // New options, used from the next training of each predicate on (the
+  // retrain job sets them before it trains every labelled predicate).
+  void set_options(const ConceptModelOptions& options) { options_ = options; }
   const ContextCache& cache() const { return *cache_; }
   std::shared_ptr<const ContextCache> shared_cache() const { return cache_; }
 
@@ -104,6 +107,7 @@ std::string ToString(Classifier c);
 std::string ToString(ContextWeighting w);
 std::string ToString(Combination c);
 std::string ToString(VoteTarget v);
+Result<VoteTarget> ParseVoteTarget(const std::string& name);
 
 }  // namespace gda::perception
 

@@ -54,7 +54,7 @@ Result<ConceptModelOptions> OptionsFromJson(const json& j, int version) {
                                                   Combination::kAverageRanks});
   auto vote_target = ParseEnum(j, "vote_target", {o.vote_target, VoteTarget::kMajority, VoteTarget::kMargin,
                                                   VoteTarget::kSoft, VoteTarget::kRelative,
-                                                  VoteTarget::kRelativeSoft});
+                                                  VoteTarget::kRelativeSoft, VoteTarget::kSoftOrRelative});
   if (!classifier.ok()) return classifier.status();
   if (!kernel.ok()) return kernel.status();
   if (!weighting.ok()) return weighting.status();
@@ -105,6 +105,13 @@ std::string ToString(Combination c) {
   }
   return "average_scores";
 }
+Result<VoteTarget> ParseVoteTarget(const std::string& name) {
+  for (VoteTarget v : {VoteTarget::kMajority, VoteTarget::kMargin, VoteTarget::kSoft, VoteTarget::kRelative,
+                       VoteTarget::kRelativeSoft, VoteTarget::kSoftOrRelative})
+    if (ToString(v) == name) return v;
+  return Status::InvalidArgument("unknown vote target '" + name + "'");
+}
+
 std::string ToString(VoteTarget v) {
   switch (v) {
     case VoteTarget::kMajority: return "majority";
@@ -112,6 +119,7 @@ std::string ToString(VoteTarget v) {
     case VoteTarget::kSoft: return "soft";
     case VoteTarget::kRelative: return "relative";
     case VoteTarget::kRelativeSoft: return "relative_soft";
+    case VoteTarget::kSoftOrRelative: return "soft_or_relative";
   }
   return "majority";
 }

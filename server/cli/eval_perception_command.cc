@@ -51,12 +51,19 @@ class EvalPerceptionCommand : public Command {
                                   "objects; prints the inner score of the chosen ones and the optimism");
     flags.Add("min-train", &min_train_, "a predicate counts when training holds this many of each class");
     flags.Add("threads", &threads_, "outer folds in parallel");
+    flags.Add("vote-target", &vote_target_, "how an object's votes become its target: soft (default), "
+                                            "soft_or_relative, relative, relative_soft, margin or majority");
     flags.Add("all", &all_, "also list predicates that do not meet the class-count rule");
   }
   int Run() override {
     auto method = perception::Method::Named(method_);
     if (!method.ok()) return Fail(method.status());
     if (!contexts_.empty()) method->cache.contexts = Split(contexts_, ',');
+    if (!vote_target_.empty()) {
+      auto target = perception::ParseVoteTarget(vote_target_);
+      if (!target.ok()) return Fail(target.status());
+      method->model.vote_target = *target;
+    }
     if (!model_dir_.empty()) return RunModel();
     const bool cv_mode = !cv_folds_.empty() || cv_test_objects_ > 0;
     if (train_path_.empty() || test_path_.empty() == !cv_mode || (!cv_folds_.empty() && cv_test_objects_ > 0)) {
@@ -166,6 +173,7 @@ class EvalPerceptionCommand : public Command {
 
   WorldFlags world_;
   std::string train_path_, test_path_, model_dir_, score_path_, contexts_, method_ = "ours", cv_folds_;
+  std::string vote_target_;
   int cv_repeats_ = 10, seed_ = 2019, cv_test_objects_ = 0, min_train_ = 3, threads_ = 2;
   bool all_ = false, nested_ = false;
 };

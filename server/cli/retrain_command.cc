@@ -62,6 +62,9 @@ class RetrainCommand : public Command {
     flags.Add("assemble", &assemble_,
               "when no parse grounds to a pair's task, assemble a form for: none, answers (role answers), all");
     flags.Add("include-pilot", &include_pilot_, "learn from pilot (standalone) assignments too");
+    flags.Add("vote-target", &vote_target_, "how the concept models turn an object's vote counts into a target: "
+                                            "soft, soft_or_relative, relative, relative_soft, margin, majority "
+                                            "(default: the base snapshot's)");
     flags.Add("json", &json_, "print only the final JSON line");
     agent_.world.Define(flags);
     flags.Add("word-vectors", &agent_.word_vectors, "let unknown words borrow the entries of similar words");
@@ -104,6 +107,11 @@ class RetrainCommand : public Command {
           if (p.is_string()) learnt.insert(p.get<std::string>());
     }
     options_.labels_already_learnt = learnt;
+    if (!vote_target_.empty()) {
+      auto target = perception::ParseVoteTarget(vote_target_);
+      if (!target.ok()) return Fail(target.status().message());
+      options_.vote_target = *target;
+    }
     auto base = agent_.Load();
     if (!base.ok()) return Fail(base.status().message());
     auto shared_world = (*base)->shared_world();  // the world the base agent was loaded with
@@ -164,6 +172,7 @@ class RetrainCommand : public Command {
   std::string from_, base_, out_, what_ = "all", assemble_ = "all";
   int seed_ = 1;
   bool include_pilot_ = false, json_ = false;
+  std::string vote_target_;
   learning::RetrainOptions options_;
 };
 

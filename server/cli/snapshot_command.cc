@@ -20,6 +20,8 @@ class SnapshotCommand : public Command {
     flags.AddPositional("DIR", &dir_, "for show: the snapshot folder", /*required=*/false);
     flags.Add("out", &out_, "for seed: where to write the snapshot");
     flags.Add("epochs", &epochs_, "for seed: perceptron epochs over the seed pairs");
+    flags.Add("paper", &paper_, "for seed: the paper's Initial agent exactly (the seed lexicon only, without the "
+                                "world's names: people's nicknames, letters and last names, \"daves office\")");
     agent_.Define(flags);
   }
   int Run() override {
@@ -44,12 +46,16 @@ class SnapshotCommand : public Command {
     if (!world.ok()) return 1;
     dialog::SeedOptions seed = dialog::SeedOptions::WithVectors(agent_.word_vectors);
     seed.epochs = epochs_;
+    seed.world_names = !paper_;
     auto model = dialog::AgentModel::BuildSeed(std::make_shared<const gda::world::World>(std::move(*world)), seed);
     if (!model.ok()) {
       std::cerr << "gda snapshot seed: " << model.status().message() << "\n";
       return 1;
     }
-    auto id = (*model)->Save(out_, "Initial agent: seed lexicon, parser trained on the 44 seed pairs, no concept labels");
+    auto id = (*model)->Save(out_, paper_ ? "Initial agent (paper): seed lexicon, parser trained on the 44 seed pairs, "
+                                            "no concept labels"
+                                          : "Initial agent: seed lexicon and the world's names, parser trained on "
+                                            "the 44 seed pairs, no concept labels");
     if (!id.ok()) {
       std::cerr << "gda snapshot seed: " << id.status().message() << "\n";
       return 1;
@@ -61,6 +67,7 @@ class SnapshotCommand : public Command {
  private:
   std::string action_, dir_, out_;
   int epochs_ = 10;
+  bool paper_ = false;
   AgentFlags agent_;
 };
 

@@ -101,3 +101,26 @@ TEST(AgentModel, SnapshotWithAnOldFnvIdStillLoads) {
 
 }  // namespace
 }  // namespace gda::dialog
+
+namespace gda::dialog {
+namespace {
+
+// `gda snapshot seed --paper`: exactly the paper's seed lexicon; the default
+// Initial agent adds the world's names.
+TEST(AgentModel, ThePapersInitialAgentHasOnlyTheSeedLexicon) {
+  auto world = world::World::Load({GDA_TEST_DATA_DIR, GDA_TEST_HITS_DIR});
+  ASSERT_TRUE(world.ok()) << world.status().message();
+  SeedOptions paper;
+  paper.world_names = false;
+  paper.word_vectors = false;
+  auto m = AgentModel::BuildSeed(std::make_shared<const world::World>(std::move(*world)), paper);
+  ASSERT_TRUE(m.ok()) << m.status().message();
+  EXPECT_FALSE((*m)->lexicon().HasWord("daves"));
+  EXPECT_FALSE((*m)->lexicon().HasWord("rogue"));
+  EXPECT_TRUE(SeedAgent().lexicon().HasWord("daves"));
+  EXPECT_TRUE(SeedAgent().lexicon().HasWord("rogue"));
+  EXPECT_GT(SeedAgent().lexicon().entries().size(), (*m)->lexicon().entries().size());
+}
+
+}  // namespace
+}  // namespace gda::dialog

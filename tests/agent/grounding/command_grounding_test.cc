@@ -88,6 +88,28 @@ TEST(CommandGrounding, PeopleAndRoomsOfOtherRealCommands) {
   EXPECT_EQ(TopAnswer(a.Read("go to the lab by the kitchen", Role::kGoal), Role::kGoal, ont), "3414");
 }
 
+// What workers of the studies typed (icra2019 and v2 logs) that the paper's
+// seed lexicon cannot read: the world's names (nicknames, last names, the
+// letter on a person's picture, possessives without an apostrophe), room
+// numbers after "office", plurals and one-letter typos.
+TEST(CommandGrounding, TheWorldsNamesAndWorkersSpelling) {
+  const Agent& a = TheAgent();
+  auto walk = [](const std::string& room) { return TaskValues{{Role::kAction, "walk"}, {Role::kGoal, room}}; };
+  EXPECT_EQ(TopAction(a.Read("Go to Robert Office")), walk("3510"));
+  EXPECT_EQ(TopAction(a.Read("Travel to Robert Bob brown office.")), walk("3510"));
+  EXPECT_EQ(TopAction(a.Read("go to daves office")), walk("3420"));
+  EXPECT_EQ(TopAction(a.Read("go to dr hughes office")), walk("3402"));
+  EXPECT_EQ(TopAction(a.Read("go to office 3420")), walk("3420"));
+  EXPECT_EQ(TopAction(a.Read("walk to room 3420")), walk("3420"));
+  EXPECT_EQ(TopAction(a.Read("Go to the lounge by the kitche")), walk("3514"));
+  const semantics::Ontology& ont = a.model.lexicon().ontology();
+  EXPECT_EQ(TopAnswer(a.Read("walters ofice", Role::kGoal), Role::kGoal, ont), "3422");
+  EXPECT_EQ(TopAnswer(a.Read("mal", Role::kRecipient), Role::kRecipient, ont), "m");
+  EXPECT_EQ(TopAnswer(a.Read("B", Role::kRecipient), Role::kRecipient, ont), "b");
+  EXPECT_EQ(TopAction(a.Read("bring the cans to smalt")),
+            (TaskValues{{Role::kAction, "bring"}, {Role::kRecipient, "s"}}));  // no labels: no object picked
+}
+
 // Every reading of every fixture command (and role answer) is normalised, and
 // every B_x sums to one; nothing crashes on what workers typed.
 TEST(CommandGrounding, FixtureCommandsGroundNormalised) {
@@ -129,12 +151,12 @@ TEST(CommandGrounding, FixtureCommandsGroundNormalised) {
   EXPECT_EQ(all.n, 60);
   // Floors a little under what the Initial agent does today (see the printed
   // report), so a regression in parsing or grounding shows here.
-  // Today: 43 of 60 ground, 3 of 20 walks exact (0 deliveries and relocations:
-  // with no concept labels every object ties), action 35%, role F1 0.29, 16 of
-  // 182 answers.
-  EXPECT_GE(all.parsed, 42);
+  // Today: 44 of 60 ground, 3 of 20 walks exact (0 deliveries and relocations:
+  // with no concept labels every object ties), action 37%, role F1 0.18 (the
+  // action is not a role), 19 of 182 answers.
+  EXPECT_GE(all.parsed, 43);
   EXPECT_GE(eval.Commands("walk").exact, 3);
-  EXPECT_GE(all.roles.F1(), 0.22);
+  EXPECT_GE(all.roles.F1(), 0.16);
   EXPECT_GE(eval.Answers("all").exact, 13);
 }
 
