@@ -76,7 +76,8 @@ class ReportCommand : public Command {
     flags.Add("snapshots", &snapshots_, "snapshot folders of the chain in order, for the learning curve (repeatable)");
     flags.Add("concepts", &concepts_, "snapshot whose concept confidences rank the objects (default: the last --snapshots)");
     flags.Add("baseline", &baseline_,
-              "PHASE/CONDITION the Welch tests compare against (default: the first phase's 'initial' condition)");
+              "PHASE/CONDITION the Welch tests compare against (default: the first 'initial' condition, in phase "
+              "order, whose dialogs ended with actions)");
     flags.Add("min-agreement", &min_agreement_, "flag workers whose concept answers agree less with the majority");
     flags.Add("min-labels", &min_labels_, "... once they gave this many answers that have a majority");
     flags.Add("include-pilot", &include_pilot_, "count pilot-mode assignments too");

@@ -252,7 +252,7 @@ Status WriteReport(const ReportInputs& in, const std::string& out_dir) {
       << in.concepts_shown << " shown; concepts.csv has all).</p><table id=\"concept-table\">";
     for (const ConceptRanking& r : in.concepts) {
       const bool untrained = std::all_of(r.objects.begin(), r.objects.end(),
-                                         [](const auto& o) { return std::fabs(o.second - 0.5) < 1e-9; });
+                                         [](const auto& o) { return std::fabs(o.second - 0.5) < 1e-6; });
       h << "<tr><th class=\"l\">" << HtmlEscape(r.predicate) << "</th><td class=\"l\">"
         << (untrained ? "<span class=\"note\">no model: every object 0.50</span>" : "");
       for (size_t i = 0; i < r.objects.size(); ++i) {
@@ -278,7 +278,9 @@ Status WriteReport(const ReportInputs& in, const std::string& out_dir) {
        "agree with the other workers' majority label (ties left out). Flagged: <span id=\"flagged-count\">"
     << flagged << "</span> of " << f.workers.size()
     << " workers (see workers.csv). Photo borders: green the worker said the word applies, red not; the caption "
-       "gives the word and the majority (+, −, = tied).</p><table id=\"worker-table\"><tr><th class=\"l\">worker</th>"
+       "gives the word and the majority (+, −, = tied). Caution: a \"none of them\" answer labels every nearby "
+       "object negative, so majorities lean negative and workers who point at objects agree less; read the flag as "
+       "a reason to look, not a verdict.</p><table id=\"worker-table\"><tr><th class=\"l\">worker</th>"
        "<th class=\"l\">phases</th><th>dialogs</th><th>success</th><th>turns</th><th>labels</th><th>agreement</th>"
        "<th class=\"l\">answers</th></tr>";
   std::vector<const WorkerFigures*> order;
