@@ -103,9 +103,11 @@ Result<DialogOutput> TaskDialog::Respond(const DialogInput& input) {
       } else if (pending_.variant == 1) {
         // None of a short list: those values are wrong.
         for (const std::string& v : pending_.options) Deny(pending_.role, v);
-      } else if (!belief_.confirmed(Role::kAction) && pending_.role != Role::kAction &&
-                 pending_.known.count(Role::kAction)) {
-        // Nothing fits the role: the action it belongs to must be wrong.
+      } else if (pending_.role != Role::kAction && pending_.known.count(Role::kAction)) {
+        // Nothing fits the role: the action it belongs to must be wrong, even
+        // when the worker picked or confirmed it (a walk has no object; a
+        // worker who picked "move" by mistake would otherwise be asked for an
+        // object until the turn limit). Picked again, it comes back.
         Deny(Role::kAction, pending_.known.at(Role::kAction));
         memory_.failed_open.erase(pending_.role);
       } else {

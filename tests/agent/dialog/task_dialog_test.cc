@@ -276,3 +276,39 @@ TEST(TaskDialog, TurnRecordsCarryWhatLearningNeeds) {
 
 }  // namespace
 }  // namespace gda::dialog
+
+namespace gda::dialog {
+namespace {
+
+// Regression (a calibrated simulated worker, held-out command "walk to 3430"):
+// the worker picked "move" from the action list, then "none of these" for the
+// object again and again, and the dialog ran to the 30-turn exit. Nothing in
+// the full list fits the object: the picked action is what was wrong, and the
+// agent asks for the action again.
+TEST(TaskDialog, NoneOfTheObjectsAfterAWrongActionPickAsksTheActionAgain) {
+  TaskDialog d(&SeedAgent(), NoConceptQuestions());
+  DialogOutput out = d.Open();
+  bool picked_move = false, asked_action_again = false;
+  for (int turn = 0; turn < 24 && !out.done && !asked_action_again; ++turn) {
+    DialogInput in = Input("yes");  // not a command: the agent offers lists
+    if (out.expects == Expects::kChoice && out.question.role == "action") {
+      if (picked_move) asked_action_again = true;
+      in = Input("choice:move");
+      picked_move = true;
+    } else if (out.expects == Expects::kChoice && out.question.role == "patient") {
+      in = Input("none");
+    } else if (out.expects == Expects::kChoice && !out.options.empty()) {
+      in = Input("choice:" + out.options.front());
+    } else if (out.expects == Expects::kYesNo) {
+      in = Input("no");
+    }
+    auto next = d.Respond(in);
+    ASSERT_TRUE(next.ok()) << next.status().message();
+    out = *next;
+  }
+  EXPECT_TRUE(picked_move);
+  EXPECT_TRUE(asked_action_again) << "the object was asked for until the turn limit";
+}
+
+}  // namespace
+}  // namespace gda::dialog
