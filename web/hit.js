@@ -5,15 +5,9 @@
 'use strict';
 const $ = (id) => document.getElementById(id);
 const params = new URLSearchParams(location.search);
-const SURVEY_TEXT = {
-  tasks_easy: 'The tasks were easy to understand.',
-  understood: 'The robot understood me.',
-  frustrated: 'The robot frustrated me.',
-  object_qs: 'The robot asked reasonable questions about the objects.',
-  use_navigation: 'I would use a robot like this to help navigate a new building.',
-  use_delivery: 'I would use a robot like this to get items for myself or others.',
-  use_relocation: 'I would use a robot like this to move items from place to place.',
-};
+// The HIT's words and limits (GET /api/hit, from hits/hit_text.json): the
+// instructions, the survey's sentences and scale, the fields' maxlength.
+let hitText = null;
 const TASK_TITLES = { walking: 'Navigation', delivery: 'Delivery', relocation: 'Relocation' };
 let ws = null, state = null, world = { people: [], rooms: [] }, stopped = false, retry = 0, pending = null, lastOutput = null;
 // When the newest agent output was shown (grids are drawn once per output).
@@ -285,11 +279,16 @@ function sendSay(input, forOutput = lastOutput) {
 function renderSurvey() {
   show('survey');
   // One block per sentence, the 7 points in a row that wraps on a phone, both ends labelled.
+  const survey = hitText.survey, scale = survey.scale;
+  const textOf = Object.fromEntries(survey.items.map((i) => [i.key, i.text]));
+  const values = [];
+  for (let v = scale.min; v <= scale.max; ++v) values.push(v);
   const items = state.survey_items.map((item) => {
-    const points = [1, 2, 3, 4, 5, 6, 7].map((v) => el('label', {}, el('input', { type: 'radio', name: item, value: String(v), required: '' }), ' ' + v));
-    return el('fieldset', { class: 'item' }, el('legend', { text: SURVEY_TEXT[item] || item }),
+    const points = values.map((v) => el('label', {}, el('input', { type: 'radio', name: item, value: String(v), required: '' }), ' ' + v));
+    return el('fieldset', { class: 'item' }, el('legend', { text: textOf[item] || item }),
       el('div', { class: 'scale' }, ...points),
-      el('div', { class: 'ends' }, el('span', { class: 'end', text: '1 = strongly disagree' }), el('span', { class: 'end', text: '7 = strongly agree' })));
+      el('div', { class: 'ends' }, el('span', { class: 'end', text: `${scale.min} = ${scale.min_label}` }),
+        el('span', { class: 'end', text: `${scale.max} = ${scale.max_label}` })));
   });
   $('likert').replaceChildren(...items);
 }
@@ -357,13 +356,37 @@ $('survey-form').onsubmit = (e) => {
   send({ type: 'survey', answers, comment: $('comment').value });
 };
 
-// The directory first (names and pictures for what the chat shows), then the HIT.
+// The HIT's words into the page: instructions, survey headings, input limits.
+function applyHitText(t) {
+  hitText = t;
+  const ins = t.instructions;
+  $('instructions-title').textContent = ins.title;
+  const example = (ins.example || []).flatMap((turn) => {
+    const parts = [el('span', { class: 'who', text: turn.who }), ` ${turn.text}`];
+    if (turn.role) parts.push(' ', el('span', { class: `role role-${turn.role}`, text: turn.role_text || '' }));
+    if (turn.end) parts.push(turn.end);
+    parts.push(' ');
+    return parts;
+  });
+  $('instructions-text').replaceChildren(el('p', { text: ins.intro }),
+    el('ul', {}, ...ins.tasks.map((task) => el('li', {}, el('b', { text: task.name }), `: ${task.text}`))),
+    el('p', { text: ins.after }),
+    ...(example.length ? [el('div', { class: 'example' }, el('b', { text: 'Example' }), ': ', ...example)] : []));
+  $('survey-title').textContent = t.survey.title;
+  $('survey-intro').textContent = t.survey.intro;
+  $('comment-label').textContent = t.survey.comment_label;
+  for (const id of ['text', 'init-command', 'init-rephrasing']) $(id).maxLength = t.limits.max_input_chars;
+  $('comment').maxLength = t.limits.max_comment_chars;
+}
+// The HIT's words and the directory first (names and pictures for what the chat shows), then the HIT.
+const words = fetch('/api/hit').then((r) => r.json()).then(applyHitText)
+  .catch(() => { $('status').textContent = 'The page could not load; please reload it.'; throw new Error('no /api/hit'); });
 const directory = fetch('/api/world').then((r) => r.json()).then((w) => {
   world = w;
   $('people').replaceChildren(...w.people.map((p) => el('li', {}, el('img', { src: p.picture, alt: '' }), `${p.name}` + (p.office ? ` (office ${p.office})` : ''))));
 }).catch(() => {});
 if (params.get('assignmentId') === 'ASSIGNMENT_ID_NOT_AVAILABLE') {
-  show('instructions'); $('preview-note').hidden = false; $('begin').hidden = true;
+  words.then(() => { show('instructions'); $('preview-note').hidden = false; $('begin').hidden = true; }).catch(() => {});
 } else {
-  directory.finally(connect);
+  Promise.all([words, directory]).then(connect, () => {});
 }

@@ -37,6 +37,8 @@ class ServeCommand : public Command {
     flags.Add("agent-threads", &options_.hit.pool_threads, "threads that run agent turns, off the I/O threads");
     flags.Add("data-dir", &options_.data_dir, "where gda.sqlite3, the completion-code secret and snapshots live");
     flags.Add("web-dir", &options_.web_dir, "the HIT page (HTML, CSS, JavaScript)");
+    flags.Add("hit-text", &hit_text_, "the HIT's instructions, survey and input limits (hits/README.md); "
+              "empty: <hits-dir>/hit_text.json");
     flags.Add("migrations-dir", &options_.migrations_dir, "schema migrations NNNN_name.sql (env GDA_MIGRATIONS_DIR)");
     flags.Add("admin-token", &options_.admin_token, "bearer token of the admin API /admin/api/ (env GDA_ADMIN_TOKEN); empty: off");
     flags.Add("snapshots-dir", &snapshots_dir_, "agent snapshots, one folder per id (default DATA_DIR/snapshots)");
@@ -73,6 +75,9 @@ class ServeCommand : public Command {
     // mmapped and go back to the system when freed; glibc would otherwise raise
     // this threshold after the first free and keep a burst's memory for good.
     mallopt(M_MMAP_THRESHOLD, 128 * 1024);
+    // Before the slow loads: a broken HIT text is refused at once (HitApp loads it again).
+    options_.hit_text_path = hit_text_.empty() ? world_.paths.hits_dir + "/hit_text.json" : hit_text_;
+    if (auto text = hit::LoadHitText(options_.hit_text_path); !text.ok()) return Fail(text.status());
     auto world = world_.Load();
     if (!world.ok()) return 1;
     if (options_.admin_token.empty())
@@ -168,6 +173,7 @@ class ServeCommand : public Command {
   int max_connections_ = 0, max_connections_per_address_ = 256, ws_pending_mb_ = 64;
   bool word_vectors_ = true;
   std::string snapshots_dir_;
+  std::string hit_text_;
   WorldFlags world_;
 };
 

@@ -5,6 +5,7 @@
 #include "server/cli/command.h"
 #include "server/cli/commands.h"
 #include "server/cli/world_flags.h"
+#include "server/hit/hit_text.h"
 
 namespace gda::cli {
 
@@ -27,6 +28,13 @@ class WorldCommand : public Command {
       std::cerr << "gda world: " << p.message() << "\n";
       return 1;
     }
+    // The HIT's words and limits, as gda serve loads them.
+    auto text = hit::LoadHitText(world->paths().hits_dir + "/hit_text.json");
+    if (!text.ok()) {
+      std::cerr << "gda world: " << text.status().message() << "\n";
+      return 1;
+    }
+    s["hit_text"] = {{"max_input_chars", text->max_input_chars}, {"max_comment_chars", text->max_comment_chars}};
     s["seed_lexical_entries"] = entries;
     s["seed_pairs"] = pairs;
     if (json_) {
@@ -46,6 +54,8 @@ class WorldCommand : public Command {
       std::cout << "  " << c["name"].get<std::string>() << ": " << c["dim"] << " dims, " << c["observations"]
                 << " observations (" << c["trials_per_object"] << " trials per object)\n";
     std::cout << "seed lexicon: " << entries << " entries  seed pairs: " << pairs << "\n";
+    std::cout << "hit text: inputs up to " << text->max_input_chars << " characters, comment up to "
+              << text->max_comment_chars << "\n";
     std::cout << "predicates: " << s["predicates"] << "  annotations: " << s["annotations"] << " on "
               << s["annotated_objects"] << " objects\n"
               << "tasks:\n";

@@ -15,6 +15,11 @@ namespace gda::hit {
 
 Result<std::unique_ptr<HitApp>> HitApp::Start(HitAppOptions options, const world::World& world, AgentProvider agents) {
   std::unique_ptr<HitApp> app(new HitApp());
+  // The HIT's words and limits first: a broken file stops the start before
+  // anything is opened ("path: what").
+  auto text = LoadHitText(options.hit_text_path);
+  if (!text.ok()) return text.status();
+  options.hit.text = *text;
   std::error_code ec;
   std::filesystem::create_directories(options.data_dir, ec);
   if (ec) return Status::IoError("cannot create --data-dir " + options.data_dir + ": " + ec.message());
@@ -66,6 +71,8 @@ Result<std::unique_ptr<HitApp>> HitApp::Start(HitAppOptions options, const world
     res.headers["Cache-Control"] = "public, max-age=300";
     return res;
   });
+  const std::string hit_text = options.hit.text.page.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  server.Route("GET", "/api/hit", [hit_text](const http::HttpRequest&) { return http::HttpResponse::Json(hit_text); });
   HitApp* self = app.get();
   auto render_metrics = [self](const http::HttpRequest&) {
     std::string text = self->metrics_.Render();

@@ -1,6 +1,6 @@
 // HitApp is the whole HIT service assembled: the store (migrations applied,
 // one writer), the HTTP server with the page, pictures, thumbnails, /healthz,
-// /metrics, /api/world, the admin API and the WebSocket at /ws, every
+// /metrics, /api/world, /api/hit, the admin API and the WebSocket at /ws, every
 // response with a CSP that lets only MTurk's worker and sandbox sites frame it. `gda serve`
 // and the test server both build one; the agent comes in as an AgentProvider.
 // Start() is called once; Stop() is thread-safe.
@@ -27,6 +27,9 @@ struct HitAppOptions {
   HitOptions hit;                 // hit.secret empty: read or create <data_dir>/secret
   std::string data_dir = "var";   // holds gda.sqlite3 and secret
   std::string web_dir;            // the page
+  // The HIT's instructions, survey and input limits (hits/README.md); loaded
+  // at Start into hit.text and served at /api/hit.
+  std::string hit_text_path = DefaultHitTextPath();
   std::string migrations_dir;
   std::string admin_token;        // empty: admin API off
   // "HOST:PORT" of a second listener that serves only /metrics (no token; keep

@@ -16,6 +16,9 @@ namespace {
 
 using C = ClientErrorCode;
 
+// True when `s` has more characters than `limit` (0: no limit of its own).
+bool TooLong(const std::string& s, int limit) { return limit > 0 && CountChars(s) > static_cast<size_t>(limit); }
+
 double MsBetween(std::chrono::steady_clock::time_point t0, std::chrono::steady_clock::time_point t1) {
   return std::chrono::duration<double, std::milli>(t1 - t0).count();
 }
@@ -135,8 +138,11 @@ HandlerResult HitService::HandleSay(const ConnPtr& conn, const std::shared_ptr<L
                      std::to_string(d->turns) + "; the state message has the conversation so far"};
   auto input = dialog::InputFromJson(msg.value("input", Json()));
   if (!input.ok()) return FromStatus(input.status(), StatusSource::kInput);
-  if (input->kind == dialog::InputKind::kText && (input->text.empty() || input->text.size() > 2000))
-    return ClientError{C::kBadInput, "text must be 1 to 2000 bytes"};
+  if (input->kind == dialog::InputKind::kText && input->text.empty())
+    return ClientError{C::kBadInput, "text must not be empty"};
+  if (input->kind == dialog::InputKind::kText && TooLong(input->text, options_.text.max_input_chars))
+    return ClientError{C::kTooLarge, "text must be at most " + std::to_string(options_.text.max_input_chars) +
+                                         " characters (hits/hit_text.json)"};
   if (Status e = EnsureDialog(*live); !e.ok()) return FromStatus(e, StatusSource::kAgent);
   live->busy = true;
   dialog::Dialog* dlg = live->dialog.get();
@@ -200,9 +206,11 @@ HandlerResult HitService::HandleInitAnswer(const ConnPtr& conn, const std::share
     return it != msg.end() && it->is_string() ? it->get<std::string>() : std::string();
   };
   const std::string command = text("command"), rephrasing = text("rephrasing");
-  if (command.empty() ||
-      rephrasing.empty() || command.size() > 2000 || rephrasing.size() > 2000)
-    return ClientError{C::kBadInput, "init_answer needs \"command\" and \"rephrasing\", each 1 to 2000 bytes"};
+  if (command.empty() || rephrasing.empty())
+    return ClientError{C::kBadInput, "init_answer needs \"command\" and \"rephrasing\", neither empty"};
+  if (TooLong(command, options_.text.max_input_chars) || TooLong(rephrasing, options_.text.max_input_chars))
+    return ClientError{C::kTooLarge, "init_answer's command and rephrasing must each be at most " +
+                                         std::to_string(options_.text.max_input_chars) + " characters"};
   const int64_t id = d->id;
   Status s = store_.Run([&](store::Database& db) { return store::SaveInitAnswer(db, id, command, rephrasing); });
   if (!s.ok()) return FromStatus(s, StatusSource::kStore);
@@ -264,8 +272,9 @@ HandlerResult HitService::HandleSurvey(const ConnPtr& conn, const std::shared_pt
     survey.answers[i] = it->get<int>() - 1;  // stored 0..6 as in the original
   }
   const Json comment = msg.value("comment", Json(""));
-  if (!comment.is_string() || comment.get<std::string>().size() > 2048)
-    return ClientError{C::kBadSurvey, "comment must be a string of at most 512 characters"};
+  if (!comment.is_string() || TooLong(comment.get<std::string>(), options_.text.max_comment_chars))
+    return ClientError{C::kBadSurvey, "comment must be a string of at most " +
+                                          std::to_string(options_.text.max_comment_chars) + " characters"};
   survey.comment = comment.get<std::string>();
   // A code only for work done (work_check.h): the dialogs as stored decide.
   const int64_t id = live->row.id;

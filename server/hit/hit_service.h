@@ -20,6 +20,7 @@
 #include "agent/world/world.h"
 #include "server/hit/address_rate_limiter.h"
 #include "server/hit/client_error.h"
+#include "server/hit/hit_text.h"
 #include "server/hit/work_check.h"
 #include "server/hit/worker_pool.h"
 #include "server/http/metrics.h"
@@ -45,6 +46,7 @@ struct HitOptions {
   WorkRule work_rule;                 // which HITs earn a completion code
   double pilot_per_hour = 20;         // new pilot assignments per peer address per hour (burst: 5)
   bool allow_any_submit_host = false; // tests only: accept a turkSubmitTo other than MTurk's two hosts
+  HitText text;                       // input limits (hits/hit_text.json; HitApp loads it)
   // Seams for tests (LevelDB's Env); the defaults are the real ones.
   Clock clock = [] { return std::chrono::steady_clock::now(); };
   SeedSource seed_source = RandomSeed;

@@ -23,6 +23,10 @@ if(GDA_NODE AND EXISTS /usr/bin/chromium AND EXISTS ${PROJECT_SOURCE_DIR}/node_m
              COMMAND ${GDA_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/whole_hit_test.mjs $<TARGET_FILE:gda>
                      $<TARGET_FILE:gda_fake_serve> ${CMAKE_CURRENT_BINARY_DIR}/screenshots)
     set_tests_properties(browser.whole_hit PROPERTIES LABELS browser TIMEOUT 120)
+    add_test(NAME browser.hit_text
+             COMMAND ${GDA_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/hit_text_test.mjs $<TARGET_FILE:gda>
+                     $<TARGET_FILE:gda_fake_serve> ${CMAKE_CURRENT_BINARY_DIR}/screenshots)
+    set_tests_properties(browser.hit_text PROPERTIES LABELS browser TIMEOUT 120)
   endif()
 else()
   message(WARNING "browser tests skipped: run scripts/install-deps.sh (needs node, /usr/bin/chromium, playwright-core)")

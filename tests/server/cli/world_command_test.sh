@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# `gda world` on the built-in world prints the expected counts; a broken world fails with file:line.
+# `gda world` on the built-in world prints the expected counts; a broken world (or hits/hit_text.json)
+# fails with file:line (file: what).
 set -euo pipefail
 gda="$1"
 out=$("$gda" world)
@@ -35,4 +36,12 @@ cp "$src/data/parsing/lex_bare_nouns.txt" "$tmp/data/parsing/lex_bare_nouns.txt"
 rm "$tmp/data/ispy32/features/press-haptics.csv"
 if err=$("$gda" world --world-dir "$tmp/data" 2>&1); then echo "16 contexts were accepted"; exit 1; fi
 grep -q "press-haptics.csv: feature file missing" <<<"$err" || { echo "unclear error: $err"; exit 1; }
+
+# The HIT's words and limits (hits/hit_text.json) are checked too, naming the file.
+grep -qF "hit text: inputs up to" <<<"$out" || { echo "no hit text line in: $out"; exit 1; }
+cp -r "$src/hits" "$tmp/hits"
+chmod -R u+w "$tmp/hits"
+sed -i 's/"max_input_chars": [0-9]*/"max_input_chars": 0/' "$tmp/hits/hit_text.json"
+if err=$("$gda" world --hits-dir "$tmp/hits" 2>&1); then echo "a broken hit_text.json loaded"; exit 1; fi
+grep -qF "$tmp/hits/hit_text.json: limits.max_input_chars" <<<"$err" || { echo "unclear hit text error: $err"; exit 1; }
 echo "ok"

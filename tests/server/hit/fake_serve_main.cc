@@ -1,6 +1,6 @@
 // gda_fake_serve: the real HIT service (HitApp) with the scripted FakeAgent,
 // for the integration, browser and load tests only; never shipped as `gda serve`.
-// Flags: --port N --data-dir D --web-dir W --migrations-dir M --admin-token T
+// Flags: --port N --data-dir D --web-dir W --hit-text F --migrations-dir M --admin-token T
 //        --agent-ms X (CPU per turn) --threads N --agent-threads N --ws-rate R
 //        --ws-idle-timeout S --any-submit-host --max-connections N
 //        --pilot --pilot-per-hour N --metrics-address H:P --ws-origins LIST --min-on-task-turns N --max-connections-per-address N --ws-pending-mb M --header-timeout S --body-timeout S
@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
     if (a == "--port") o.http.port = std::atoi(next().c_str());
     else if (a == "--data-dir") o.data_dir = next();
     else if (a == "--web-dir") o.web_dir = next();
+    else if (a == "--hit-text") o.hit_text_path = next();
     else if (a == "--migrations-dir") o.migrations_dir = next();
     else if (a == "--admin-token") o.admin_token = next();
     else if (a == "--agent-ms") agent_ms = std::atof(next().c_str());
