@@ -94,7 +94,7 @@ Result<std::unique_ptr<TaskDialog>> TaskDialog::Restore(const AgentModel* model,
   if (!s.is_object() || s.value("version", 0) != kStateVersion)
     return Status::InvalidArgument("dialog state: missing or unsupported version");
   try {
-    DialogContext context{s.at("nearby").get<std::vector<int>>(), s.at("seed").get<uint64_t>(), {}};
+    DialogContext context{s.at("nearby").get<std::vector<int>>(), s.at("seed").get<uint64_t>(), {}, {}};
     auto d = std::make_unique<TaskDialog>(model, context);
     std::istringstream rng(s.at("rng").get<std::string>());
     rng >> d->rng_;

@@ -17,7 +17,7 @@ SimulationReport Simulate(const dialog::AgentModel& model, const std::vector<Stu
     const StudyCommand& command = commands[i];
     DialogOutcome outcome;
     outcome.type = TaskType(command.task);
-    dialog::TaskDialog dialog(&model, {options.nearby, options.seed + i, {}});
+    dialog::TaskDialog dialog(&model, {options.nearby, options.seed + i, {}, {}});
     SimulatedWorker worker(&model.world(), command, options.worker_model,
                            (options.seed + i) * 0x9E3779B97F4A7C15ULL);
     worker.set_wrong_noes(options.wrong_noes);

@@ -39,7 +39,7 @@ Status HitService::EnsureDialog(Live& live) {
   if (!live.agent) return Status::Unsupported("agent not ready");
   if (d->turns == 0) {
     const auto t0 = options_.clock();
-    dialog::DialogContext context{live.phase.nearby, static_cast<uint64_t>(live.row.seed) * 31 + d->position, {}};
+    dialog::DialogContext context{live.phase.nearby, static_cast<uint64_t>(live.row.seed) * 31 + d->position, {}, {}};
     // The session's earlier dialogs' concept questions are not asked again.
     for (const store::DialogRow& earlier : live.dialogs)
       if (earlier.position < d->position)

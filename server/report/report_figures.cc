@@ -135,7 +135,7 @@ ReportFigures ComputeFigures(const store::ResearchData& data, const std::vector<
   for (const learning::RecordedDialog& d : data.dialogs) {
     const std::string key = KeyOf(d);
     for (ConditionFigures* c : {&ensure(d.phase, d.condition), &ensure(d.phase, "*")}) {
-      for (const std::string k : {key, std::string("all")}) {
+      for (const std::string& k : {key, std::string("all")}) {
         SuccessCell& cell = c->cells[k];
         ++cell.dialogs;
         if (d.Acted()) {

@@ -3,51 +3,60 @@
 #include <unordered_map>
 
 namespace gda::store {
-namespace {
-
-// " AND a.phase IN (?, ?, ...)" plus the pilot filter; binds start at 1.
-std::string Where(const ConversationQuery& q) {
-  std::string w = " WHERE a.phase IN (";
-  for (size_t i = 0; i < q.phases.size(); ++i) w += i ? ", ?" : "?";
-  w += ")";
+std::string QueryWhere(const ConversationQuery& q) {
+  std::string w = " WHERE 1";
+  if (!q.phases.empty()) {
+    w += " AND a.phase IN (";
+    for (size_t i = 0; i < q.phases.size(); ++i) w += i ? ", ?" : "?";
+    w += ")";
+  }
   if (!q.include_pilot) w += " AND a.mode <> 'pilot'";
   return w;
 }
 
-void BindPhases(Statement& st, const ConversationQuery& q) {
+void BindQueryPhases(Statement& st, const ConversationQuery& q) {
   for (size_t i = 0; i < q.phases.size(); ++i) st.Bind(static_cast<int>(i + 1), q.phases[i]);
 }
 
-}  // namespace
-
-Result<learning::Conversations> LoadConversations(Database& db, const ConversationQuery& query) {
-  if (query.phases.empty()) return Status::InvalidArgument("no phases given");
-  for (const std::string& p : query.phases) {
+Status CheckPhasesExist(Database& db, const ConversationQuery& q) {
+  for (const std::string& p : q.phases) {
     auto st = db.Prepare("SELECT 1 FROM phases WHERE name = ?");
     if (!st.ok()) return st.status();
     st->Bind(1, p);
     if (!st->Step()) return st->status().ok() ? Status::NotFound("no phase '" + p + "'") : st->status();
   }
+  return Status::Ok();
+}
+
+Status ReadDialogTasks(const Statement& st, int task_col, int64_t dialog, dialog::TaskValues* drawn,
+                       std::optional<dialog::TaskValues>* performed) {
+  auto task = learning::TaskFromJson(nlohmann::json::parse(st.ColumnText(task_col), nullptr, false));
+  if (!task.ok()) return Status::Corruption("dialog " + std::to_string(dialog) + ": task: " + task.status().message());
+  *drawn = std::move(*task);
+  if (!st.ColumnIsNull(task_col + 1)) {
+    auto chosen = learning::TaskFromJson(nlohmann::json::parse(st.ColumnText(task_col + 1), nullptr, false));
+    if (chosen.ok()) *performed = std::move(*chosen);
+  }
+  return Status::Ok();
+}
+
+Result<learning::Conversations> LoadConversations(Database& db, const ConversationQuery& query) {
+  if (query.phases.empty()) return Status::InvalidArgument("no phases given");
+  GDA_RETURN_IF_ERROR(CheckPhasesExist(db, query));
   learning::Conversations out;
   std::unordered_map<int64_t, size_t> index;  // dialog id -> position in out.dialogs
   {
     auto st = db.Prepare(
         "SELECT d.id, a.worker_id, a.phase, d.task, d.chosen FROM dialogs d JOIN assignments a ON a.id = d.assignment" +
-        Where(query) + " AND d.status IN ('done', 'exited') ORDER BY d.id");
+        QueryWhere(query) + " AND d.status IN ('done', 'exited') ORDER BY d.id");
     if (!st.ok()) return st.status();
-    BindPhases(*st, query);
+    BindQueryPhases(*st, query);
     while (st->Step()) {
       learning::FinishedDialog d;
       d.id = st->ColumnInt(0);
       d.worker = st->ColumnText(1);
       d.phase = st->ColumnText(2);
-      auto task = learning::TaskFromJson(nlohmann::json::parse(st->ColumnText(3), nullptr, false));
-      if (!task.ok()) return Status::Corruption("dialog " + std::to_string(d.id) + ": task: " + task.status().message());
-      d.drawn = std::move(*task);
-      if (!st->ColumnIsNull(4)) {
-        auto chosen = learning::TaskFromJson(nlohmann::json::parse(st->ColumnText(4), nullptr, false));
-        if (chosen.ok()) d.performed = std::move(*chosen);
-      }
+      GDA_RETURN_IF_ERROR(ReadDialogTasks(*st, 3, d.id, &d.drawn, &d.performed));
       index[d.id] = out.dialogs.size();
       out.dialogs.push_back(std::move(d));
     }
@@ -57,9 +66,9 @@ Result<learning::Conversations> LoadConversations(Database& db, const Conversati
     auto st = db.Prepare(
         "SELECT t.dialog, t.record FROM turns t JOIN dialogs d ON d.id = t.dialog "
         "JOIN assignments a ON a.id = d.assignment" +
-        Where(query) + " AND t.turn > 0 ORDER BY t.dialog, t.turn");
+        QueryWhere(query) + " AND t.turn > 0 ORDER BY t.dialog, t.turn");
     if (!st.ok()) return st.status();
-    BindPhases(*st, query);
+    BindQueryPhases(*st, query);
     while (st->Step()) {
       auto it = index.find(st->ColumnInt(0));
       if (it == index.end()) continue;  // a dialog still open
@@ -71,9 +80,9 @@ Result<learning::Conversations> LoadConversations(Database& db, const Conversati
       " JOIN turns t ON t.id = x.turn JOIN dialogs d ON d.id = t.dialog JOIN assignments a ON a.id = d.assignment";
   {
     auto st = db.Prepare("SELECT x.predicate, x.oidx, x.label, a.worker_id, a.phase FROM concept_labels x" + from +
-                         Where(query) + " ORDER BY x.id");
+                         QueryWhere(query) + " ORDER BY x.id");
     if (!st.ok()) return st.status();
-    BindPhases(*st, query);
+    BindQueryPhases(*st, query);
     while (st->Step())
       out.labels.push_back({st->ColumnText(0), static_cast<int>(st->ColumnInt(1)), st->ColumnInt(2) != 0,
                             st->ColumnText(3), st->ColumnText(4)});
@@ -81,9 +90,9 @@ Result<learning::Conversations> LoadConversations(Database& db, const Conversati
   }
   {
     auto st = db.Prepare("SELECT x.new_word, x.neighbor, x.answer, a.worker_id, a.phase FROM synonymy_answers x" + from +
-                         Where(query) + " ORDER BY x.id");
+                         QueryWhere(query) + " ORDER BY x.id");
     if (!st.ok()) return st.status();
-    BindPhases(*st, query);
+    BindQueryPhases(*st, query);
     while (st->Step())
       out.synonymy.push_back(
           {st->ColumnText(0), st->ColumnText(1), st->ColumnInt(2) != 0, st->ColumnText(3), st->ColumnText(4)});

@@ -5,21 +5,6 @@
 namespace gda::store {
 namespace {
 
-std::string Where(const ConversationQuery& q) {
-  std::string w = " WHERE 1";
-  if (!q.phases.empty()) {
-    w += " AND a.phase IN (";
-    for (size_t i = 0; i < q.phases.size(); ++i) w += i ? ", ?" : "?";
-    w += ")";
-  }
-  if (!q.include_pilot) w += " AND a.mode <> 'pilot'";
-  return w;
-}
-
-void BindPhases(Statement& st, const ConversationQuery& q) {
-  for (size_t i = 0; i < q.phases.size(); ++i) st.Bind(static_cast<int>(i + 1), q.phases[i]);
-}
-
 std::string Text(const Statement& st, int col) { return st.ColumnIsNull(col) ? std::string() : st.ColumnText(col); }
 
 }  // namespace
@@ -34,20 +19,15 @@ Result<std::vector<std::string>> PhaseNames(Database& db) {
 }
 
 Result<ResearchData> LoadResearchData(Database& db, const ConversationQuery& query, bool with_turns) {
-  for (const std::string& p : query.phases) {
-    auto st = db.Prepare("SELECT 1 FROM phases WHERE name = ?");
-    if (!st.ok()) return st.status();
-    st->Bind(1, p);
-    if (!st->Step()) return st->status().ok() ? Status::NotFound("no phase '" + p + "'") : st->status();
-  }
+  GDA_RETURN_IF_ERROR(CheckPhasesExist(db, query));
   ResearchData out;
   {
     auto st = db.Prepare(
         "SELECT a.id, a.assignment_id, a.hit_id, a.worker_id, a.phase, a.mode, a.condition, a.snapshot_id, a.stage, "
         "a.completion_code, a.imported_from FROM assignments a" +
-        Where(query) + " ORDER BY a.id");
+        QueryWhere(query) + " ORDER BY a.id");
     if (!st.ok()) return st.status();
-    BindPhases(*st, query);
+    BindQueryPhases(*st, query);
     while (st->Step())
       out.assignments.push_back({st->ColumnInt(0), Text(*st, 1), Text(*st, 2), Text(*st, 3), Text(*st, 4),
                                  Text(*st, 5), Text(*st, 6), Text(*st, 7), Text(*st, 8), Text(*st, 9), Text(*st, 10)});
@@ -58,9 +38,9 @@ Result<ResearchData> LoadResearchData(Database& db, const ConversationQuery& que
     auto st = db.Prepare(
         "SELECT d.id, a.id, a.assignment_id, a.worker_id, a.phase, a.condition, d.position, d.task_type, d.status, "
         "d.task, d.chosen FROM dialogs d JOIN assignments a ON a.id = d.assignment" +
-        Where(query) + " ORDER BY d.id");
+        QueryWhere(query) + " ORDER BY d.id");
     if (!st.ok()) return st.status();
-    BindPhases(*st, query);
+    BindQueryPhases(*st, query);
     while (st->Step()) {
       learning::RecordedDialog d;
       d.id = st->ColumnInt(0);
@@ -72,13 +52,7 @@ Result<ResearchData> LoadResearchData(Database& db, const ConversationQuery& que
       d.position = static_cast<int>(st->ColumnInt(6));
       d.task_type = Text(*st, 7);
       d.status = Text(*st, 8);
-      auto task = learning::TaskFromJson(nlohmann::json::parse(Text(*st, 9), nullptr, false));
-      if (!task.ok()) return Status::Corruption("dialog " + std::to_string(d.id) + ": task: " + task.status().message());
-      d.drawn = std::move(*task);
-      if (!st->ColumnIsNull(10)) {
-        auto chosen = learning::TaskFromJson(nlohmann::json::parse(st->ColumnText(10), nullptr, false));
-        if (chosen.ok()) d.performed = std::move(*chosen);
-      }
+      GDA_RETURN_IF_ERROR(ReadDialogTasks(*st, 9, d.id, &d.drawn, &d.performed));
       index[d.id] = out.dialogs.size();
       out.dialogs.push_back(std::move(d));
     }
@@ -88,9 +62,9 @@ Result<ResearchData> LoadResearchData(Database& db, const ConversationQuery& que
     auto st = db.Prepare(
         "SELECT t.dialog, t.record FROM turns t JOIN dialogs d ON d.id = t.dialog JOIN assignments a ON a.id = "
         "d.assignment" +
-        Where(query) + " AND t.turn > 0 ORDER BY t.dialog, t.turn");
+        QueryWhere(query) + " AND t.turn > 0 ORDER BY t.dialog, t.turn");
     if (!st.ok()) return st.status();
-    BindPhases(*st, query);
+    BindQueryPhases(*st, query);
     while (st->Step()) {
       auto it = index.find(st->ColumnInt(0));
       if (it == index.end()) continue;
@@ -103,9 +77,9 @@ Result<ResearchData> LoadResearchData(Database& db, const ConversationQuery& que
         "SELECT a.id, a.worker_id, a.phase, a.condition, s.tasks_easy, s.understood, s.frustrated, s.object_qs, "
         "s.use_navigation, s.use_delivery, s.use_relocation, s.comment FROM surveys s JOIN assignments a ON a.id = "
         "s.assignment" +
-        Where(query) + " ORDER BY a.id");
+        QueryWhere(query) + " ORDER BY a.id");
     if (!st.ok()) return st.status();
-    BindPhases(*st, query);
+    BindQueryPhases(*st, query);
     while (st->Step()) {
       StoredSurvey s{st->ColumnInt(0), Text(*st, 1), Text(*st, 2), Text(*st, 3), {}, Text(*st, 11)};
       for (int i = 0; i < 7; ++i)
