@@ -28,6 +28,8 @@ std::vector<std::unique_ptr<Command>> AllCommands() {
   GDA_REGISTER(SimilarCommand);
   GDA_REGISTER(TrainParserCommand);
   GDA_REGISTER(RetrainCommand);
+  GDA_REGISTER(BackupCommand);
+  GDA_REGISTER(RestoreCommand);
   return all;
 }
 
