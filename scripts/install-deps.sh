@@ -19,6 +19,11 @@ packages=(
   wordnet-base                           # word similarity for unknown words
   chromium chromium-driver               # browser tests
   procps                                 # pgrep/ps for the server tests
+  # robot bridge (server/bridge/): ROS 1 through pkg-config, a master for its tests, speech out
+  libroscpp-dev libstd-msgs-dev libmove-base-msgs-dev libactionlib-dev libactionlib-msgs-dev
+  python3-rosmaster rosout espeak-ng
+  # operations (deploy/): nginx in front of gda serve, systemd-analyze for the units, Slurm for sharded retrain
+  nginx openssl systemd slurm-wlm munge
 )
 
 sudo_cmd=()
