@@ -3,6 +3,7 @@
 # One source per line; append.
 add_library(gda_learning STATIC
   conversation.cc
+  descriptions.cc
   latent_search.cc
   pair_induction.cc
   python_literal.cc

@@ -7,9 +7,11 @@
 #include <set>
 
 #include "agent/dialog/new_words.h"
+#include "agent/learning/descriptions.h"
 #include "agent/grounding/knowledge_base.h"
 #include "agent/parser/training_pairs.h"
 #include "agent/perception/label_set.h"
+#include "agent/util/crypto.h"
 
 namespace gda::learning {
 namespace {
@@ -49,6 +51,9 @@ std::set<std::string> Workers(const Conversations& c) {
   return w;
 }
 
+Result<std::vector<std::optional<parser::TrainingPair>>> Merge(const std::vector<PartialSearch>& parts, size_t pairs,
+                                                               LatentSearchStats* stats);
+
 // Rounds of latent search and one perceptron epoch over `model`, in place.
 // With `validation` dialogs, each round is scored and the best model kept in
 // *best (round 0 is the model as given); otherwise all rounds run.
@@ -72,9 +77,21 @@ struct RoundRunner {
     return f;
   }
 
+  SearchWorld Searching(const parser::ParserModel& m, const parser::SimilarityIndex* similarity) const {
+    SearchWorld sw;
+    sw.lexicon = m.lexicon.get();
+    sw.weights = &m.weights;
+    sw.similarity = similarity;
+    sw.office = &world->office();
+    sw.grounding.items = *items;
+    sw.concepts = [c = concepts](const std::string& p, int o) { return c->Confidence(p, o); };
+    return sw;
+  }
+
+  // `first_round`, when given, is round 1's search already done (by shards).
   Status Run(int rounds, const std::vector<GroundedPair>& pairs, const std::vector<FinishedDialog>* validation,
              parser::ParserModel* model, std::vector<RoundFigures>* figures, parser::ParserModel* best,
-             int* best_round, int* last_found) const {
+             int* best_round, int* last_found, const std::vector<PartialSearch>* first_round = nullptr) const {
     ValidationFigures best_figures;
     if (validation) {
       best_figures = Score(*model, *validation);
@@ -85,15 +102,10 @@ struct RoundRunner {
     for (int round = 1; round <= rounds; ++round) {
       if (options->progress) options->progress("search", round - 1, rounds);
       auto similarity = Similarity(*model);
-      SearchWorld sw;
-      sw.lexicon = model->lexicon.get();
-      sw.weights = &model->weights;
-      sw.similarity = similarity.get();
-      sw.office = &world->office();
-      sw.grounding.items = *items;
-      sw.concepts = [c = concepts](const std::string& p, int o) { return c->Confidence(p, o); };
       LatentSearchStats stats;
-      auto found = SearchLatentForms(sw, pairs, options->search, &stats);
+      auto found = round == 1 && first_round ? Merge(*first_round, pairs.size(), &stats)
+                                             : SearchLatentForms(Searching(*model, similarity.get()), pairs,
+                                                                 options->search, &stats);
       if (!found.ok()) return found.status();
       std::vector<parser::TrainingPair> training = *seed_pairs;
       for (auto& f : *found)
@@ -106,6 +118,7 @@ struct RoundRunner {
       t.epochs = 1;
       t.seed = options->seed * 1000 + round;
       t.induction.max_entry_constants = options->max_entry_constants;
+      t.induction.plain_function_words = true;
       parser::PerceptronTrainer trainer(&trainer_parser, t);
       auto epoch = trainer.Train(training, &model->weights);
       if (!epoch.ok()) return epoch.status();
@@ -128,7 +141,140 @@ struct RoundRunner {
   }
 };
 
+// Descriptions of the patients of `conversations`' successful dialogs (phases
+// the base already learnt from left out), read with `model`'s parser, added to
+// `concepts` (see descriptions.h).
+Status LearnDescriptions(const parser::ParserModel& model, const Conversations& conversations,
+                         const RoundRunner& runner, perception::ConceptStore* concepts, RetrainReport* report) {
+  std::vector<FinishedDialog> dialogs;
+  for (const FinishedDialog& d : conversations.dialogs)
+    if (!runner.options->labels_already_learnt.count(d.phase)) dialogs.push_back(d);
+  auto similarity = runner.Similarity(model);
+  DescriptionStats stats;
+  auto described = CollectDescriptions(*model.lexicon, model.weights, similarity.get(), runner.world->office(),
+                                       *runner.items, *concepts, InducePairs(dialogs, nullptr), &stats);
+  report->descriptions_read = stats.utterances;
+  report->described_objects = stats.pairs;
+  return AddDescriptions(described, concepts);
+}
+
+// The shards' round-1 results as one search over all `pairs` would return them.
+Result<std::vector<std::optional<parser::TrainingPair>>> Merge(const std::vector<PartialSearch>& parts, size_t pairs,
+                                                               LatentSearchStats* stats) {
+  std::vector<std::optional<parser::TrainingPair>> found(pairs);
+  *stats = LatentSearchStats();
+  for (const PartialSearch& part : parts) {
+    for (const auto& [i, pair] : part.found) {
+      if (i < 0 || static_cast<size_t>(i) >= pairs || static_cast<size_t>(i) % part.shards != static_cast<size_t>(part.shard))
+        return Status::InvalidArgument("shard " + std::to_string(part.shard) + " holds pair " + std::to_string(i) +
+                                       ", not one of its own");
+      found[i] = pair;
+    }
+    stats->searched += part.stats.searched;
+    stats->found += part.stats.found;
+    stats->constructed += part.stats.constructed;
+    stats->no_parse += part.stats.no_parse;
+    stats->seconds = std::max(stats->seconds, part.stats.seconds);
+  }
+  if (static_cast<size_t>(stats->searched) != pairs)
+    return Status::InvalidArgument("the shards searched " + std::to_string(stats->searched) + " pairs, the run has " +
+                                   std::to_string(pairs));
+  return found;
+}
+
+// Everything the rounds start from: the worker split, the seed pairs, the
+// held-out model with the training workers' concepts learnt, the induced pairs.
+struct Prepared {
+  Conversations train, validation;
+  std::vector<parser::TrainingPair> seed_pairs;
+  std::vector<int> items;
+  parser::ParserModel held_out;
+  std::optional<perception::ConceptStore> held_out_concepts;
+  perception::ConceptModelOptions concept_options;
+  std::vector<GroundedPair> train_pairs;
+  PairInductionStats pair_stats;
+};
+
+// Also points `runner` at the world, the seed pairs, the items and `options`.
+Status Prepare(const dialog::AgentModel& base, std::shared_ptr<const world::World> world_ptr,
+               const Conversations& conversations, const RetrainOptions& options, RetrainReport* r, Prepared* p,
+               RoundRunner* runner) {
+  const world::World& world = *world_ptr;
+  SplitByWorker(conversations, options.validation_share, options.seed, &p->train, &p->validation);
+  auto seed_pairs = parser::LoadTrainingPairs(world.paths().data_dir + "/parsing/parser_init_commands.txt");
+  if (!seed_pairs.ok()) return seed_pairs.status();
+  p->seed_pairs = std::move(*seed_pairs);
+  p->items = base.config().items;
+  if (options.progress) options.progress("concepts", 0, 1);
+  p->held_out_concepts = base.concepts();
+  p->concept_options = base.concepts().options();
+  if (options.vote_target) p->concept_options.vote_target = *options.vote_target;
+  p->held_out_concepts->set_options(p->concept_options);
+  {
+    std::lock_guard<std::mutex> lock(base.parse_mutex());
+    GDA_ASSIGN_OR_RETURN(p->held_out, base.CopyParserModel());
+  }
+  GDA_RETURN_IF_ERROR(LearnConcepts(p->train, world.office(), p->held_out.lexicon.get(), &*p->held_out_concepts, r,
+                                    options.labels_already_learnt));
+  runner->world = world_ptr.get();
+  runner->vectors = base.word_vectors();
+  runner->seed_pairs = &p->seed_pairs;
+  runner->items = &p->items;
+  runner->options = &options;
+  GDA_RETURN_IF_ERROR(LearnDescriptions(p->held_out, p->train, *runner, &*p->held_out_concepts, r));
+  p->train_pairs = InducePairs(p->train.dialogs, &p->pair_stats);
+  return Status::Ok();
+}
+
+// What a shard's search depends on, hashed: a merge takes only partials of its own run.
+std::string RunFingerprint(const dialog::AgentModel& base, const Prepared& p, const RetrainOptions& o) {
+  Sha256Stream h;
+  auto add = [&h](const std::string& s) { h.Update(s); h.Update(std::string(1, '\0')); };
+  add(base.id());
+  add(std::to_string(o.seed));
+  add(std::to_string(o.validation_share));
+  add(std::to_string(o.search.k) + "/" + std::to_string(o.search.cell_beam) + "/" + std::to_string(o.search.max_millis) +
+      "/" + std::to_string(o.search.near_top) + "/" + std::to_string(static_cast<int>(o.search.construct)));
+  add(std::to_string(o.max_entry_constants));
+  add(o.vote_target ? std::to_string(static_cast<int>(*o.vote_target)) : "base");
+  for (const std::string& phase : o.labels_already_learnt) add(phase);
+  add(std::to_string(p.train.labels.size()) + "/" + std::to_string(p.train.synonymy.size()));
+  add(std::to_string(p.held_out.lexicon->entries().size()));
+  for (const GroundedPair& g : p.train_pairs) add(g.utterance + "\t" + g.category + "\t" + g.denotation + "\t" + g.worker);
+  return ToHex(h.Finish());
+}
+
 }  // namespace
+
+Result<PartialSearch> SearchFirstRoundShard(const dialog::AgentModel& base, std::shared_ptr<const world::World> world,
+                                            const Conversations& conversations, const RetrainOptions& options,
+                                            int shard, int shards) {
+  if (shards < 1 || shard < 0 || shard >= shards)
+    return Status::InvalidArgument("shard " + std::to_string(shard) + " of " + std::to_string(shards) +
+                                   ": give i/N with 0 <= i < N");
+  RetrainReport r;
+  Prepared p;
+  RoundRunner runner;
+  GDA_RETURN_IF_ERROR(Prepare(base, world, conversations, options, &r, &p, &runner));
+  PartialSearch part;
+  part.shard = shard;
+  part.shards = shards;
+  part.pairs = static_cast<int>(p.train_pairs.size());
+  part.inputs = RunFingerprint(base, p, options);
+  std::vector<GroundedPair> mine;
+  std::vector<int> index;
+  for (size_t i = shard; i < p.train_pairs.size(); i += shards) {
+    mine.push_back(p.train_pairs[i]);
+    index.push_back(static_cast<int>(i));
+  }
+  runner.concepts = &*p.held_out_concepts;
+  auto similarity = runner.Similarity(p.held_out);
+  auto found = SearchLatentForms(runner.Searching(p.held_out, similarity.get()), mine, options.search, &part.stats);
+  if (!found.ok()) return found.status();
+  for (size_t j = 0; j < found->size(); ++j)
+    if ((*found)[j]) part.found.push_back({index[j], std::move(*(*found)[j])});
+  return part;
+}
 
 nlohmann::json RetrainReport::ToJson() const {
   nlohmann::json rounds_j = nlohmann::json::array();
@@ -147,6 +293,7 @@ nlohmann::json RetrainReport::ToJson() const {
           {"pairs_found", pairs_found},
           {"contradictions_dropped", contradictions},
           {"label_votes", label_votes},
+          {"descriptions", {{"read", descriptions_read}, {"objects", described_objects}}},
           {"labelled_predicates", labelled_predicates},
           {"predicates", predicates},
           {"new_words", new_words},
@@ -224,40 +371,31 @@ Result<std::unique_ptr<dialog::AgentModel>> Retrain(const dialog::AgentModel& ba
   RetrainReport local;
   RetrainReport& r = report ? *report : local;
   r = RetrainReport();
-  Conversations train, validation;
-  SplitByWorker(conversations, options.validation_share, options.seed, &train, &validation);
+  Prepared p;
+  RoundRunner runner;
+  GDA_RETURN_IF_ERROR(Prepare(base, world, conversations, options, &r, &p, &runner));
+  const Conversations& validation = p.validation;
+  if (options.first_round) {
+    const std::string inputs = RunFingerprint(base, p, options);
+    for (const PartialSearch& part : *options.first_round)
+      if (part.inputs != inputs || part.pairs != static_cast<int>(p.train_pairs.size()))
+        return Status::InvalidArgument("shard " + std::to_string(part.shard) + "/" + std::to_string(part.shards) +
+                                       " was searched for other inputs (base, phases, seed or search options "
+                                       "differ, or conversations changed since)");
+  }
   r.workers = static_cast<int>(Workers(conversations).size());
   r.validation_workers = static_cast<int>(Workers(validation).size());
   r.lexical_entries_before = static_cast<int>(base.lexicon().entries().size());
   r.parent = Validate(base, validation);  // takes the base's parse lock
 
-  auto seed_pairs = parser::LoadTrainingPairs(world->paths().data_dir + "/parsing/parser_init_commands.txt");
-  if (!seed_pairs.ok()) return seed_pairs.status();
-  const std::vector<int> items = base.config().items;
-  if (options.progress) options.progress("concepts", 0, 1);
-
   // The held-out model: learnt from the training workers only, scored on the rest.
-  parser::ParserModel held_out;
-  perception::ConceptStore held_out_concepts = base.concepts();
-  perception::ConceptModelOptions concept_options = base.concepts().options();
-  if (options.vote_target) concept_options.vote_target = *options.vote_target;
-  held_out_concepts.set_options(concept_options);
-  {
-    std::lock_guard<std::mutex> lock(base.parse_mutex());
-    GDA_ASSIGN_OR_RETURN(held_out, base.CopyParserModel());
-  }
-  GDA_RETURN_IF_ERROR(LearnConcepts(train, world->office(), held_out.lexicon.get(), &held_out_concepts, &r,
-                                    options.labels_already_learnt));
+  parser::ParserModel& held_out = p.held_out;
+  perception::ConceptStore& held_out_concepts = *p.held_out_concepts;
+  const perception::ConceptModelOptions& concept_options = p.concept_options;
 
-  RoundRunner runner;
-  runner.world = world.get();
-  runner.vectors = base.word_vectors();
-  runner.seed_pairs = &*seed_pairs;
-  runner.items = &items;
-  runner.options = &options;
 
-  PairInductionStats pair_stats;
-  std::vector<GroundedPair> train_pairs = InducePairs(train.dialogs, &pair_stats);
+  const PairInductionStats& pair_stats = p.pair_stats;
+  const std::vector<GroundedPair>& train_pairs = p.train_pairs;
   r.dialogs = pair_stats.dialogs;
   r.succeeded = pair_stats.succeeded;
   r.pairs = pair_stats.pairs;
@@ -267,7 +405,7 @@ Result<std::unique_ptr<dialog::AgentModel>> Retrain(const dialog::AgentModel& ba
   if (options.parser) {
     runner.concepts = &held_out_concepts;
     GDA_RETURN_IF_ERROR(runner.Run(options.epochs, train_pairs, &validation.dialogs, &held_out, &r.rounds, &best,
-                                   &best_round, &last_found));
+                                   &best_round, &last_found, options.first_round));
     r.chosen_round = best_round;
     r.pairs_found = best_round > 0 ? r.rounds[best_round].pairs_found : 0;
   } else {
@@ -291,6 +429,7 @@ Result<std::unique_ptr<dialog::AgentModel>> Retrain(const dialog::AgentModel& ba
     }
     GDA_RETURN_IF_ERROR(LearnConcepts(conversations, world->office(), final_model.lexicon.get(), &final_concepts,
                                       &all, options.labels_already_learnt));
+    GDA_RETURN_IF_ERROR(LearnDescriptions(final_model, conversations, runner, &final_concepts, &all));
     if (options.parser && best_round > 0) {
       runner.concepts = &final_concepts;
       std::vector<RoundFigures> refit_rounds;
@@ -304,6 +443,8 @@ Result<std::unique_ptr<dialog::AgentModel>> Retrain(const dialog::AgentModel& ba
     if (!refit.ok()) return refit.status();
     agent = std::move(refit);
     r.label_votes = all.label_votes;
+    r.descriptions_read = all.descriptions_read;
+    r.described_objects = all.described_objects;
     r.labelled_predicates = all.labelled_predicates;
     r.predicates = all.predicates;
     r.new_words = all.new_words;

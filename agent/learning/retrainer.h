@@ -27,6 +27,19 @@
 
 namespace gda::learning {
 
+// Round 1's latent-parse search, split over machines (the original ran one
+// HTCondor job per pair): shard `shard` of `shards` searches the pairs whose
+// index modulo `shards` is `shard`, against the base parser as round 1 sees it.
+// `inputs` fingerprints the run (base, pairs, seed, split, search options) so a
+// merge refuses partials of another run.
+struct PartialSearch {
+  int shard = 0, shards = 1;
+  int pairs = 0;       // pairs of the whole run
+  std::string inputs;  // 64 hex digits
+  std::vector<std::pair<int, parser::TrainingPair>> found;  // pair index -> form found (or assembled)
+  LatentSearchStats stats;                                  // over this shard's pairs
+};
+
 struct RetrainOptions {
   bool parser = true;             // false: concepts only, the parser untouched (Trained*)
   int epochs = 10;                // rounds of search + one perceptron epoch
@@ -47,6 +60,10 @@ struct RetrainOptions {
   // Content constants a lexical entry induced from workers' commands may hold
   // (InductionOptions::max_entry_constants): one word, one meaning.
   int max_entry_constants = 1;
+  // When set: every shard's round-1 search (one PartialSearch per shard, all of
+  // one run), used instead of searching round 1 here; the result is the same
+  // snapshot as the one-machine run. Later rounds search here.
+  const std::vector<PartialSearch>* first_round = nullptr;
   // Called as work advances: stage ("concepts", "search", "train", "validate"), done, total.
   std::function<void(const std::string& stage, int done, int total)> progress;
 };
@@ -62,6 +79,7 @@ struct RetrainReport {
   int dialogs = 0, succeeded = 0, workers = 0, validation_workers = 0;
   int pairs = 0, pairs_found = 0, contradictions = 0;
   int label_votes = 0, labelled_predicates = 0, predicates = 0;
+  int descriptions_read = 0, described_objects = 0;  // patients' words in successful dialogs (descriptions.h)
   std::vector<std::string> new_words;                          // new concept predicates
   std::vector<std::pair<std::string, std::string>> synonyms;   // new word -> neighbour
   int lexical_entries_before = 0, lexical_entries_after = 0;
@@ -79,6 +97,12 @@ Result<std::unique_ptr<dialog::AgentModel>> Retrain(const dialog::AgentModel& ba
                                                     std::shared_ptr<const world::World> world,
                                                     const Conversations& conversations, const RetrainOptions& options,
                                                     RetrainReport* report);
+
+// Runs round 1's search for one shard (`shard` < `shards`) of the pairs Retrain
+// would induce from the same inputs. Errors: as Retrain, a bad shard number.
+Result<PartialSearch> SearchFirstRoundShard(const dialog::AgentModel& base, std::shared_ptr<const world::World> world,
+                                            const Conversations& conversations, const RetrainOptions& options,
+                                            int shard, int shards);
 
 // The concept half on its own: votes into `concepts`, new words and synonyms
 // into `lexicon` (ontology constants and entries). Fills the label and

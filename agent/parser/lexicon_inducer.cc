@@ -29,6 +29,15 @@ LexiconInducer::LexiconInducer(const CkyParser* parser, InductionOptions options
     : parser_(parser), options_(options), parse_options_(parse_options) {}
 
 // Distinct constants in `t` other than the structural and, a_i, a_l.
+bool IsFunctionWord(const std::string& word) {
+  static const std::set<std::string> kWords = {
+      "a",    "an",   "the",  "this", "that", "these", "those", "it",    "its",  "of",   "to",   "from",
+      "for",  "in",   "on",   "at",   "by",   "with",  "into",  "onto",  "and",  "or",   "but",  "please",
+      "me",   "my",   "you",  "your", "i",    "is",    "are",   "be",    "could", "would", "will",
+      "should", "his", "her", "their", "our", "some", "any", "s", "up", "out", "then", "there", "here"};
+  return kWords.count(word) > 0;
+}
+
 int LexiconInducer::ContentConstants(semantics::TermPool& pool, TermId t) const {
   std::vector<semantics::ConstId> constants;
   pool.CollectConstants(t, &constants);
@@ -56,8 +65,10 @@ void LexiconInducer::Solve(Search* s, int b, int e, CategoryId c, TermId goal, i
     satisfied |= chart.item(id).category == c && chart.item(id).canonical == goal;
   });
   if (satisfied) return;
-  if (e - b <= options_.max_entry_tokens && ContentConstants(pool, goal) <= options_.max_entry_constants) {
-    std::vector<std::string> words(res.tokens().begin() + b, res.tokens().begin() + e);
+  std::vector<std::string> words(res.tokens().begin() + b, res.tokens().begin() + e);
+  const bool plain = options_.plain_function_words && std::all_of(words.begin(), words.end(), IsFunctionWord);
+  if (e - b <= options_.max_entry_tokens &&
+      ContentConstants(pool, goal) <= (plain ? 0 : options_.max_entry_constants)) {
     std::string line = Join(words, " ") + " :- " + cats.ToString(c) + " : " +
                        semantics::WriteTerm(pool, pool.Prettify(goal));
     if (s->seen.insert(line).second) s->candidates.push_back(line);

@@ -27,11 +27,21 @@ struct InductionOptions {
   // bring(a_i(bean), r)" makes one word mean a whole task, and such entries
   // took over unrelated commands.
   int max_entry_constants = 1 << 20;
+  // A new entry made of function words only (the, to, of, it, ... see
+  // IsFunctionWord) holds no content constant. Retraining on workers' commands
+  // sets it: "the :- NP : p" or "to :- M\N\N\N : bring(..., s)" fit one
+  // command and then took over every delivery said with "the" or "to". The
+  // seed pairs need it off (44/44 fall to 42/44).
+  bool plain_function_words = false;
   int max_depth = 10;         // nesting of reverse-application steps
   int max_candidates = 16;    // candidates tried per round
   int max_rounds = 4;         // rounds of propose-and-reparse (new senses per utterance)
   int64_t max_steps = 20000;  // bound on search steps per round
 };
+
+// English determiners, pronouns, prepositions without a spatial sense of their
+// own, conjunctions and auxiliaries.
+bool IsFunctionWord(const std::string& word);
 
 class LexiconInducer {
  public:

@@ -198,9 +198,11 @@ void ConceptModel::Train(const ContextCache& cache, const ConceptModelOptions& o
 
 double ConceptModel::Confidence(int oidx) const {
   auto it = labels_.find(oidx);
-  if (it != labels_.end() && it->second.total() > 0)
-    return (1.0 + it->second.positive) / (it->second.total() + 2.0);
-  return ClassifierConfidence(oidx);
+  const double c = it != labels_.end() && it->second.total() > 0
+                       ? (1.0 + it->second.positive) / (it->second.total() + 2.0)
+                       : ClassifierConfidence(oidx);
+  auto d = described_.find(oidx);
+  return d == described_.end() ? c : 1.0 - (1.0 - c) * std::ldexp(1.0, -std::min(d->second, 30));
 }
 
 double ConceptModel::ClassifierConfidence(int oidx) const {

@@ -107,6 +107,13 @@ class ConceptModel {
   void AddLabel(int oidx, bool applies);
   void SetVotes(int oidx, LabelVotes votes);
   const std::map<int, LabelVotes>& labels() const { return labels_; }
+  // Descriptions: how many workers named this object with the word in a task
+  // they then saw done ("bring the blue pringles can" and oidx_13 delivered).
+  // Only positive evidence, about objects never shown in a concept question;
+  // they raise Confidence() but never train the classifiers, so the ensemble
+  // still meets those objects unseen.
+  void SetDescriptions(std::map<int, int> described) { described_ = std::move(described); }
+  const std::map<int, int>& descriptions() const { return described_; }
 
   // Retrains from the labels on the objects of `cache`. The model stays
   // untrained (confidence 0.5) unless some object is a majority positive and
@@ -116,7 +123,8 @@ class ConceptModel {
   bool trained() const { return trained_; }
   // Confidence in [0, 1] that the word applies to `oidx`: Laplace-smoothed
   // votes (1 + pos) / (n + 2) when the object has labels, else the ensemble's
-  // confidence, else 0.5 (untrained or unknown object).
+  // confidence, else 0.5 (untrained or unknown object); then each of d
+  // descriptions halves the doubt: 1 - (1 - c) / 2^d.
   double Confidence(int oidx) const;
   // The ensemble's confidence alone, ignoring direct labels (what evaluation on
   // unseen objects scores); 0.5 when untrained.
@@ -139,6 +147,7 @@ class ConceptModel {
 
  private:
   std::map<int, LabelVotes> labels_;
+  std::map<int, int> described_;  // oidx -> workers who described it so
   bool trained_ = false;
   std::vector<std::string> context_names_;
   std::vector<double> context_weights_;

@@ -168,6 +168,22 @@ Status ConceptStore::SetVotes(const LabelSet& votes, int threads) {
   return Status::Ok();
 }
 
+Status ConceptStore::SetDescriptions(const std::map<std::string, std::map<int, int>>& described) {
+  std::map<std::string, std::map<int, int>> merged;  // canonical predicate -> oidx -> workers
+  for (const auto& [word, objects] : described) {
+    if (!Has(word)) return Status::NotFound("no predicate '" + word + "' to describe objects with");
+    for (const auto& [oidx, n] : objects) {
+      if (cache_->Index(oidx) < 0) return Status::InvalidArgument("unknown object " + std::to_string(oidx));
+      merged[Canonical(word)][oidx] += n;
+    }
+  }
+  for (auto& [word, model] : models_) {
+    auto it = merged.find(word);
+    model.SetDescriptions(it == merged.end() ? std::map<int, int>{} : it->second);
+  }
+  return Status::Ok();
+}
+
 double ConceptStore::Confidence(const std::string& word, int oidx) const {
   const ConceptModel* model = Find(word);
   return model ? model->Confidence(oidx) : 0.5;

@@ -23,7 +23,7 @@ class ConceptStore {
  public:
   // File format written by Save(); Load() rejects files of a newer version.
   static constexpr const char* kMagic = "gda-concepts";
-  static constexpr int kVersion = 3;  // 2: pair_boost weighting; 3: ridges, vote_target, average_ranks; reads 1, 2
+  static constexpr int kVersion = 4;  // 2: pair_boost weighting; 3: ridges, vote_target, average_ranks; 4: descriptions
 
   explicit ConceptStore(std::shared_ptr<const ContextCache> cache, ConceptModelOptions options = {});
 
@@ -63,6 +63,10 @@ class ConceptStore {
   // All-or-nothing: on an error (invalid word, unknown object) nothing changes. About 0.1 s for 80 predicates from
   // 24 objects' votes on 2 cores.
   Status SetVotes(const LabelSet& votes, int threads = 0);
+  // Replaces every predicate's descriptions (see ConceptModel::SetDescriptions)
+  // by `described`: word (a synonym counts for its predicate) -> oidx -> workers.
+  // All-or-nothing: an unknown word or object changes nothing.
+  Status SetDescriptions(const std::map<std::string, std::map<int, int>>& described);
   // Retrains one predicate / all predicates from their labels (all on
   // `threads` threads, 0 = one per core).
   Status Train(const std::string& word);

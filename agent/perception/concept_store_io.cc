@@ -2,7 +2,8 @@
 // Version 2 added the weighting "pair_boost" and the options boost_gain and
 // boost_threshold; version 3 the combination "average_ranks", the classifier
 // "trial_ridge", the kernel "mixed" and the options ridges, vote_target and
-// prior_threshold. Older files read the
+// prior_threshold; version 4 the descriptions per predicate ("described":
+// [[oidx, workers], ...], absent when none). Older files read the
 // same: an absent option takes the value the older version always used, not
 // today's default.
 // {"magic": "gda-concepts", "version": 3, "options": {...}, "contexts": [...],
@@ -137,6 +138,11 @@ Status ConceptStore::Save(const std::string& path) const {
                         {"trained", model.trained()},
                         {"weights", model.context_weights()},
                         {"confidence", confidence}};
+    if (!model.descriptions().empty()) {
+      json described = json::array();
+      for (const auto& [oidx, n] : model.descriptions()) described.push_back({oidx, n});
+      predicates[word]["described"] = described;
+    }
   }
   json doc = {{"magic", kMagic},        {"version", kVersion},     {"options", OptionsToJson(options_)},
               {"contexts", contexts},   {"predicates", predicates}, {"synonyms", synonyms_}};
@@ -179,6 +185,16 @@ Result<ConceptStore> ConceptStore::Load(const std::string& path, std::shared_ptr
         if (store.cache_->Index(oidx) < 0)
           return Status::Corruption(path + ": predicate '" + word + "' has a label for unknown object " + std::to_string(oidx));
         model.SetVotes(oidx, {l.at(1).get<int>(), l.at(2).get<int>()});
+      }
+      if (p.contains("described")) {
+        std::map<int, int> described;
+        for (const json& d : p.at("described")) {
+          int oidx = d.at(0).get<int>();
+          if (store.cache_->Index(oidx) < 0)
+            return Status::Corruption(path + ": predicate '" + word + "' describes unknown object " + std::to_string(oidx));
+          described[oidx] = d.at(1).get<int>();
+        }
+        model.SetDescriptions(std::move(described));
       }
       if (same_contexts) {
         std::map<int, double> confidence;

@@ -1,5 +1,6 @@
 # Tests of agent/learning; one source per line, append.
 add_executable(gda_learning_tests
+  descriptions_test.cc
   latent_search_test.cc
   pair_induction_test.cc
   retrainer_test.cc

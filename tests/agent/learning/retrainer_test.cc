@@ -63,9 +63,10 @@ TEST(Retrain, LearnsToParseRealCommandsTheInitialAgentMissed) {
     if (after && !before) learnt.push_back(d.commands.front());
   }
   EXPECT_GT(trained_right, initial_right);
-  // A worker's delivery command the seed lexicon could not ground to its task.
-  EXPECT_NE(std::find(learnt.begin(), learnt.end(), "take the jar to dr heidi hughes"), learnt.end())
-      << "learnt " << learnt.size() << " commands";
+  // A worker's delivery said with 'take', which the seed lexicon has only for relocations.
+  EXPECT_NE(std::find(learnt.begin(), learnt.end(), "take this can to david daniel please"), learnt.end())
+      << "learnt " << learnt.size() << " commands: " << testing::PrintToString(learnt)
+      << "; the Initial agent got " << initial_right << ", the trained one " << trained_right;
   // The base agent is untouched.
   EXPECT_EQ(InitialAgent().lexicon().entries().size(), static_cast<size_t>(report.lexical_entries_before));
 }

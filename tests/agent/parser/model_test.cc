@@ -57,6 +57,28 @@ TEST(Induction, ProposesAnEntryForAnUnknownName) {
   EXPECT_EQ(model->lexicon->EntryLine((*verb)[0]).substr(0, 12), "navigate :- ");
 }
 
+TEST(Induction, FunctionWordsGetNoContentOfTheirOwn) {
+  // A worker's "take the coke to the pod" for a relocation of oidx_26 from 3410
+  // to 3408: 'the' must not become the object, the room or the whole task.
+  auto model = ParserModel::LoadSeed(kDataDir);
+  ASSERT_TRUE(model.ok());
+  CkyParser parser(model->lexicon.get(), &model->weights);
+  InductionOptions options;
+  options.max_entry_constants = 1;
+  options.plain_function_words = true;
+  LexiconInducer inducer(&parser, options, ParseOptions());
+  auto entries = inducer.Induce({"give", "the", "the", "can"}, "M", "bring(a_i(lambda x:i.(can(x))), m)");
+  ASSERT_TRUE(entries.ok());
+  for (const LexicalEntry& e : *entries) ADD_FAILURE() << model->lexicon->EntryLine(e);
+  options.plain_function_words = false;  // what induction proposed before
+  LexiconInducer loose(&parser, options, ParseOptions());
+  auto before = loose.Induce({"give", "the", "the", "can"}, "M", "bring(a_i(lambda x:i.(can(x))), m)");
+  ASSERT_TRUE(before.ok());
+  ASSERT_FALSE(before->empty());
+  EXPECT_EQ(model->lexicon->EntryLine((*before)[0]), "the :- NP : m");
+  EXPECT_TRUE(IsFunctionWord("the") && IsFunctionWord("to") && !IsFunctionWord("can") && !IsFunctionWord("mal"));
+}
+
 TEST(Training, SeedPairsAllParseToGoldAndModelReloadsToIdenticalScores) {
   auto model = ParserModel::LoadSeed(kDataDir);
   ASSERT_TRUE(model.ok());

@@ -1,0 +1,66 @@
+#include "agent/learning/descriptions.h"
+
+#include <gtest/gtest.h>
+
+#include "learning_fixtures.h"
+
+namespace gda::learning {
+namespace {
+
+std::map<std::string, std::map<int, int>> Collect(const std::vector<GroundedPair>& pairs, DescriptionStats* stats) {
+  const dialog::AgentModel& agent = InitialAgent();
+  std::lock_guard<std::mutex> lock(agent.parse_mutex());
+  return CollectDescriptions(agent.lexicon(), agent.weights(), agent.similarity(), agent.world().office(),
+                             agent.config().items, agent.concepts(), pairs, stats);
+}
+
+TEST(Descriptions, TheWordsOfADoneDeliveryDescribeItsObjectOncePerWorker) {
+  // Real commands of the 2017-18 workers whose deliveries were then done.
+  std::vector<GroundedPair> pairs = {
+      {"Take the blue Pringles can to David Daniel", "M", dialog::Role::kAction, "bring(oidx_13, d)", "w1"},
+      {"bring the blue pringles to sybil", "M", dialog::Role::kAction, "bring(oidx_13, s)", "w1"},
+      {"deliver the blue pringles to mal", "M", dialog::Role::kAction, "bring(oidx_13, m)", "w2"},
+      {"the yellow can", "NP", dialog::Role::kPatient, "oidx_25", "w3"},
+      {"go to the lab", "M", dialog::Role::kAction, "walk(3414a)", "w4"},  // no object: nothing
+  };
+  DescriptionStats stats;
+  auto d = Collect(pairs, &stats);
+  EXPECT_EQ(stats.utterances, 4);
+  EXPECT_EQ(d["blue"][13], 2);      // w1 twice counts once
+  EXPECT_EQ(d["pringles"][13], 2);
+  EXPECT_EQ(d["yellow"][25], 1);    // a patient answer describes too
+  EXPECT_EQ(d["can"][25], 1);
+  EXPECT_FALSE(d.count("lab"));     // rooms are not perceptual
+  EXPECT_FALSE(d["blue"].count(25));
+}
+
+TEST(Descriptions, RaiseTheDescribedObjectAboveTheOthersWithoutTrainingTheClassifier) {
+  perception::ConceptStore concepts = InitialAgent().concepts();
+  const double before13 = concepts.Confidence("pringles", 13), before6 = concepts.Confidence("pringles", 6);
+  ASSERT_TRUE(AddDescriptions({{"pringles", {{13, 2}}}}, &concepts).ok());
+  EXPECT_GT(concepts.Confidence("pringles", 13), before13);
+  EXPECT_NEAR(concepts.Confidence("pringles", 13), 1 - (1 - before13) / 4, 1e-12);
+  EXPECT_DOUBLE_EQ(concepts.Confidence("pringles", 6), before6);
+  // What evaluation on unseen objects scores is untouched.
+  EXPECT_DOUBLE_EQ(concepts.Find("pringles")->ClassifierConfidence(13),
+                   InitialAgent().concepts().Find("pringles")->ClassifierConfidence(13));
+  // Added, not replaced; a word the store lacks changes nothing.
+  ASSERT_TRUE(AddDescriptions({{"pringles", {{13, 1}}}}, &concepts).ok());
+  EXPECT_EQ(concepts.Find("pringles")->descriptions().at(13), 3);
+  EXPECT_FALSE(AddDescriptions({{"zzzword", {{13, 1}}}}, &concepts).ok());
+  EXPECT_EQ(concepts.Find("pringles")->descriptions().at(13), 3);
+}
+
+TEST(Descriptions, SurviveSaveAndLoad) {
+  perception::ConceptStore concepts = InitialAgent().concepts();
+  ASSERT_TRUE(AddDescriptions({{"blue", {{13, 2}, {6, 1}}}}, &concepts).ok());
+  const std::string path = ::testing::TempDir() + "/descriptions_concepts.json";
+  ASSERT_TRUE(concepts.Save(path).ok());
+  auto loaded = perception::ConceptStore::Load(path, concepts.shared_cache());
+  ASSERT_TRUE(loaded.ok()) << loaded.status().message();
+  EXPECT_EQ(loaded->Find("blue")->descriptions(), (std::map<int, int>{{6, 1}, {13, 2}}));
+  EXPECT_DOUBLE_EQ(loaded->Confidence("blue", 13), concepts.Confidence("blue", 13));
+}
+
+}  // namespace
+}  // namespace gda::learning
