@@ -11,7 +11,7 @@ target_link_libraries(gda_bridge_ws PUBLIC gda_bridge_core Boost::headers Thread
 
 find_package(PkgConfig QUIET)
 if(PKG_CONFIG_FOUND)
-  pkg_check_modules(GDA_ROS QUIET IMPORTED_TARGET roscpp std_msgs actionlib actionlib_msgs move_base_msgs)
+  pkg_check_modules(GDA_ROS QUIET IMPORTED_TARGET GLOBAL roscpp std_msgs actionlib actionlib_msgs move_base_msgs)
 endif()
 # The flags parser of the gda command, compiled in rather than linked: its
 # library pulls the world loaders (OpenCV), which the bridge has no use for.

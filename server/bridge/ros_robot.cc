@@ -39,6 +39,9 @@ class RosRobot : public Robot {
 
   void Say(const std::string& text) override {
     ReregisterIfNeeded();
+    // A subscriber that is still connecting would miss the first words.
+    for (int i = 0; i < 20 && say_.getNumSubscribers() == 0 && ros::ok(); ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
     std_msgs::String msg;
     msg.data = text;
     say_.publish(msg);

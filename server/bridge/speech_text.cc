@@ -24,12 +24,12 @@ std::string PairInWords(int n, bool leading_zero) {
   return NumberInWords(n);
 }
 
-// The object's place among the table's objects, or the agent's own list.
+// The object's place among the table's objects.
 std::string ObjectPhrase(const std::string& constant, const std::vector<int>& table) {
   if (constant.rfind("oidx_", 0) != 0 || !AllDigits(constant.substr(5))) return "the object";
   const int oidx = std::stoi(constant.substr(5));
   auto it = std::find(table.begin(), table.end(), oidx);
-  if (it == table.end()) return "the object";
+  if (it == table.end()) return "object " + NumberInWords(oidx);  // not in view: its number tells it apart
   return "the " + OrdinalWord(static_cast<int>(it - table.begin()) + 1) + " object on the table";
 }
 
@@ -105,12 +105,10 @@ std::string SpeakableText(const AgentTurn& turn, const Directory& directory, con
   std::string text = turn.text;
   for (const RoleSpan& s : spans) {
     if (s.referent.empty()) continue;
-    // "this person" reads as the name; "this object" keeps its noun only once.
-    std::string phrase = SpokenReferent(s.referent, directory, table);
+    // "this object" becomes "the second object on the table", not "... table object".
+    const std::string phrase = SpokenReferent(s.referent, directory, table);
     size_t end = s.end;
-    if (phrase.size() >= 6 && phrase.compare(phrase.size() - 6, 6, "object") == 0 && text.compare(end, 7, " object") == 0)
-      end += 7;
-    if (phrase.find("object on the table") != std::string::npos && text.compare(end, 7, " object") == 0) end += 7;
+    if (s.referent.rfind("oidx_", 0) == 0 && text.compare(end, 7, " object") == 0) end += 7;
     text.replace(s.begin, end - s.begin, phrase);
   }
   text = StripMarkup(text);

@@ -23,7 +23,7 @@ std::string RoomInWords(const std::string& room);
 // How the robot names a constant: a room ("room thirty-five ten", with its
 // owner: "Bob's office, room thirty-five ten"), a person (their spoken name),
 // an object ("the second object on the table" when `table` holds it, else
-// "the object").
+// "object twenty-eight").
 std::string SpokenReferent(const std::string& constant, const Directory& directory, const std::vector<int>& table);
 // The whole output as one utterance for TTS.
 std::string SpeakableText(const AgentTurn& turn, const Directory& directory, const std::vector<int>& table);

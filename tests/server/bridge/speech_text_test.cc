@@ -35,7 +35,7 @@ TEST(SpeechText, SpansBecomeNamesAndRooms) {
   AgentTurn deliver = Turn("You want me to deliver this to this person?",
                            {{"patient", 23, 27, "oidx_6"}, {"recipient", 31, 42, "h"}}, "yes_no");
   EXPECT_EQ(SpeakableText(deliver, dir, {3, 6}), "You want me to deliver the second object on the table to Heidi?");
-  EXPECT_EQ(SpeakableText(deliver, dir, {}), "You want me to deliver the object to Heidi?");
+  EXPECT_EQ(SpeakableText(deliver, dir, {}), "You want me to deliver object six to Heidi?");
 }
 
 TEST(SpeechText, NoMarkupOrQuotes) {
@@ -52,6 +52,7 @@ TEST(SpeechText, ObjectQuestionTableAndPointing) {
   AgentTurn t = Turn(text, {{"patient", at, at + 4, "oidx_12"}}, "yes_no");
   EXPECT_EQ(SpeakableText(t, TestDirectory(), {5, 9, 12}),
             "Would you use the word red when describing the third object on the table?");
+  EXPECT_EQ(SpeakableText(t, TestDirectory(), {}), "Would you use the word red when describing object twelve?");
 }
 
 TEST(SpeechText, ListsSayNoneOfThemAloud) {
