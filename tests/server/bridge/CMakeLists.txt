@@ -21,3 +21,6 @@ if(GDA_BRIDGE_WITH_ROS)
 else()
   message(STATUS "bridge.e2e_ros: not registered, this build has no ROS (install libroscpp-dev etc.)")
 endif()
+
+add_test(NAME bridge.deploy_robot COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/deploy_robot_test.sh $<TARGET_FILE:gda-robot-bridge>)
+set_tests_properties(bridge.deploy_robot PROPERTIES LABELS unit SKIP_RETURN_CODE 77)
