@@ -17,6 +17,8 @@ add_test(NAME cli.retrain COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/retrain_command_te
 set_tests_properties(cli.retrain PROPERTIES LABELS db TIMEOUT 120)
 add_test(NAME cli.report COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report_command_test.sh $<TARGET_FILE:gda>)
 set_tests_properties(cli.report PROPERTIES LABELS db TIMEOUT 120)
+add_test(NAME cli.retrain_shards COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/retrain_shards_test.sh $<TARGET_FILE:gda>)
+set_tests_properties(cli.retrain_shards PROPERTIES LABELS db TIMEOUT 120)
 find_program(GDA_NODE_CLI node)
 if(GDA_NODE_CLI AND EXISTS ${PROJECT_SOURCE_DIR}/node_modules/ws)
   add_test(NAME cli.backup_while_serving COMMAND ${GDA_NODE_CLI} ${CMAKE_CURRENT_SOURCE_DIR}/backup_e2e_test.mjs $<TARGET_FILE:gda>)
