@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -19,6 +20,28 @@ namespace gda::dialog {
 namespace fs = std::filesystem;
 
 namespace {
+
+// The world's perceptual vocabulary (data/ispy32/predicates.txt) as noun and
+// adjective entries over new <i,t> predicates: "the red can" is red ∧ can, not
+// blue ∧ can borrowed from the nearest seed word. The predicates stay untrained
+// (confidence 0.5) until people label objects with them. Words the lexicon has
+// already and words that are not single lower-case tokens ("half-full") are left.
+Status AddConceptWords(const std::vector<std::string>& words, parser::Lexicon* lexicon) {
+  auto type = lexicon->ontology().types().Parse("<i,t>");
+  if (!type.ok()) return type.status();
+  std::string text;
+  for (const std::string& w : words) {
+    if (w.empty() || lexicon->HasWord(w) ||
+        !std::all_of(w.begin(), w.end(), [](char c) { return c >= 'a' && c <= 'z'; }))
+      continue;
+    if (!lexicon->ontology().Find(w)) {
+      auto added = lexicon->ontology().Add(w, *type, false);
+      if (!added.ok()) return added.status();
+    }
+    for (const std::string& line : NewConceptEntryLines(w)) text += line + "\n";
+  }
+  return lexicon->LoadText(text, "world concepts", parser::EntrySource::kSeed);
+}
 
 const char* const kFiles[] = {"parser/MODEL", "parser/ontology.lex", "parser/lexicon.lex", "parser/weights.bin",
                               "concepts.json", "config.json"};
@@ -109,9 +132,11 @@ Result<std::unique_ptr<AgentModel>> AgentModel::BuildSeed(std::shared_ptr<const 
   auto seed = parser::ParserModel::LoadSeed(m->world_->paths().data_dir);
   if (!seed.ok()) return seed.status();
   m->parser_model_ = std::move(*seed);
-  if (options.world_names)
+  if (options.world_names) {
     GDA_RETURN_IF_ERROR(m->lexicon().LoadText(world::WorldLexiconText(m->world_->office()), "world names",
                                               parser::EntrySource::kSeed));
+    GDA_RETURN_IF_ERROR(AddConceptWords(m->world_->predicates(), &m->lexicon()));
+  }
   GDA_RETURN_IF_ERROR(m->Finish(options.word_vectors));
   auto pairs = parser::LoadTrainingPairs(parsing + options.pairs);
   if (!pairs.ok()) return pairs.status();

@@ -93,17 +93,17 @@ TEST(TaskDialog, OffTopicConceptQuestionsWaitUntilTheTaskIsSettled) {
 
 TEST(TaskDialog, NewWordSubDialog) {
   TaskDialog d(&SeedAgent(), NoConceptQuestions());
-  std::string t = RunScript(d, {"bring the transparent can to bob", "yes", "yes", "the transparent can", "a can",
+  std::string t = RunScript(d, {"bring the translucent can to bob", "yes", "yes", "the translucent can", "a can",
                                 "choice:oidx_11", "yes"});
   ExpectGolden("new_word.txt", t);
 }
 
-// Regression: "I haven't heard the word 'red'" was followed by "Does 'red' mean
+// Regression: "I haven't heard the word 'red'" (now a world word; "beige" here) was followed by "Does 'red' mean
 // the same thing as 'yellow'?", then 'blue', then 'white': colour words are
 // WordNet siblings, not synonyms. A word whose near words are all siblings is
 // learnt as a new concept without synonym questions.
 TEST(TaskDialog, NewWordSynonymQuestionsSkipSiblingsAndAntonyms) {
-  for (const std::string command : {"bring the red can to bob", "bring the golden can to bob"}) {
+  for (const std::string command : {"bring the beige can to bob", "bring the golden can to bob"}) {
     TaskDialog d(&SeedAgent(), NoConceptQuestions());
     std::string t = RunScript(d, {command, "yes"});
     EXPECT_NE(t.find("I haven't heard the word"), std::string::npos) << t;

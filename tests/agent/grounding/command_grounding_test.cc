@@ -110,6 +110,20 @@ TEST(CommandGrounding, TheWorldsNamesAndWorkersSpelling) {
             (TaskValues{{Role::kAction, "bring"}, {Role::kRecipient, "s"}}));  // no labels: no object picked
 }
 
+// The world's perceptual words (data/ispy32/predicates.txt) are the agent's
+// own: "the red can" is red and can, not blue and can borrowed from the nearest
+// seed word; the paper's seed lexicon (--paper) still lacks them.
+TEST(CommandGrounding, TheWorldsPerceptualWordsAreNotBorrowed) {
+  const Agent& a = TheAgent();
+  Understanding u = a.Read("give the red can to mallory");
+  ASSERT_FALSE(u.readings.empty());
+  EXPECT_EQ(u.readings[0].form, "bring(a_i(lambda x:i.(and(red(x), can(x)))), m)");
+  EXPECT_TRUE(u.unknown_words.empty());
+  EXPECT_NE(a.Read("bring the green bottle to bob").readings.at(0).form.find("green(x)"), std::string::npos);
+  EXPECT_TRUE(a.model.concepts().Has("red"));
+  EXPECT_FALSE(a.model.concepts().Find("red")->trained());  // nobody has labelled anything red yet
+}
+
 // Every reading of every fixture command (and role answer) is normalised, and
 // every B_x sums to one; nothing crashes on what workers typed.
 TEST(CommandGrounding, FixtureCommandsGroundNormalised) {
