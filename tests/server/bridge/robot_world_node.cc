@@ -97,6 +97,7 @@ class World {
       // Point at the first object on the table, then say "this one".
       std_msgs::String p;
       p.data = table_text_.substr(0, table_text_.find(','));
+      WaitForListener(pointed_);
       pointed_.publish(p);
       return "";
     }
@@ -115,6 +116,11 @@ class World {
       return yes ? "yes" : "no";
     }
     return "";
+  }
+
+  // A message published before the bridge's subscriber has connected is lost.
+  static void WaitForListener(const ros::Publisher& topic) {
+    for (int i = 0; i < 100 && topic.getNumSubscribers() == 0 && ros::ok(); ++i) ros::WallDuration(0.02).sleep();
   }
 
   void OnSay(const std_msgs::String::ConstPtr& msg) {
@@ -140,6 +146,7 @@ class World {
     std::cout << "dialog " << dialog_ << " answer " << answers_ << ": " << answer << std::endl;
     std_msgs::String out;
     out.data = answer;
+    WaitForListener(transcript_);
     transcript_.publish(out);
   }
 
