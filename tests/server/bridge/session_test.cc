@@ -171,6 +171,22 @@ TEST(BridgeSession, FailedGoalIsSaidAndRecorded) {
             robot.said.end());
 }
 
+TEST(BridgeSession, StuckStepTimesOutAndSaysSo) {
+  FakeServer server = WalkDialog();
+  FakeRobot robot;
+  robot.heard = {"go to bob's office", "yes"};
+  robot.outcome = "timed_out";
+  RoomPoses poses = Poses();
+  BridgeSession session(Config(), server, robot, poses);
+  ASSERT_TRUE(session.Run().ok());
+  ASSERT_EQ(session.actions().size(), 1u);
+  EXPECT_EQ(session.actions()[0].steps.back().second.result, "timed_out");
+  EXPECT_NE(std::find(robot.said.begin(), robot.said.end(),
+                      "I could not reach Bob's office, room thirty-five ten in time, so I stopped."),
+            robot.said.end());
+  EXPECT_EQ(robot.said.back(), "That was the last task. Thank you!") << "the dialog went on to its end";
+}
+
 TEST(BridgeSession, DroppedServerResumesAtTheSameTurnAndResendsTheLostInput) {
   FakeServer server = WalkDialog();
   server.drop_at_say = 1;  // the "yes" is lost with the connection
