@@ -174,6 +174,7 @@ Status ConceptStore::SetDescriptions(const std::map<std::string, std::map<int, i
     if (!Has(word)) return Status::NotFound("no predicate '" + word + "' to describe objects with");
     for (const auto& [oidx, n] : objects) {
       if (cache_->Index(oidx) < 0) return Status::InvalidArgument("unknown object " + std::to_string(oidx));
+      if (n < 1) return Status::InvalidArgument("a description counts at least one worker");
       merged[Canonical(word)][oidx] += n;
     }
   }

@@ -192,7 +192,11 @@ Result<ConceptStore> ConceptStore::Load(const std::string& path, std::shared_ptr
           int oidx = d.at(0).get<int>();
           if (store.cache_->Index(oidx) < 0)
             return Status::Corruption(path + ": predicate '" + word + "' describes unknown object " + std::to_string(oidx));
-          described[oidx] = d.at(1).get<int>();
+          const int workers = d.at(1).get<int>();
+          if (workers < 1)
+            return Status::Corruption(path + ": predicate '" + word + "' describes object " + std::to_string(oidx) +
+                                      " by " + std::to_string(workers) + " workers (at least 1)");
+          described[oidx] = workers;
         }
         model.SetDescriptions(std::move(described));
       }

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include "learning_fixtures.h"
 
 namespace gda::learning {
@@ -60,6 +62,17 @@ TEST(Descriptions, SurviveSaveAndLoad) {
   ASSERT_TRUE(loaded.ok()) << loaded.status().message();
   EXPECT_EQ(loaded->Find("blue")->descriptions(), (std::map<int, int>{{6, 1}, {13, 2}}));
   EXPECT_DOUBLE_EQ(loaded->Confidence("blue", 13), concepts.Confidence("blue", 13));
+  // A hand-edited file with a count below one is refused by name, not read as a confidence above 1.
+  std::ifstream in(path);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string good = "\"described\":[[6,1],[13,2]]";
+  ASSERT_NE(text.find(good), std::string::npos);
+  text.replace(text.find(good), good.size(), "\"described\":[[6,-3],[13,2]]");
+  std::ofstream(path) << text;
+  auto broken = perception::ConceptStore::Load(path, concepts.shared_cache());
+  ASSERT_FALSE(broken.ok());
+  EXPECT_NE(broken.status().message().find("predicate 'blue' describes object 6 by -3 workers"), std::string::npos)
+      << broken.status().message();
 }
 
 }  // namespace
