@@ -1,6 +1,7 @@
 // TaskDialog: saving the whole dialog state to JSON and restoring it exactly.
 #include <spdlog/spdlog.h>
 
+#include <optional>
 #include <sstream>
 
 #include "agent/dialog/task_dialog.h"
@@ -9,6 +10,19 @@ namespace gda::dialog {
 namespace {
 
 constexpr int kStateVersion = 1;
+
+// The random source is saved as the number of draws since its seed when that
+// is small (a few per concept question), 20 bytes instead of its 6 KB text;
+// past this many draws, as the text.
+constexpr int kMaxCountedDraws = 1024;
+
+// The draws `rng` has made since `seed`, if at most kMaxCountedDraws.
+std::optional<int> DrawsSinceSeed(const std::mt19937_64& rng, uint64_t seed) {
+  std::mt19937_64 probe(seed);
+  for (int n = 0; n <= kMaxCountedDraws; ++n, probe.discard(1))
+    if (probe == rng) return n;
+  return std::nullopt;
+}
 
 nlohmann::json ReadingsToJson(const std::vector<Reading>& readings) {
   nlohmann::json out = nlohmann::json::array();
@@ -34,8 +48,14 @@ std::vector<Reading> ReadingsFromJson(const nlohmann::json& j) {
 }  // namespace
 
 nlohmann::json TaskDialog::SaveState() const {
-  std::ostringstream rng;
-  rng << rng_;
+  nlohmann::json rng;
+  if (std::optional<int> draws = DrawsSinceSeed(rng_, context_.seed)) {
+    rng = *draws;
+  } else {
+    std::ostringstream text;
+    text << rng_;
+    rng = text.str();
+  }
   nlohmann::json events = nlohmann::json::array();
   for (const BeliefEvent& e : events_) {
     events.push_back({{"kind", static_cast<int>(e.kind)},
@@ -60,7 +80,7 @@ nlohmann::json TaskDialog::SaveState() const {
           {"snapshot", model_->id()},
           {"nearby", context_.nearby},
           {"seed", context_.seed},
-          {"rng", rng.str()},
+          {"rng", rng},
           {"belief", belief_.ToJson()},
           {"memory", memory_.ToJson()},
           {"events", events},
@@ -86,8 +106,7 @@ nlohmann::json TaskDialog::SaveState() const {
           {"framed_before", framed_before_},
           {"on_topic", on_topic_},
           {"labels", labels},
-          {"synonymy", synonymy},
-          {"record", record_}};
+          {"synonymy", synonymy}};  // no "record": the last turn's is stored with the turn
 }
 
 Result<std::unique_ptr<TaskDialog>> TaskDialog::Restore(const AgentModel* model, const nlohmann::json& s) {
@@ -96,8 +115,12 @@ Result<std::unique_ptr<TaskDialog>> TaskDialog::Restore(const AgentModel* model,
   try {
     DialogContext context{s.at("nearby").get<std::vector<int>>(), s.at("seed").get<uint64_t>(), {}, {}};
     auto d = std::make_unique<TaskDialog>(model, context);
-    std::istringstream rng(s.at("rng").get<std::string>());
-    rng >> d->rng_;
+    if (const nlohmann::json& rng = s.at("rng"); rng.is_number_integer()) {
+      d->rng_.discard(rng.get<unsigned long long>());  // draws since the seed the constructor gave it
+    } else {
+      std::istringstream text(rng.get<std::string>());
+      text >> d->rng_;
+    }
     auto belief = BeliefState::FromJson(s.at("belief"), model->config().belief);
     if (!belief.ok()) return belief.status();
     d->memory_ = PolicyMemory::FromJson(s.at("memory"));
@@ -143,7 +166,7 @@ Result<std::unique_ptr<TaskDialog>> TaskDialog::Restore(const AgentModel* model,
     d->framed_before_ = s.value("framed_before", false);
     d->on_topic_ = s.at("on_topic").get<std::vector<std::string>>();
     for (const auto& sy : s.at("synonymy")) d->synonymy_.push_back({sy[0], sy[1], sy[2]});
-    d->record_ = s.at("record");
+    d->record_ = s.value("record", nlohmann::json::object());  // states saved before kept the last turn's
     // Re-learn what the dialog learnt: new words' entries and concepts, then labels.
     {
       std::lock_guard<std::mutex> lock(model->parse_mutex());

@@ -23,6 +23,22 @@ double MsBetween(std::chrono::steady_clock::time_point t0, std::chrono::steady_c
   return std::chrono::duration<double, std::milli>(t1 - t0).count();
 }
 
+// A dialog's state is saved with its opening, then at most this many turns
+// apart: a restore replays at most this many stored inputs.
+constexpr int kSnapshotEvery = 8;
+
+// Whether the state after this turn is saved. Besides every kSnapshotEvery
+// turns: at the end, and whenever the turn asks or answers a concept question,
+// so that the keys of the concept questions asked (which the worker's next
+// dialogs read from the saved state, dialog::ConceptQuestionsAsked) are never
+// behind the stored turns.
+bool TakesSnapshot(int turn, int state_turn, const dialog::DialogOutput& out, const nlohmann::json& record) {
+  if (out.done || turn - state_turn >= kSnapshotEvery) return true;
+  if (out.question.kind.rfind("concept_", 0) == 0) return true;
+  auto labels = record.find("labels");
+  return labels != record.end() && labels->is_array() && !labels->empty();
+}
+
 nlohmann::json ActionJson(const std::optional<world::Task>& action) {
   if (!action) return nullptr;
   nlohmann::json j = {{"action", action->action}};
@@ -62,13 +78,33 @@ Status HitService::EnsureDialog(Live& live) {
     GDA_RETURN_IF_ERROR(store_.Run([&w](store::Database& db) { return store::InsertTurn(db, w); }));
     d->turns = 1;
     d->status = w.dialog_status;
-    d->state = w.state;
+    d->state = std::move(w.state);
+    d->state_turn = 0;
     live.transcript = nlohmann::json::array({{{"turn", 0}, {"input", nullptr}, {"output", w.output}}});
     live.dialog = std::move(dlg);
     return Status::Ok();
   }
   auto restored = live.agent->RestoreDialog(d->state);
   if (!restored.ok()) return restored.status();
+  // The turns after the snapshot, replayed from their stored inputs; each must
+  // give the output stored with it, or the restore is not exact and refused.
+  int next = d->state_turn + 1;
+  for (const nlohmann::json& t : live.transcript) {
+    const int n = t.value("turn", -1);
+    if (n <= d->state_turn) continue;
+    const std::string where = "dialog " + std::to_string(d->id) + " turn " + std::to_string(n);
+    if (n != next) return Status::Corruption(where + ": stored turns are not consecutive");
+    auto input = dialog::InputFromJson(t.value("input", nlohmann::json()));
+    if (!input.ok()) return Status::Corruption(where + ": stored input: " + input.status().message());
+    auto out = (*restored)->Respond(*input);
+    if (!out.ok()) return Status::Corruption(where + ": replay refused the input: " + out.status().message());
+    if (dialog::ToJson(*out) != t.value("output", nlohmann::json()))
+      return Status::Corruption(where + ": replay gave another output than the one stored");
+    ++next;
+  }
+  if (next != d->turns)
+    return Status::Corruption("dialog " + std::to_string(d->id) + ": " + std::to_string(d->turns - next) +
+                              " stored turns missing after the snapshot");
   live.dialog = std::move(*restored);
   return Status::Ok();
 }
@@ -147,6 +183,7 @@ HandlerResult HitService::HandleSay(const ConnPtr& conn, const std::shared_ptr<L
   live->busy = true;
   dialog::Dialog* dlg = live->dialog.get();
   const int64_t dialog_id = d->id, session = live->session_id;
+  const int state_turn = d->state_turn;
   lock.unlock();
 
   auto out = dlg->Respond(*input);
@@ -162,7 +199,7 @@ HandlerResult HitService::HandleSay(const ConnPtr& conn, const std::shared_ptr<L
   w->input = dialog::ToJson(*input);
   w->output = dialog::ToJson(*out);
   w->record = dlg->TurnRecord();
-  w->state = dlg->SaveState();
+  if (TakesSnapshot(turn, state_turn, *out, w->record)) w->state = dlg->SaveState();
   w->received_at = received_at;
   w->agent_ms = MsBetween(t0, options_.clock());
   w->dialog_status = out->done ? "done" : "open";
@@ -182,12 +219,16 @@ HandlerResult HitService::HandleSay(const ConnPtr& conn, const std::shared_ptr<L
                     }
                     cur->turns = w->turn + 1;
                     cur->status = w->dialog_status;
-                    cur->state = w->state;
-                    live->transcript.push_back({{"turn", w->turn}, {"input", w->input}, {"output", w->output}});
+                    if (!w->state.is_null()) {
+                      cur->state = std::move(w->state);
+                      cur->state_turn = w->turn;
+                    }
                     Json reply = {{"type", "agent"},         {"turn", w->turn},
                                   {"output", w->output},     {"user_turns", live->user_turns()},
                                   {"max_turns", live->phase.max_turns}, {"task_status", cur->status}};
                     SendToLive(*live, reply.dump(-1, ' ', false, Json::error_handler_t::replace));
+                    live->transcript.push_back(
+                        {{"turn", w->turn}, {"input", std::move(w->input)}, {"output", std::move(w->output)}});
                     metrics_.Increment("gda_turns_total");
                     metrics_.Observe("gda_turn_latency_seconds", MsBetween(t0, options_.clock()) / 1000.0);
                   });

@@ -2,6 +2,8 @@
 
 #include <unordered_map>
 
+#include "server/store/turn_record.h"
+
 namespace gda::store {
 std::string QueryWhere(const ConversationQuery& q) {
   std::string w = " WHERE 1";
@@ -64,7 +66,7 @@ Result<learning::Conversations> LoadConversations(Database& db, const Conversati
   }
   {
     auto st = db.Prepare(
-        "SELECT t.dialog, t.record FROM turns t JOIN dialogs d ON d.id = t.dialog "
+        "SELECT t.dialog, t.record, COALESCE(t.input, ''), t.output FROM turns t JOIN dialogs d ON d.id = t.dialog "
         "JOIN assignments a ON a.id = d.assignment" +
         QueryWhere(query) + " AND t.turn > 0 ORDER BY t.dialog, t.turn");
     if (!st.ok()) return st.status();
@@ -72,7 +74,8 @@ Result<learning::Conversations> LoadConversations(Database& db, const Conversati
     while (st->Step()) {
       auto it = index.find(st->ColumnInt(0));
       if (it == index.end()) continue;  // a dialog still open
-      learning::AddTurn(nlohmann::json::parse(st->ColumnText(1), nullptr, false), &out.dialogs[it->second]);
+      learning::AddTurn(ReadStoredRecord(st->ColumnText(1), st->ColumnText(2), st->ColumnText(3)),
+                        &out.dialogs[it->second]);
     }
     if (!st->status().ok()) return st->status();
   }

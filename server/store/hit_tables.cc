@@ -3,6 +3,8 @@
 #include <chrono>
 #include <ctime>
 
+#include "server/store/turn_record.h"
+
 namespace gda::store {
 
 const std::array<const char*, 7> kSurveyItems = {"tasks_easy",     "understood",   "frustrated",    "object_qs",
@@ -118,8 +120,8 @@ Status SetStage(Database& db, int64_t assignment, const std::string& stage, int 
 
 Result<std::vector<DialogRow>> LoadDialogs(Database& db, int64_t assignment) {
   auto st = db.Prepare(
-      "SELECT id, position, task_type, task, status, turns, COALESCE(state, '') FROM dialogs WHERE assignment = ? "
-      "ORDER BY position");
+      "SELECT id, position, task_type, task, status, turns, COALESCE(state, ''), COALESCE(state_turn, turns - 1) "
+      "FROM dialogs WHERE assignment = ? ORDER BY position");
   if (!st.ok()) return st.status();
   st->Bind(1, assignment);
   std::vector<DialogRow> out;
@@ -132,6 +134,7 @@ Result<std::vector<DialogRow>> LoadDialogs(Database& db, int64_t assignment) {
     d.status = st->ColumnText(4);
     d.turns = static_cast<int>(st->ColumnInt(5));
     d.state = ParseOrNull(st->ColumnText(6));
+    d.state_turn = d.state.is_null() ? -1 : static_cast<int>(st->ColumnInt(7));
     out.push_back(std::move(d));
   }
   if (!st->status().ok()) return st->status();
@@ -148,11 +151,12 @@ Result<std::vector<TurnRow>> LoadTurns(Database& db, int64_t dialog) {
   while (st->Step()) {
     TurnRow t;
     t.turn = static_cast<int>(st->ColumnInt(0));
-    t.input = ParseOrNull(st->ColumnText(1));
-    t.output = ParseOrNull(st->ColumnText(2));
+    const std::string input = st->ColumnText(1), output = st->ColumnText(2);
+    t.input = ParseOrNull(input);
+    t.output = ParseOrNull(output);
     t.received_at = st->ColumnText(3);
     t.replied_at = st->ColumnText(4);
-    t.record = ParseOrNull(st->ColumnText(5));
+    t.record = ReadStoredRecord(st->ColumnText(5), input, output);
     out.push_back(std::move(t));
   }
   if (!st->status().ok()) return st->status();
@@ -177,17 +181,26 @@ Status InsertTurn(Database& db, const TurnWrite& t) {
   if (t.session > 0) st->Bind(3, t.session);
   else st->BindNull(3);
   BindJson(*st, 4, t.input);
-  st->Bind(5, t.output.dump()).Bind(6, t.record.dump()).Bind(7, t.received_at).Bind(8, t.agent_ms);
+  thread_local std::string record;  // the writer thread's buffer, reused turn after turn
+  WriteStoredRecord(t.record, &record);
+  st->Bind(5, t.output.dump()).Bind(6, record).Bind(7, t.received_at).Bind(8, t.agent_ms);
   GDA_RETURN_IF_ERROR(st->Run());
   const int64_t turn_id = db.LastInsertId();
-  auto d = db.Prepare(
-      "UPDATE dialogs SET turns = ?, state = ?, status = ?, chosen = ?, "
-      "started_at = COALESCE(started_at, strftime('%Y-%m-%dT%H:%M:%fZ','now')), "
-      "ended_at = CASE WHEN ? = 'done' THEN strftime('%Y-%m-%dT%H:%M:%fZ','now') END WHERE id = ?");
+  // The state only with a snapshot; otherwise the dialog row keeps the last one.
+  const bool snapshot = !t.state.is_null();
+  auto d = db.Prepare(std::string("UPDATE dialogs SET turns = ?, status = ?, chosen = ?, ") +
+                      (snapshot ? "state = ?, state_turn = ?, " : "") +
+                      "started_at = COALESCE(started_at, strftime('%Y-%m-%dT%H:%M:%fZ','now')), "
+                      "ended_at = CASE WHEN ? = 'done' THEN strftime('%Y-%m-%dT%H:%M:%fZ','now') END WHERE id = ?");
   if (!d.ok()) return d.status();
-  d->Bind(1, static_cast<int64_t>(t.turn + 1)).Bind(2, t.state.dump()).Bind(3, t.dialog_status);
-  BindJson(*d, 4, t.chosen);
-  GDA_RETURN_IF_ERROR(d->Bind(5, t.dialog_status).Bind(6, t.dialog).Run());
+  d->Bind(1, static_cast<int64_t>(t.turn + 1)).Bind(2, t.dialog_status);
+  BindJson(*d, 3, t.chosen);
+  int next = 4;
+  if (snapshot) {
+    d->Bind(4, t.state.dump()).Bind(5, static_cast<int64_t>(t.turn));
+    next = 6;
+  }
+  GDA_RETURN_IF_ERROR(d->Bind(next, t.dialog_status).Bind(next + 1, t.dialog).Run());
   if (!t.record.is_object()) return Status::Ok();
   if (auto labels = t.record.find("labels"); labels != t.record.end() && labels->is_array()) {
     for (const auto& l : *labels) {

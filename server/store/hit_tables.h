@@ -36,26 +36,33 @@ struct DialogRow {
   nlohmann::json task;    // {"action": ..., role: constant}
   std::string status = "pending";
   int turns = 0;
-  nlohmann::json state;   // null until the first turn is stored
+  nlohmann::json state;   // a snapshot of SaveState(), null until the first turn is stored
+  // The turn after which `state` was saved: later turns are replayed from
+  // their stored inputs to restore the dialog (databases from before
+  // 0004_turn_deltas.sql saved it after every turn: turns - 1).
+  int state_turn = -1;
 };
 
 struct TurnRow {
   int turn = 0;
   nlohmann::json input;   // null for the opening
   nlohmann::json output;
-  nlohmann::json record;  // the agent's TurnRecord()
+  nlohmann::json record;  // the agent's TurnRecord(), input and output included (turn_record.h)
   std::string received_at, replied_at;
 };
 
-// One stored turn and the dialog's state after it. Labels and synonymy answers
-// are read from `record` ("labels": [{predicate, oidx, label}], "synonymy":
-// [{new_word, neighbor, answer}]) and stored in their own tables.
+// One stored turn: what it adds (input, output, the agent's record in its
+// stored form, turn_record.h), and, when `state` is not null, a snapshot of the
+// dialog's state after it. Labels and synonymy answers are read from `record`
+// ("labels": [{predicate, oidx, label}], "synonymy": [{new_word, neighbor,
+// answer}]) and stored in their own tables.
 struct TurnWrite {
   int64_t dialog = 0;
   int turn = 0;
   int64_t session = 0;
   nlohmann::json input;  // null for the opening
-  nlohmann::json output, record, state;
+  nlohmann::json output, record;
+  nlohmann::json state;  // null: no snapshot with this turn
   std::string received_at;
   double agent_ms = 0;
   std::string dialog_status = "open";  // open or done

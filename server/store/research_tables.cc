@@ -2,6 +2,8 @@
 
 #include <unordered_map>
 
+#include "server/store/turn_record.h"
+
 namespace gda::store {
 namespace {
 
@@ -60,7 +62,8 @@ Result<ResearchData> LoadResearchData(Database& db, const ConversationQuery& que
   }
   if (with_turns) {
     auto st = db.Prepare(
-        "SELECT t.dialog, t.record FROM turns t JOIN dialogs d ON d.id = t.dialog JOIN assignments a ON a.id = "
+        "SELECT t.dialog, t.record, COALESCE(t.input, ''), t.output FROM turns t JOIN dialogs d ON d.id = t.dialog "
+        "JOIN assignments a ON a.id = "
         "d.assignment" +
         QueryWhere(query) + " AND t.turn > 0 ORDER BY t.dialog, t.turn");
     if (!st.ok()) return st.status();
@@ -68,7 +71,7 @@ Result<ResearchData> LoadResearchData(Database& db, const ConversationQuery& que
     while (st->Step()) {
       auto it = index.find(st->ColumnInt(0));
       if (it == index.end()) continue;
-      out.dialogs[it->second].turns.push_back(nlohmann::json::parse(st->ColumnText(1), nullptr, false));
+      out.dialogs[it->second].turns.push_back(ReadStoredRecord(st->ColumnText(1), st->ColumnText(2), st->ColumnText(3)));
     }
     if (!st->status().ok()) return st->status();
   }

@@ -1,0 +1,7 @@
+# One dialog turn through HitService without the network (Google Benchmark).
+if(benchmark_FOUND)
+  add_executable(gda_bench_hit_turn hit_turn_bench.cc)
+  target_link_libraries(gda_bench_hit_turn PRIVATE gda_hit benchmark::benchmark)
+else()
+  message(WARNING "gda_bench_hit_turn skipped: Google Benchmark not found (libbenchmark-dev)")
+endif()

@@ -1,0 +1,33 @@
+// How a turn's research record (the agent's TurnRecord(): the question, the
+// understanding with its readings, groundings considered and B_x, the belief
+// after, labels, synonymy) is stored: written straight to JSON text without
+// building a second tree, without the input and output (the turn's own
+// columns hold them), numbers rounded to four significant digits, and the
+// belief's and B_x's per-role distributions (value -> mass) shortened: mass
+// under kMinMass left out (the largest entry always stays), and the flat
+// remainder, a mass that three or more values share, written once as "*":
+// every candidate value of the role that is not listed has that mass
+// ({"": 0.25, "3514": 0.5096, "*": 0.009615} over the office's 26 rooms).
+// Readers put input and output back.
+#ifndef GDA_SERVER_STORE_TURN_RECORD_H_
+#define GDA_SERVER_STORE_TURN_RECORD_H_
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace gda::store {
+
+// Mass a stored distribution keeps per value: under 1 in 2,000 is noise
+// (B_x's 1e-8 tails) that neither the policy nor the learning jobs act on.
+constexpr double kMinMass = 0.0005;
+
+// Appends the stored form of `record` to `*out` (cleared first; its capacity is reused).
+void WriteStoredRecord(const nlohmann::json& record, std::string* out);
+
+// The record as a reader wants it: `stored` with "input" and "output" from
+// the turn's columns where it lacks them (null input: the opening).
+nlohmann::json ReadStoredRecord(const std::string& stored, const std::string& input, const std::string& output);
+
+}  // namespace gda::store
+
+#endif  // GDA_SERVER_STORE_TURN_RECORD_H_
