@@ -24,6 +24,7 @@ packages=(
   python3-rosmaster rosout espeak-ng
   # operations (deploy/): nginx in front of gda serve, systemd-analyze for the units, Slurm for sharded retrain
   nginx openssl systemd slurm-wlm munge
+  time                                   # /usr/bin/time: CPU seconds in scripts/bench-shards
 )
 
 sudo_cmd=()
