@@ -2,7 +2,7 @@
 // tests/server/hit/sim_worker.mjs over a WebSocket URL (ws:// or wss://, with
 // `wsOptions` such as a CA for a self-signed certificate). Resolves with the
 // turn latencies (ms, input sent -> agent reply) and the completion code;
-// rejects on any error message. Used by the deploy tests and scripts/bench-backup.
+// rejects on any error message. `ends` are the replies' performance.now() times. Used by the deploy tests and scripts/bench-backup.
 import WebSocket from 'ws';
 import { Client } from '../server/hit/ws_client.mjs';
 import { taskOf, reply } from '../server/hit/sim_worker.mjs';
@@ -25,7 +25,7 @@ export async function runHit(url, directory, id, { wsOptions = {}, thinkMs = 0, 
     if (m.type === 'error') throw new Error(`session ${id}: ${JSON.stringify(m)}`);
     return m;
   };
-  const latencies = [];
+  const latencies = [], ends = [];
   c.send({ type: 'hello', mode: 'mturk', assignment_id: `OPSA${tag}`, hit_id: 'OPSHIT00000001', worker_id: `OPSW${tag}`,
     turk_submit_to: 'https://workersandbox.mturk.com' });
   await expect(['state']);
@@ -42,7 +42,9 @@ export async function runHit(url, directory, id, { wsOptions = {}, thinkMs = 0, 
       const t0 = performance.now();
       c.send({ type: 'say', turn, input });
       output = (await expect(['agent'])).output;
-      latencies.push(performance.now() - t0);
+      const t1 = performance.now();
+      latencies.push(t1 - t0);
+      ends.push(t1);
       onTurn();
     }
     if (output.done) done++;
@@ -53,5 +55,5 @@ export async function runHit(url, directory, id, { wsOptions = {}, thinkMs = 0, 
   state = await expect(['state']);
   c.close();
   if (state.stage !== 'submitted') throw new Error(`session ${id}: ended in stage ${state.stage}`);
-  return { latencies, done, code: state.completion_code };
+  return { latencies, ends, done, code: state.completion_code };
 }
