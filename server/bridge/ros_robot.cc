@@ -78,18 +78,27 @@ class RosRobot : public Robot {
   }
 
  private:
-  // (Re)creates every topic and the action client, so they register with the
-  // master that is up now.
+  // Creates the topics and the action client that have no live connection, so
+  // they register with the master that is up now; ones still connected to their
+  // peers keep working without a master and are left alone (re-creating them
+  // would drop those connections).
   void Register() {
-    say_ = nh_.advertise<std_msgs::String>("say", 10);
-    grasp_ = nh_.advertise<std_msgs::String>("grasp_request", 10);
-    hand_over_ = nh_.advertise<std_msgs::String>("hand_over_request", 10);
-    place_ = nh_.advertise<std_msgs::String>("place_request", 10);
-    transcript_ = nh_.subscribe("transcript", 10, &RosRobot::OnTranscript, this);
-    pointed_ = nh_.subscribe("pointed", 10, &RosRobot::OnPointed, this);
-    table_topic_ = nh_.subscribe("table_objects", 1, &RosRobot::OnTable, this);
-    result_ = nh_.subscribe("manipulation_result", 10, &RosRobot::OnResult, this);
-    move_base_ = std::make_unique<MoveBaseClient>(options_.move_base, /*spin_thread=*/false);
+    auto advertise = [&](ros::Publisher& p, const char* name) {
+      if (!p || p.getNumSubscribers() == 0) p = nh_.advertise<std_msgs::String>(name, 10);
+    };
+    auto subscribe = [&](ros::Subscriber& s, const char* name, void (RosRobot::*cb)(const std_msgs::String::ConstPtr&)) {
+      if (!s || s.getNumPublishers() == 0) s = nh_.subscribe(name, 10, cb, this);
+    };
+    advertise(say_, "say");
+    advertise(grasp_, "grasp_request");
+    advertise(hand_over_, "hand_over_request");
+    advertise(place_, "place_request");
+    subscribe(transcript_, "transcript", &RosRobot::OnTranscript);
+    subscribe(pointed_, "pointed", &RosRobot::OnPointed);
+    subscribe(table_topic_, "table_objects", &RosRobot::OnTable);
+    subscribe(result_, "manipulation_result", &RosRobot::OnResult);
+    if (!move_base_ || !move_base_->isServerConnected())
+      move_base_ = std::make_unique<MoveBaseClient>(options_.move_base, /*spin_thread=*/false);
     ReadTableParam();
   }
 
@@ -126,9 +135,6 @@ class RosRobot : public Robot {
 
   void ReregisterIfNeeded() {
     if (!reregister_.exchange(false)) return;
-    say_.shutdown(), grasp_.shutdown(), hand_over_.shutdown(), place_.shutdown();
-    transcript_.shutdown(), pointed_.shutdown(), table_topic_.shutdown(), result_.shutdown();
-    move_base_.reset();
     Register();
   }
 

@@ -6,7 +6,8 @@
 // (JSON {"id", "object", "room", "person"}) answered on ~manipulation_result
 // ({"id", "ok", "detail"}). A spinner thread fills a queue the session reads.
 // When the master goes away the dialog goes on over the connections already
-// made; when it is back, every topic and the action client register again.
+// made; when it is back, every topic and the action client without a live
+// connection registers again (untested: no test restarts the master).
 #ifndef GDA_SERVER_BRIDGE_ROS_ROBOT_H_
 #define GDA_SERVER_BRIDGE_ROS_ROBOT_H_
 

@@ -76,6 +76,7 @@ Status BridgeSession::Resume() {
     Result<Json> state = Request(hello, {"state"});
     if (state.status().code() == StatusCode::kIoError || state.status().code() == StatusCode::kNotFound) continue;
     if (!state.ok()) return state.status();
+    if (state->value("type", "") != "state") return Status::Unsupported("hello refused: " + ErrorWords(*state));
     if (attempt > 0 || task_index_ >= 0) ++reconnects_;
     return Adopt(*state);
   }
