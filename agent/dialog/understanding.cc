@@ -151,6 +151,23 @@ Understanding Understand(const parser::CkyParser& parser, const grounding::Groun
                                       [&](const Reading& r) { return r.category != "M"; }),
                        u.readings.end());
   }
+  if (options.asked_role) {
+    // The question says what kind of thing the answer is: "bob" answering "Who should I
+    // deliver this to?" is the person, not his office (a name reads as both).
+    auto atom_fits = [&](const Reading& r, bool want) {
+      if (r.groundings.empty()) return false;
+      auto [head, args] = SplitDenotation(r.groundings.front().first);
+      auto id = ontology.Find(head);
+      if (!args.empty() || !id) return false;
+      const bool fits = RoleOfAtom(ontology.types().ToString(ontology.constant(*id).type), options.asked_role) ==
+                        options.asked_role;
+      return fits == want;
+    };
+    if (std::any_of(u.readings.begin(), u.readings.end(), [&](const Reading& r) { return atom_fits(r, true); }))
+      u.readings.erase(std::remove_if(u.readings.begin(), u.readings.end(),
+                                      [&](const Reading& r) { return atom_fits(r, false); }),
+                       u.readings.end());
+  }
   // Readings share the utterance's belief by a softmax over their parse scores.
   if (!u.readings.empty()) {
     double best = u.readings.front().score, total = 0;

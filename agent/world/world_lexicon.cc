@@ -56,15 +56,18 @@ std::vector<std::string> PersonNames(const Person& person) {
 std::string WorldLexiconText(const Office& office) {
   std::ostringstream out;
   const std::string possessive = "lambda P:<l,t>.(a_l(lambda y:l.(and(P(y), possesses(";
-  out << "# from people.csv: every name of a person, and the possessive without an apostrophe\n"
-         "# (\"daves office\", \"dave office\")\n";
+  out << "# from people.csv: every name of a person, of an owner also for their office, and the\n"
+         "# possessive without an apostrophe (\"daves office\", \"dave office\")\n";
   for (const Person& p : office.people()) {
     bool owns = false;
     for (const Room& r : office.rooms()) owns |= r.owner == p.id;
     for (const std::string& name : PersonNames(p)) {
       out << name << " :- NP : " << p.id << "\n";
+      if (!owns) continue;
+      // The person for their office: "go to dave", "go to S", "the lounge next to richard rogue".
+      out << name << " :- NP : a_l(lambda y:l.(possesses(" << p.id << ", y)))\n";
       const bool one_word = name.find(' ') == std::string::npos;
-      if (!owns || (one_word && name.size() == 1)) continue;
+      if (one_word && name.size() == 1) continue;
       const std::string form = possessive + p.id + ", y)))))";
       out << name << " :- NP/N : " << form << "\n";
       out << name << "s :- NP/N : " << form << "\n";

@@ -20,13 +20,14 @@ dialog::TaskValues TopTask(const dialog::AgentModel& m, const std::string& utter
 }
 
 // Real votes of the fold0 workers (user_data/5a346f101ed71.json and others):
-// 'yellow' for 2 (yes) and 10, 3, 27 (no); 'can' likewise; a careless synonym.
+// 'yellow' for 2 (yes) and 10, 3, 27 (no); 'can' likewise; a careless synonym. Their 'shiny'
+// is 'glossy' here: the world's vocabulary (data/ispy32/predicates.txt) has 'shiny' from the start.
 void AddRealVotes(Conversations* c) {
   const std::vector<std::tuple<const char*, int, bool, const char*>> votes = {
       {"yellow", 2, true, "a"},    {"yellow", 2, true, "b"},  {"yellow", 10, false, "a"}, {"yellow", 3, false, "b"},
       {"yellow", 27, false, "a"},  {"can", 2, true, "a"},     {"can", 10, true, "b"},     {"can", 3, false, "a"},
-      {"can", 27, false, "b"},     {"shiny", 2, true, "a"},   {"shiny", 3, false, "a"},   {"shiny", 10, true, "b"},
-      {"shiny", 27, false, "b"}};
+      {"can", 27, false, "b"},     {"glossy", 2, true, "a"},   {"glossy", 3, false, "a"},   {"glossy", 10, true, "b"},
+      {"glossy", 27, false, "b"}};
   for (const auto& [p, o, y, w] : votes) c->labels.push_back({p, o, y, w, "fold0"});
   c->synonymy.push_back({"tin", "metallic", true, "a", "fold0"});
   c->synonymy.push_back({"tin", "metallic", true, "b", "fold0"});
@@ -83,9 +84,9 @@ TEST(Retrain, VotesBecomeConceptsAndCarelessSynonymsAreRefused) {
   // A labelled object takes its votes: two yes votes for 2, one no for 10.
   EXPECT_GT(concepts.Confidence("yellow", 2), 0.6);
   EXPECT_LT(concepts.Confidence("yellow", 10), 0.4);
-  ASSERT_TRUE(concepts.Has("shiny")) << "a new word becomes a predicate";
-  EXPECT_EQ(report.new_words, std::vector<std::string>{"shiny"});
-  EXPECT_TRUE((*trained)->lexicon().HasWord("shiny"));
+  ASSERT_TRUE(concepts.Has("glossy")) << "a new word becomes a predicate";
+  EXPECT_EQ(report.new_words, std::vector<std::string>{"glossy"});
+  EXPECT_TRUE((*trained)->lexicon().HasWord("glossy"));
   EXPECT_EQ(concepts.Canonical("tin"), "metallic");
   EXPECT_FALSE(concepts.Has("your"));
   EXPECT_FALSE((*trained)->lexicon().HasWord("your"));
@@ -103,7 +104,7 @@ TEST(Retrain, VotesFromPhasesTheBaseLearntAreNotCountedTwice) {
   auto trained = Retrain(InitialAgent(), TestWorld(), c, o, &report);
   ASSERT_TRUE(trained.ok()) << trained.status().message();
   EXPECT_EQ(report.label_votes, 0);
-  EXPECT_FALSE((*trained)->concepts().Has("shiny"));
+  EXPECT_FALSE((*trained)->concepts().Has("glossy"));
 }
 
 TEST(ValidationFigures, WorseOnAnyFigureIsNotPromotable) {
