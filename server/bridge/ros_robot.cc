@@ -4,6 +4,11 @@
 #include <move_base_msgs/MoveBaseAction.h>
 #include <nlohmann/json.hpp>
 #include <ros/ros.h>
+#include <ros/network.h>
+#include <ros/publication.h>
+#include <ros/topic_manager.h>
+#include <ros/xmlrpc_manager.h>
+#include <xmlrpcpp/XmlRpcClient.h>
 #include <spdlog/spdlog.h>
 #include <std_msgs/String.h>
 
@@ -102,6 +107,46 @@ class RosRobot : public Robot {
     ReadTableParam();
   }
 
+  // Tells a master that was restarted every topic this node publishes and
+  // subscribes to (roscpp does so only once, at advertise/subscribe), so nodes
+  // that start after the restart find the bridge. The publishers the master
+  // already knows are handed to our subscriptions through this node's own
+  // publisherUpdate, as the master would.
+  void RegisterWithMaster() {
+    const std::string uri = ros::XMLRPCManager::instance()->getServerURI();
+    auto call = [&](const char* method, const std::string& topic, const std::string& type, XmlRpc::XmlRpcValue& payload) {
+      XmlRpc::XmlRpcValue args, result;
+      args[0] = ros::this_node::getName();
+      args[1] = topic;
+      args[2] = type;
+      args[3] = uri;
+      return ros::master::execute(method, args, result, payload, false);
+    };
+    std::vector<std::string> topics;
+    ros::this_node::getAdvertisedTopics(topics);
+    for (const std::string& topic : topics) {
+      ros::PublicationPtr publication = ros::TopicManager::instance()->lookupPublication(topic);
+      XmlRpc::XmlRpcValue ignored;
+      if (!call("registerPublisher", topic, publication ? publication->getDataType() : "*", ignored))
+        spdlog::warn("bridge: could not register {} with the master", topic);
+    }
+    topics.clear();
+    ros::this_node::getSubscribedTopics(topics);
+    std::string host;
+    uint32_t port = 0;
+    if (!ros::network::splitURI(uri, host, port)) return;
+    for (const std::string& topic : topics) {
+      XmlRpc::XmlRpcValue publishers;
+      if (!call("registerSubscriber", topic, "*", publishers) || publishers.size() == 0) continue;
+      XmlRpc::XmlRpcClient self(host.c_str(), static_cast<int>(port), "/");
+      XmlRpc::XmlRpcValue args, result;
+      args[0] = "/master";
+      args[1] = topic;
+      args[2] = publishers;
+      self.execute("publisherUpdate", args, result);
+    }
+  }
+
   void ReadTableParam() {
     std::vector<int> ids;
     std::string text;
@@ -135,6 +180,7 @@ class RosRobot : public Robot {
 
   void ReregisterIfNeeded() {
     if (!reregister_.exchange(false)) return;
+    RegisterWithMaster();
     Register();
   }
 

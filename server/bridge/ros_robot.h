@@ -6,8 +6,8 @@
 // (JSON {"id", "object", "room", "person"}) answered on ~manipulation_result
 // ({"id", "ok", "detail"}). A spinner thread fills a queue the session reads.
 // When the master goes away the dialog goes on over the connections already
-// made; when it is back, every topic and the action client without a live
-// connection registers again (untested: no test restarts the master).
+// made; when it is back, the node registers all its topics with it again
+// and creates those without a live connection anew.
 #ifndef GDA_SERVER_BRIDGE_ROS_ROBOT_H_
 #define GDA_SERVER_BRIDGE_ROS_ROBOT_H_
 

@@ -14,12 +14,14 @@ endif()
 
 # End to end over ROS (label e2e): skipped (exit 77) only where rosmaster is missing.
 if(GDA_BRIDGE_WITH_ROS)
-  add_test(NAME bridge.e2e_ros
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bridge_ros_e2e_test.sh $<TARGET_FILE:gda> $<TARGET_FILE:gda-robot-bridge>
-                   $<TARGET_FILE:gda_robot_world_node> ${GDA_TEST_DATA_DIR}/office/room_poses.txt)
-  set_tests_properties(bridge.e2e_ros PROPERTIES LABELS e2e TIMEOUT 180 SKIP_RETURN_CODE 77)
+  foreach(fault server_kill master_restart)
+    add_test(NAME bridge.e2e_ros_${fault}
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bridge_ros_e2e_test.sh $<TARGET_FILE:gda> $<TARGET_FILE:gda-robot-bridge>
+                     $<TARGET_FILE:gda_robot_world_node> ${GDA_TEST_DATA_DIR}/office/room_poses.txt ${fault})
+    set_tests_properties(bridge.e2e_ros_${fault} PROPERTIES LABELS e2e TIMEOUT 180 SKIP_RETURN_CODE 77)
+  endforeach()
 else()
-  message(STATUS "bridge.e2e_ros: not registered, this build has no ROS (install libroscpp-dev etc.)")
+  message(STATUS "bridge.e2e_ros_*: not registered, this build has no ROS (install libroscpp-dev etc.)")
 endif()
 
 add_test(NAME bridge.deploy_robot COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/deploy_robot_test.sh $<TARGET_FILE:gda-robot-bridge>)

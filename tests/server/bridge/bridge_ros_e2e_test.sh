@@ -3,12 +3,18 @@
 # robot world (tests/server/bridge/robot_world_node.cc: a person speaking, a
 # move_base action server, an arm), and a real gda serve with a phase created
 # and opened by gda phase. Three dialogs by speech: a navigation, a delivery
-# (grasp, drive, hand over) and a navigation whose goal fails; gda serve is
-# SIGKILLed in the delivery dialog and restarted, and the bridge resumes the
-# same session at the same turn. Prints the bridge's peak RSS.
-# usage: bridge_ros_e2e_test.sh GDA BRIDGE WORLD_NODE POSES
+# (grasp, drive, hand over) and a navigation whose goal fails. Prints the
+# bridge's peak RSS. FAULT is
+#   server_kill: gda serve is SIGKILLed in the delivery dialog and restarted;
+#     the bridge resumes the same session at the same turn.
+#   master_restart: the ROS master dies in the navigation dialog (the dialog
+#     goes on over the connections made) and comes back in the delivery
+#     dialog, where the world node is replaced by a new one that only the new
+#     master knows: the bridge registers with it again and the new node's
+#     person, move_base and arm carry the dialog to its end.
+# usage: bridge_ros_e2e_test.sh GDA BRIDGE WORLD_NODE POSES FAULT
 set -euo pipefail
-gda="$1" bridge="$2" node="$3" poses="$4"
+gda="$1" bridge="$2" node="$3" poses="$4" fault="$5"
 command -v rosmaster >/dev/null || { echo "SKIP: rosmaster not installed (python3-rosmaster)"; exit 77; }
 tmp=$(mktemp -d)
 pids=()
@@ -18,8 +24,12 @@ free_port() { python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1",
 fail() { echo "FAIL: $*"; for f in "$tmp"/*.log; do echo "--- $f"; tail -40 "$f"; done; exit 1; }
 
 export ROS_MASTER_URI="http://127.0.0.1:$(free_port)" ROS_IP=127.0.0.1 ROS_HOME="$tmp/ros" ROS_LOG_DIR="$tmp/ros/log"
-rosmaster --core -p "${ROS_MASTER_URI##*:}" >"$tmp/master.log" 2>&1 &
-pids+=($!)
+start_master() {
+  rosmaster --core -p "${ROS_MASTER_URI##*:}" >>"$tmp/master.log" 2>&1 &
+  master_pid=$!
+  pids+=($master_pid)
+}
+start_master
 
 data="$tmp/var"
 "$gda" phase create robot --shape paper --split train --nearby 3,7,18 --data-dir "$data" >/dev/null
@@ -36,12 +46,25 @@ start_server
 for _ in $(seq 50); do grep -q "started roscore\|Master initialized\|ROS_MASTER_URI" "$tmp/master.log" 2>/dev/null && break; sleep 0.1; done
 sleep 0.5
 
-"$node" --poses "$poses" --fail-rooms 3520 --table 3,7,18 --intents "walk 3510|bring d|walk 3520" \
-  --hold-at 1:3 --release-file "$tmp/release" >"$tmp/world.log" 2>&1 &
-node_pid=$!
-pids+=($node_pid)
-for _ in $(seq 100); do grep -q "robot_world: ready" "$tmp/world.log" && break; sleep 0.1; done
-grep -q "robot_world: ready" "$tmp/world.log" || fail "the world node did not start"
+start_world() {  # LOG, then flags of the world node
+  local log="$1"
+  shift
+  "$node" --poses "$poses" --fail-rooms 3520 --table 3,7,18 --intents "walk 3510|bring d|walk 3520" \
+    --release-file "$tmp/release" "$@" >"$log" 2>&1 &
+  node_pid=$!
+  pids+=($node_pid)
+  for _ in $(seq 100); do grep -q "robot_world: ready" "$log" && break; sleep 0.1; done
+  grep -q "robot_world: ready" "$log" || fail "the world node did not start"
+}
+wait_for() {  # LOG PATTERN WHAT
+  for _ in $(seq 600); do grep -q "$2" "$1" && return 0; sleep 0.05; done
+  fail "$3"
+}
+case "$fault" in
+  server_kill) start_world "$tmp/world.log" --hold-at 1:3 ;;
+  master_restart) start_world "$tmp/world.log" --hold-at 0:2,1:1 ;;
+  *) echo "FAULT must be server_kill or master_restart"; exit 2 ;;
+esac
 
 assignment=ROBOTE2ETEST0001
 "$bridge" --server "127.0.0.1:$port" --room-poses "$poses" --assignment-id $assignment \
@@ -49,18 +72,36 @@ assignment=ROBOTE2ETEST0001
 bridge_pid=$!
 pids+=($bridge_pid)
 
-# SIGKILL the server while the person is about to give their third answer in
-# the delivery dialog; they answer once it is back, the bridge resumes there.
-for _ in $(seq 600); do grep -q "^holding before dialog 1 answer 3" "$tmp/world.log" && break; sleep 0.05; done
-grep -q "^holding before dialog 1 answer 3" "$tmp/world.log" || fail "the delivery dialog did not get going"
-turns_before=$(sqlite3 "$data/gda.sqlite3" "SELECT COUNT(*) FROM turns")
-kill -9 "$server_pid"
-wait "$server_pid" 2>/dev/null || true
-touch "$tmp/release"
-sleep 1
-start_server
-
+turns_before=0
+if [ "$fault" = server_kill ]; then
+  # SIGKILL the server while the person is about to give their third answer in
+  # the delivery dialog; they answer once it is back, the bridge resumes there.
+  wait_for "$tmp/world.log" "^holding before dialog 1 answer 3" "the delivery dialog did not get going"
+  turns_before=$(sqlite3 "$data/gda.sqlite3" "SELECT COUNT(*) FROM turns")
+  kill -9 "$server_pid"
+  wait "$server_pid" 2>/dev/null || true
+  touch "$tmp/release.1.3"
+  sleep 1
+  start_server
+else
+  wait_for "$tmp/world.log" "^holding before dialog 0 answer 2" "the navigation dialog did not get going"
+  kill "$master_pid"
+  wait "$master_pid" 2>/dev/null || true
+  wait_for "$tmp/bridge.log" "lost the ROS master" "the bridge did not notice the master going away"
+  touch "$tmp/release.0.2"
+  # The person's next words still reach the bridge without a master.
+  wait_for "$tmp/world.log" "^holding before dialog 1 answer 1" "the dialog did not go on without the master"
+  kill "$node_pid"
+  wait "$node_pid" 2>/dev/null || true
+  start_master
+  wait_for "$tmp/bridge.log" "ROS master is back" "the bridge did not notice the master coming back"
+  sleep 0.5
+  start_world "$tmp/world2.log" --first-dialog 1 --prompt-first 1
+  wait_for "$tmp/world2.log" "^prompting" "the new node did not speak"
+  grep -q "(1 listening)" "$tmp/world2.log" || fail "the new node's words have no listener: the bridge did not register again"
+fi
 for _ in $(seq 900); do kill -0 "$node_pid" 2>/dev/null || break; sleep 0.1; done
+[ "$fault" = master_restart ] && cp "$tmp/world2.log" "$tmp/world.log"
 kill -0 "$node_pid" 2>/dev/null && fail "the dialogs did not finish within 90 s"
 wait "$node_pid" || fail "the world node failed"
 for _ in $(seq 50); do kill -0 "$bridge_pid" 2>/dev/null || break; sleep 0.1; done
@@ -72,12 +113,14 @@ q() { sqlite3 "$data/gda.sqlite3" "$1"; }
 [ "$(q "SELECT COUNT(*) FROM dialogs d JOIN assignments a ON a.id=d.assignment WHERE a.assignment_id='$assignment' AND d.status='done'")" = 3 ] \
   || fail "not every dialog is done: $(q "SELECT position,status FROM dialogs")"
 sessions=$(q "SELECT COUNT(*) FROM sessions s JOIN assignments a ON a.id=s.assignment WHERE a.assignment_id='$assignment'")
-[ "$sessions" -ge 2 ] || fail "expected a second session after the restart, got $sessions"
-[ "$(q "SELECT COUNT(*) FROM turns")" -gt "$turns_before" ] || fail "no turns after the restart"
+if [ "$fault" = server_kill ]; then
+  [ "$sessions" -ge 2 ] || fail "expected a second session after the restart, got $sessions"
+  [ "$(q "SELECT COUNT(*) FROM turns")" -gt "$turns_before" ] || fail "no turns after the restart"
+  grep -q "reconnecting" "$tmp/bridge.log" || fail "the bridge did not notice the server going away"
+fi
 # Turns are numbered without a gap or a repeat in every dialog.
 [ "$(q "SELECT COUNT(*) FROM (SELECT dialog, COUNT(*) n, MAX(turn) m FROM turns GROUP BY dialog) WHERE n != m + 1")" = 0 ] \
   || fail "turns repeated or missing after the resume"
-grep -q "reconnecting" "$tmp/bridge.log" || fail "the bridge did not notice the server going away"
 
 # The actions: navigation done, delivery done (grasp, goal, hand-over), the third goal failed and was said.
 lines=$(wc -l <"$tmp/actions.jsonl")
@@ -98,4 +141,4 @@ rss=$(grep -o "peak RSS [0-9.]* MiB" "$tmp/bridge.log" | grep -o "[0-9.]*" | hea
 echo "bridge peak RSS: $rss MiB (limit 50)"
 python3 -c "import sys; sys.exit(0 if float('$rss') <= 50 else 1)" || fail "bridge RSS $rss MiB over 50"
 [ -z "${GDA_TEST_VERBOSE:-}" ] || { cat "$tmp/world.log"; cat "$tmp/bridge.log"; cat "$tmp/actions.jsonl"; }
-echo "ok: navigation, delivery and a failed goal by speech over ROS; gda serve killed and restarted mid-dialog, $sessions sessions, resumed"
+echo "ok ($fault): navigation, delivery and a failed goal by speech over ROS; $sessions session(s)"

@@ -4,8 +4,11 @@
 // action server that fails or never finishes goals to chosen rooms, and an arm
 // that answers grasp / hand-over / place requests. The person wants, dialog by
 // dialog, the tasks of --intents ("walk 3510|bring d|walk 3520"), and says
-// each answer as "dialog D answer K: TEXT" on stdout; --hold-at D:K waits
-// before that answer until --release-file exists, so the test can act there. Exits 0 when the bridge says the last task is over.
+// each answer as "dialog D answer K: TEXT" on stdout; --hold-at D:K,... waits
+// before that answer until the file --release-file PATH + ".D.K" exists, so
+// the test can act there;
+// --first-dialog N --prompt-first 1 is a person who comes in at dialog N and
+// first says nothing, so the bridge asks again. Exits 0 when the bridge says the last task is over.
 #include <actionlib/server/simple_action_server.h>
 #include <move_base_msgs/MoveBaseAction.h>
 #include <ros/ros.h>
@@ -53,6 +56,15 @@ class World {
     move_base_.start();
   }
   bool finished() const { return finished_; }
+  // A person who walks up in the middle: their dialogs start at `dialog`.
+  void StartAt(size_t dialog) { dialog_ = dialog; }
+  // Says nothing (an empty transcript) so the bridge asks its question again.
+  void Prompt() {
+    std_msgs::String empty;
+    for (int i = 0; i < 250 && transcript_.getNumSubscribers() == 0 && ros::ok(); ++i) ros::WallDuration(0.02).sleep();
+    std::cout << "prompting with an empty transcript (" << transcript_.getNumSubscribers() << " listening)" << std::endl;
+    transcript_.publish(empty);
+  }
   void HoldAt(std::string at, std::string release_file) {
     hold_at_ = std::move(at);
     release_file_ = std::move(release_file);
@@ -138,10 +150,12 @@ class World {
     const std::string answer = Answer(msg->data);
     if (answer.empty()) return;
     ++answers_;
-    // --hold-at D:K waits before answer K of dialog D until --release-file exists.
-    if (hold_at_ == std::to_string(dialog_) + ":" + std::to_string(answers_)) {
+    // --hold-at D:K,... waits before answer K of dialog D until --release-file's PATH.D.K exists.
+    if (("," + hold_at_ + ",").find("," + std::to_string(dialog_) + ":" + std::to_string(answers_) + ",") !=
+        std::string::npos) {
       std::cout << "holding before dialog " << dialog_ << " answer " << answers_ << std::endl;
-      while (ros::ok() && !std::ifstream(release_file_)) ros::WallDuration(0.05).sleep();
+      const std::string release = release_file_ + "." + std::to_string(dialog_) + "." + std::to_string(answers_);
+      while (ros::ok() && !std::ifstream(release)) ros::WallDuration(0.05).sleep();
     }
     std::cout << "dialog " << dialog_ << " answer " << answers_ << ": " << answer << std::endl;
     std_msgs::String out;
@@ -207,7 +221,8 @@ int main(int argc, char** argv) {
   std::map<std::string, std::string> flags = {{"intents", "walk 3510|bring d|walk 3520"}, {"fail-rooms", ""},
                                               {"stuck-rooms", ""}, {"table", "3,7,18"},
                                               {"bridge", "/gda_robot_bridge"}, {"poses", ""},
-                                              {"hold-at", ""}, {"release-file", ""}};
+                                              {"hold-at", ""}, {"release-file", ""}, {"first-dialog", "0"},
+                                              {"prompt-first", "0"}};
   for (int i = 1; i + 1 < argc; i += 2) {
     std::string name = argv[i];
     if (name.rfind("--", 0) != 0 || !flags.count(name.substr(2))) {
@@ -240,9 +255,11 @@ int main(int argc, char** argv) {
   World world(intents, rooms, Split(flags["fail-rooms"], ','), Split(flags["stuck-rooms"], ','), flags["table"],
               flags["bridge"]);
   world.HoldAt(flags["hold-at"], flags["release-file"]);
+  world.StartAt(std::stoul(flags["first-dialog"]));
   ros::AsyncSpinner spinner(2);
   spinner.start();
   std::cout << "robot_world: ready" << std::endl;
+  if (flags["prompt-first"] == "1") world.Prompt();
   while (ros::ok() && !world.finished()) ros::Duration(0.05).sleep();
   ros::Duration(0.2).sleep();
   std::cout << "robot_world: the bridge said the last task is over" << std::endl;
