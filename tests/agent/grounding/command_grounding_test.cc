@@ -102,6 +102,12 @@ TEST(CommandGrounding, TheWorldsNamesAndWorkersSpelling) {
   EXPECT_EQ(TopAction(a.Read("go to office 3420")), walk("3420"));
   EXPECT_EQ(TopAction(a.Read("walk to room 3420")), walk("3420"));
   EXPECT_EQ(TopAction(a.Read("Go to the lounge by the kitche")), walk("3514"));
+  // An owner's name for their office.
+  EXPECT_EQ(TopAction(a.Read("Go to S")), walk("3430"));
+  EXPECT_EQ(TopAction(a.Read("Go to the loung next to richard rogue")), walk("3514"));
+  EXPECT_EQ(TopAction(a.Read("Go to the office between Richard Rogue and Peggy Parker")), walk("3510"));
+  EXPECT_EQ(TopAnswer(a.Read("bob", Role::kRecipient), Role::kRecipient, a.model.lexicon().ontology()), "b");
+  EXPECT_EQ(TopAnswer(a.Read("bob", Role::kGoal), Role::kGoal, a.model.lexicon().ontology()), "3510");
   const semantics::Ontology& ont = a.model.lexicon().ontology();
   EXPECT_EQ(TopAnswer(a.Read("walters ofice", Role::kGoal), Role::kGoal, ont), "3422");
   EXPECT_EQ(TopAnswer(a.Read("mal", Role::kRecipient), Role::kRecipient, ont), "m");
