@@ -198,6 +198,8 @@ HandlerResult HitService::HandleSay(const ConnPtr& conn, const std::shared_ptr<L
   w->session = session;
   w->input = dialog::ToJson(*input);
   w->output = dialog::ToJson(*out);
+  // Dumped once: the store keeps this text and the reply carries it.
+  w->output_text = w->output.dump(-1, ' ', false, Json::error_handler_t::replace);
   w->record = dlg->TurnRecord();
   if (TakesSnapshot(turn, state_turn, *out, w->record)) w->state = dlg->SaveState();
   w->received_at = received_at;
@@ -223,10 +225,13 @@ HandlerResult HitService::HandleSay(const ConnPtr& conn, const std::shared_ptr<L
                       cur->state = std::move(w->state);
                       cur->state_turn = w->turn;
                     }
-                    Json reply = {{"type", "agent"},         {"turn", w->turn},
-                                  {"output", w->output},     {"user_turns", live->user_turns()},
-                                  {"max_turns", live->phase.max_turns}, {"task_status", cur->status}};
-                    SendToLive(*live, reply.dump(-1, ' ', false, Json::error_handler_t::replace));
+                    // Written directly: the output's text is the one stored; the rest are numbers and fixed words.
+                    std::string reply = R"({"type":"agent","turn":)";
+                    reply.append(std::to_string(w->turn)).append(R"(,"output":)").append(w->output_text);
+                    reply.append(R"(,"user_turns":)").append(std::to_string(live->user_turns()));
+                    reply.append(R"(,"max_turns":)").append(std::to_string(live->phase.max_turns));
+                    reply.append(R"(,"task_status":")").append(cur->status).append("\"}");
+                    SendToLive(*live, reply);
                     live->transcript.push_back(
                         {{"turn", w->turn}, {"input", std::move(w->input)}, {"output", std::move(w->output)}});
                     metrics_.Increment("gda_turns_total");

@@ -186,7 +186,7 @@ HandlerResult HitService::Dispatch(const ConnPtr& conn, const std::string& text)
   }
   std::shared_ptr<Live> live = c->live;
   const auto handle = entry->handle;
-  pool_.Post([this, conn, live, type, msg, handle] {
+  pool_.Post([this, conn, live, type, msg = std::move(msg), handle] {
     // The barrier: anything a handler did not expect becomes an `internal`
     // error to this client; the details go to the log, never to the worker.
     HandlerResult error;

@@ -6,21 +6,36 @@
 
 namespace gda::store {
 
-Statement::Statement(Statement&& o) noexcept : db_(o.db_), stmt_(o.stmt_), status_(std::move(o.status_)) {
+Statement::Statement(Statement&& o) noexcept
+    : db_(o.db_), stmt_(o.stmt_), in_use_(o.in_use_), status_(std::move(o.status_)) {
   o.stmt_ = nullptr;
+  o.in_use_ = nullptr;
 }
 Statement& Statement::operator=(Statement&& o) noexcept {
   if (this != &o) {
-    if (stmt_) sqlite3_finalize(stmt_);
+    Release();
     db_ = o.db_;
     stmt_ = o.stmt_;
+    in_use_ = o.in_use_;
     status_ = std::move(o.status_);
     o.stmt_ = nullptr;
+    o.in_use_ = nullptr;
   }
   return *this;
 }
-Statement::~Statement() {
-  if (stmt_) sqlite3_finalize(stmt_);
+Statement::~Statement() { Release(); }
+
+void Statement::Release() {
+  if (!stmt_) return;
+  if (in_use_) {
+    sqlite3_reset(stmt_);
+    sqlite3_clear_bindings(stmt_);
+    *in_use_ = false;
+  } else {
+    sqlite3_finalize(stmt_);
+  }
+  stmt_ = nullptr;
+  in_use_ = nullptr;
 }
 
 Statement& Statement::Bind(int i, int64_t v) {
@@ -85,7 +100,10 @@ Result<std::unique_ptr<Database>> Database::Open(const std::string& path) {
   return out;
 }
 
-Database::~Database() { sqlite3_close(db_); }
+Database::~Database() {
+  for (auto& [sql, cached] : cache_) sqlite3_finalize(cached.stmt);
+  sqlite3_close(db_);
+}
 
 Status Database::Exec(const std::string& sql) {
   char* err = nullptr;
@@ -102,6 +120,26 @@ Result<Statement> Database::Prepare(const std::string& sql) {
   if (sqlite3_prepare_v2(db_, sql.c_str(), static_cast<int>(sql.size()), &stmt, nullptr) != SQLITE_OK)
     return Status::InvalidArgument(std::string("sqlite: ") + sqlite3_errmsg(db_) + " in: " + sql);
   return Statement(db_, stmt);
+}
+
+Result<Statement> Database::PrepareCached(const std::string& sql) {
+  auto it = cache_.find(sql);
+  if (it == cache_.end()) {
+    sqlite3_stmt* stmt = nullptr;
+    if (sqlite3_prepare_v3(db_, sql.c_str(), static_cast<int>(sql.size()), SQLITE_PREPARE_PERSISTENT, &stmt, nullptr) !=
+        SQLITE_OK)
+      return Status::InvalidArgument(std::string("sqlite: ") + sqlite3_errmsg(db_) + " in: " + sql);
+    it = cache_.emplace(sql, Cached{stmt, false}).first;
+  }
+  if (it->second.in_use) return Prepare(sql);
+  it->second.in_use = true;
+  return Statement(db_, it->second.stmt, &it->second.in_use);
+}
+
+Status Database::ExecCached(const std::string& sql) {
+  auto st = PrepareCached(sql);
+  if (!st.ok()) return st.status();
+  return st->Run();
 }
 
 int64_t Database::LastInsertId() const { return sqlite3_last_insert_rowid(db_); }

@@ -1,6 +1,8 @@
 // A Database is one open SQLite file in WAL mode with foreign keys on. It owns
-// the sqlite3 handle; Statement owns one prepared statement. A Database is used
-// by one thread at a time (the store's single writer); readers open their own.
+// the sqlite3 handle; Statement owns one prepared statement, or borrows one of
+// the Database's cached statements (PrepareCached) and resets it when done. A
+// Database is used by one thread at a time (the store's single writer);
+// readers open their own.
 #ifndef GDA_SERVER_STORE_DATABASE_H_
 #define GDA_SERVER_STORE_DATABASE_H_
 
@@ -8,6 +10,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <unordered_map>
 
 #include "agent/util/status.h"
 
@@ -42,9 +45,11 @@ class Statement {
 
  private:
   friend class Database;
-  Statement(sqlite3* db, sqlite3_stmt* stmt) : db_(db), stmt_(stmt) {}
+  Statement(sqlite3* db, sqlite3_stmt* stmt, bool* in_use = nullptr) : db_(db), stmt_(stmt), in_use_(in_use) {}
+  void Release();  // finalizes an owned statement, resets and hands back a cached one
   sqlite3* db_ = nullptr;
   sqlite3_stmt* stmt_ = nullptr;
+  bool* in_use_ = nullptr;  // a cached statement's flag in the Database's cache, else null
   Status status_;
 };
 
@@ -59,6 +64,13 @@ class Database {
   // Runs one or more statements without results.
   Status Exec(const std::string& sql);
   Result<Statement> Prepare(const std::string& sql);
+  // As Prepare, but the compiled statement is kept for the next call with the
+  // same text (the hot path's few fixed statements: no SQL parsing per turn).
+  // A second Statement of the same text while one is alive is prepared afresh.
+  // The Statement must not outlive the Database.
+  Result<Statement> PrepareCached(const std::string& sql);
+  // One statement without results, through PrepareCached.
+  Status ExecCached(const std::string& sql);
   int64_t LastInsertId() const;
   // Rows changed by the last INSERT, UPDATE or DELETE.
   int64_t Changes() const;
@@ -66,8 +78,13 @@ class Database {
 
  private:
   Database(sqlite3* db, std::string path) : db_(db), path_(std::move(path)) {}
+  struct Cached {
+    sqlite3_stmt* stmt = nullptr;
+    bool in_use = false;
+  };
   sqlite3* db_;
   std::string path_;
+  std::unordered_map<std::string, Cached> cache_;  // by SQL text; node addresses are stable
 };
 
 // Checks the file at `path` before a server opens it: a missing file is a

@@ -113,7 +113,7 @@ Status InsertAssignment(Database& db, AssignmentRow& row, std::vector<DialogRow>
 }
 
 Status SetStage(Database& db, int64_t assignment, const std::string& stage, int task_index) {
-  auto st = db.Prepare("UPDATE assignments SET stage = ?, task_index = ? WHERE id = ?");
+  auto st = db.PrepareCached("UPDATE assignments SET stage = ?, task_index = ? WHERE id = ?");
   if (!st.ok()) return st.status();
   return st->Bind(1, stage).Bind(2, static_cast<int64_t>(task_index)).Bind(3, assignment).Run();
 }
@@ -164,7 +164,7 @@ Result<std::vector<TurnRow>> LoadTurns(Database& db, int64_t dialog) {
 }
 
 Status SetDialogStatus(Database& db, int64_t dialog, const std::string& status) {
-  auto st = db.Prepare(
+  auto st = db.PrepareCached(
       "UPDATE dialogs SET status = ?, started_at = COALESCE(started_at, strftime('%Y-%m-%dT%H:%M:%fZ','now')), "
       "ended_at = CASE WHEN ? IN ('done', 'exited', 'answered') THEN strftime('%Y-%m-%dT%H:%M:%fZ','now') END "
       "WHERE id = ?");
@@ -173,7 +173,7 @@ Status SetDialogStatus(Database& db, int64_t dialog, const std::string& status) 
 }
 
 Status InsertTurn(Database& db, const TurnWrite& t) {
-  auto st = db.Prepare(
+  auto st = db.PrepareCached(
       "INSERT INTO turns(dialog, turn, session, input, output, record, received_at, agent_ms) "
       "VALUES (?, ?, ?, ?, ?, ?, ?, ?)");
   if (!st.ok()) return st.status();
@@ -183,12 +183,12 @@ Status InsertTurn(Database& db, const TurnWrite& t) {
   BindJson(*st, 4, t.input);
   thread_local std::string record;  // the writer thread's buffer, reused turn after turn
   WriteStoredRecord(t.record, &record);
-  st->Bind(5, t.output.dump()).Bind(6, record).Bind(7, t.received_at).Bind(8, t.agent_ms);
+  st->Bind(5, t.output_text.empty() ? t.output.dump() : t.output_text).Bind(6, record).Bind(7, t.received_at).Bind(8, t.agent_ms);
   GDA_RETURN_IF_ERROR(st->Run());
   const int64_t turn_id = db.LastInsertId();
   // The state only with a snapshot; otherwise the dialog row keeps the last one.
   const bool snapshot = !t.state.is_null();
-  auto d = db.Prepare(std::string("UPDATE dialogs SET turns = ?, status = ?, chosen = ?, ") +
+  auto d = db.PrepareCached(std::string("UPDATE dialogs SET turns = ?, status = ?, chosen = ?, ") +
                       (snapshot ? "state = ?, state_turn = ?, " : "") +
                       "started_at = COALESCE(started_at, strftime('%Y-%m-%dT%H:%M:%fZ','now')), "
                       "ended_at = CASE WHEN ? = 'done' THEN strftime('%Y-%m-%dT%H:%M:%fZ','now') END WHERE id = ?");
@@ -205,7 +205,7 @@ Status InsertTurn(Database& db, const TurnWrite& t) {
   if (auto labels = t.record.find("labels"); labels != t.record.end() && labels->is_array()) {
     for (const auto& l : *labels) {
       if (!l.is_object() || !l.value("predicate", nlohmann::json()).is_string()) continue;
-      auto ins = db.Prepare("INSERT INTO concept_labels(turn, predicate, oidx, label) VALUES (?, ?, ?, ?)");
+      auto ins = db.PrepareCached("INSERT INTO concept_labels(turn, predicate, oidx, label) VALUES (?, ?, ?, ?)");
       if (!ins.ok()) return ins.status();
       ins->Bind(1, turn_id).Bind(2, l["predicate"].get<std::string>()).Bind(3, l.value("oidx", int64_t{-1}));
       GDA_RETURN_IF_ERROR(ins->Bind(4, static_cast<int64_t>(l.value("label", false) ? 1 : 0)).Run());
@@ -214,7 +214,7 @@ Status InsertTurn(Database& db, const TurnWrite& t) {
   if (auto syn = t.record.find("synonymy"); syn != t.record.end() && syn->is_array()) {
     for (const auto& s : *syn) {
       if (!s.is_object()) continue;
-      auto ins = db.Prepare("INSERT INTO synonymy_answers(turn, new_word, neighbor, answer) VALUES (?, ?, ?, ?)");
+      auto ins = db.PrepareCached("INSERT INTO synonymy_answers(turn, new_word, neighbor, answer) VALUES (?, ?, ?, ?)");
       if (!ins.ok()) return ins.status();
       ins->Bind(1, turn_id).Bind(2, s.value("new_word", std::string())).Bind(3, s.value("neighbor", std::string()));
       GDA_RETURN_IF_ERROR(ins->Bind(4, static_cast<int64_t>(s.value("answer", false) ? 1 : 0)).Run());
@@ -233,7 +233,7 @@ Status SaveInitAnswer(Database& db, int64_t dialog, const std::string& command, 
 }
 
 Result<int64_t> InsertSession(Database& db, int64_t assignment, const std::string& remote, const std::string& user_agent) {
-  auto st = db.Prepare("INSERT INTO sessions(assignment, remote, user_agent) VALUES (?, ?, ?)");
+  auto st = db.PrepareCached("INSERT INTO sessions(assignment, remote, user_agent) VALUES (?, ?, ?)");
   if (!st.ok()) return st.status();
   Status s = st->Bind(1, assignment).Bind(2, remote).Bind(3, user_agent).Run();
   if (!s.ok()) return s;
@@ -241,7 +241,7 @@ Result<int64_t> InsertSession(Database& db, int64_t assignment, const std::strin
 }
 
 Status EndSession(Database& db, int64_t session, const std::string& reason) {
-  auto st = db.Prepare(
+  auto st = db.PrepareCached(
       "UPDATE sessions SET ended_at = strftime('%Y-%m-%dT%H:%M:%fZ','now'), end_reason = ? WHERE id = ? AND "
       "ended_at IS NULL");
   if (!st.ok()) return st.status();

@@ -62,7 +62,8 @@ struct TurnWrite {
   int64_t session = 0;
   nlohmann::json input;  // null for the opening
   nlohmann::json output, record;
-  nlohmann::json state;  // null: no snapshot with this turn
+  std::string output_text;  // `output` as JSON text when the caller has it already ("" : dumped here)
+  nlohmann::json state;     // null: no snapshot with this turn
   std::string received_at;
   double agent_ms = 0;
   std::string dialog_status = "open";  // open or done

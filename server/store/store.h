@@ -1,6 +1,8 @@
 // A Store runs jobs against the service's database, in the order submitted,
 // each one all or nothing: Submit queues a job and calls `done` once it has
-// committed (or failed); Run submits and waits. StoreWriter is the real one
+// committed (or failed); Run submits and waits. A job may be run more than
+// once before it commits (a batch-mate failed and the batch was rolled back):
+// it writes to the database and assigns its results, nothing it cannot redo. StoreWriter is the real one
 // (one SQLite writer thread, group commit); tests wrap it to inject failures.
 // Implementations are thread-safe.
 #ifndef GDA_SERVER_STORE_STORE_H_

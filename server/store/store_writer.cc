@@ -42,6 +42,14 @@ uint64_t StoreWriter::transactions() const {
   return transactions_;
 }
 
+Status StoreWriter::RunJob(const Job& job) {
+  try {
+    return job(*db_);
+  } catch (const std::exception& e) {
+    return Status::IoError(std::string("store job threw: ") + e.what());
+  }
+}
+
 void StoreWriter::Loop() {
   // At most this many jobs share a transaction, so one slow batch cannot hold
   // every reply back for long.
@@ -58,29 +66,36 @@ void StoreWriter::Loop() {
       }
     }
     std::vector<Status> results(batch.size());
-    const Status begin = db_->Exec("BEGIN IMMEDIATE");
+    Status begin = db_->ExecCached("BEGIN IMMEDIATE");
     Status batch_status = begin;
-    for (size_t i = 0; i < batch.size() && batch_status.ok(); ++i) {
-      // A savepoint per job: a failing job leaves no half-written rows and does
-      // not take its batch-mates down with it.
-      Status sp = db_->Exec("SAVEPOINT job");
-      if (!sp.ok()) {
-        results[i] = sp;
-        continue;
-      }
-      try {
-        results[i] = batch[i].job(*db_);
-      } catch (const std::exception& e) {
-        results[i] = Status::IoError(std::string("store job threw: ") + e.what());
-      }
-      // When the savepoint cannot be undone or released, the job's rows may be
-      // half there: the whole batch fails and rolls back rather than commit them.
-      if (!results[i].ok()) {
-        if (Status undo = db_->Exec("ROLLBACK TO job"); !undo.ok()) batch_status = undo;
-      }
-      if (Status release = db_->Exec("RELEASE job"); !release.ok() && batch_status.ok()) batch_status = release;
+    // First the whole batch without savepoints (a savepoint makes SQLite copy
+    // every page a job touches into a sub-journal: a tenth of a turn's cost).
+    // When a job fails, the batch is rolled back and run again below, each job
+    // in its own savepoint, so that the failing one is undone alone.
+    bool all_ok = begin.ok();
+    for (size_t i = 0; i < batch.size() && all_ok; ++i) {
+      results[i] = RunJob(batch[i].job);
+      all_ok = results[i].ok();
     }
-    Status commit = batch_status.ok() ? db_->Exec("COMMIT") : batch_status;
+    if (begin.ok() && !all_ok) {
+      if (Status rollback = db_->Exec("ROLLBACK"); !rollback.ok()) batch_status = rollback;
+      else batch_status = begin = db_->ExecCached("BEGIN IMMEDIATE");
+      for (size_t i = 0; i < batch.size() && batch_status.ok(); ++i) {
+        Status sp = db_->ExecCached("SAVEPOINT job");
+        if (!sp.ok()) {
+          results[i] = sp;
+          continue;
+        }
+        results[i] = RunJob(batch[i].job);
+        // When the savepoint cannot be undone or released, the job's rows may be
+        // half there: the whole batch fails and rolls back rather than commit them.
+        if (!results[i].ok()) {
+          if (Status undo = db_->Exec("ROLLBACK TO job"); !undo.ok()) batch_status = undo;
+        }
+        if (Status release = db_->ExecCached("RELEASE job"); !release.ok() && batch_status.ok()) batch_status = release;
+      }
+    }
+    Status commit = batch_status.ok() ? db_->ExecCached("COMMIT") : batch_status;
     if (!commit.ok() && begin.ok()) {
       // Every job is told `commit`. A failed ROLLBACK (SQLite may have rolled
       // back already, e.g. on a full disk) leaves nothing more to undo: logged.

@@ -1,9 +1,11 @@
 // A StoreWriter is the service's single SQLite writer: one thread owns the
 // Database and runs submitted jobs in order. Jobs queued together share one
-// transaction (group commit), each inside its own savepoint, and every job's
-// callback runs only after that transaction has committed, so a reply sent
-// from a callback is never ahead of the disk (the Store the service runs on).
-// Submit/Run are thread-safe.
+// transaction (group commit), and every job's callback runs only after that
+// transaction has committed, so a reply sent from a callback is never ahead of
+// the disk (the Store the service runs on). A failing job takes nothing else
+// down: its batch is rolled back and run again with a savepoint per job, so a
+// job may run twice and must keep its effects to the database and to results
+// it assigns (store.h). Submit/Run are thread-safe.
 #ifndef GDA_SERVER_STORE_STORE_WRITER_H_
 #define GDA_SERVER_STORE_STORE_WRITER_H_
 
@@ -38,6 +40,7 @@ class StoreWriter : public Store {
     Done done;
   };
   void Loop();
+  Status RunJob(const Job& job);  // an exception becomes an IoError
 
   std::unique_ptr<Database> db_;
   mutable std::mutex mu_;
