@@ -50,6 +50,7 @@ int main(int argc, char** argv) {
   SessionConfig config;
   std::string move_base = "move_base", node_name = "gda_robot_bridge";
   double nav_timeout = 120, manip_timeout = 60;
+  std::string latency_log;
 #ifdef GDA_BRIDGE_WITH_ROS
   const bool have_ros = true;
 #else
@@ -78,6 +79,7 @@ int main(int argc, char** argv) {
   flags.Add("node-name", &node_name, "ROS: this node's name");
   flags.Add("navigation-timeout", &nav_timeout, "ROS: seconds one move_base goal may take");
   flags.Add("manipulation-timeout", &manip_timeout, "ROS: seconds a grasp / hand-over / place request may take");
+  flags.Add("latency-log", &latency_log, "ROS: append the ms from each transcript received to the speech published in answer (benchmarks)");
   // ROS remappings (__name:=x, ~transcript:=/asr/text) are for ros::init, not for our flags.
   std::vector<std::string> args;
   for (int i = 1; i < argc; ++i)
@@ -127,6 +129,7 @@ int main(int argc, char** argv) {
     ros.move_base = move_base;
     ros.navigation_timeout_s = nav_timeout;
     ros.manipulation_timeout_s = manip_timeout;
+    ros.latency_log = latency_log;
     std::string error;
     robot = MakeRosRobot(argc, argv, ros, &error);
     if (!robot) {

@@ -37,6 +37,7 @@ struct RobotEvent {
   Kind kind = Kind::kSpeech;
   Heard heard;
   int oidx = -1;
+  std::chrono::steady_clock::time_point received{};  // when the robot side got it
 };
 
 struct StepOutcome {

@@ -16,6 +16,8 @@
 #include <cmath>
 #include <condition_variable>
 #include <deque>
+#include <fstream>
+#include <optional>
 #include <map>
 #include <mutex>
 #include <thread>
@@ -50,6 +52,11 @@ class RosRobot : public Robot {
     std_msgs::String msg;
     msg.data = text;
     say_.publish(msg);
+    if (heard_at_ && !options_.latency_log.empty()) {
+      std::ofstream(options_.latency_log, std::ios::app)
+          << std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - *heard_at_).count() << "\n";
+    }
+    heard_at_.reset();
     spdlog::info("bridge: say: {}", text);
   }
 
@@ -68,6 +75,7 @@ class RosRobot : public Robot {
     if (events_.empty()) return RobotEvent{RobotEvent::Kind::kEnd, {}, -1};
     RobotEvent e = events_.front();
     events_.pop_front();
+    if (e.kind == RobotEvent::Kind::kSpeech) heard_at_ = e.received;
     return e;
   }
 
@@ -193,7 +201,7 @@ class RosRobot : public Robot {
   }
 
   void OnTranscript(const std_msgs::String::ConstPtr& msg) {
-    Push({RobotEvent::Kind::kSpeech, ParseTranscript(msg->data), -1});
+    Push({RobotEvent::Kind::kSpeech, ParseTranscript(msg->data), -1, std::chrono::steady_clock::now()});
   }
 
   void OnPointed(const std_msgs::String::ConstPtr& msg) {
@@ -283,6 +291,7 @@ class RosRobot : public Robot {
   std::vector<int> table_;
   std::map<int, StepOutcome> results_;
   int next_request_ = 0;
+  std::optional<std::chrono::steady_clock::time_point> heard_at_;  // the transcript being answered
 };
 
 }  // namespace

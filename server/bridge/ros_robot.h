@@ -25,6 +25,7 @@ struct RosOptions {
   double navigation_timeout_s = 120;    // per move_base goal
   double manipulation_timeout_s = 60;   // per grasp / hand-over / place request
   double master_check_s = 1;            // how often the master is looked for
+  std::string latency_log;              // append ms from each transcript received to the speech published in answer
 };
 
 // ros::init with `argc/argv` (ROS remappings are taken out of them), then the
