@@ -13,6 +13,7 @@ trap 'rm -rf "$tmp"' EXIT
 d="$tmp/d"
 run() { "$nightly" --data-dir "$d" --gda "$gda" --epochs 1 "$@"; }
 visible() { ls "$d/snapshots" | sort | tr '\n' ' '; }  # what a server or an operator sees
+names() { printf '%s\n' "$@" | sort | tr '\n' ' '; }
 
 if "$nightly" --data-dir "$tmp/none" --gda "$gda" 2>"$tmp/err"; then echo "ran without a database"; exit 1; fi
 grep -q "no database to learn from" "$tmp/err" || { echo "unclear error: $(cat "$tmp/err")"; exit 1; }
@@ -24,12 +25,12 @@ grep -qE "^nightly-retrain: promoted [0-9a-f]{64} from seed: new_dialogs=[1-9].*
 first=$(readlink "$d/snapshots/current")
 [ -f "$d/snapshots/$first/manifest.json" ] || { echo "current does not point at a snapshot"; exit 1; }
 [ "$(ls "$d/backups" | wc -l)" = 1 ] || { echo "no backup was taken first"; exit 1; }
-[ "$(visible)" = "$first current " ] || { echo "unexpected snapshots: $(visible)"; exit 1; }
+[ "$(visible)" = "$(names "$first" current)" ] || { echo "unexpected snapshots: $(visible)"; exit 1; }
 
 # Nothing new: does nothing and says so.
 out=$(run)
 grep -q "nothing new: .* no retrain" <<<"$out" || { echo "unexpected: $out"; exit 1; }
-[ "$(ls "$d/backups" | wc -l)" = 1 ] && [ "$(visible)" = "$first current " ] || { echo "a run with nothing new changed things"; exit 1; }
+[ "$(ls "$d/backups" | wc -l)" = 1 ] && [ "$(visible)" = "$(names "$first" current)" ] || { echo "a run with nothing new changed things"; exit 1; }
 
 # The lock held (a run in progress): the second says so and changes nothing.
 "$gda" import-study "$study/v2/fold2/train" --phase b --data-dir "$d" >/dev/null 2>&1
@@ -37,7 +38,7 @@ flock "$d/nightly-retrain.lock" sleep 3 &
 sleep 0.5
 out=$(run)
 grep -q "another nightly-retrain holds" <<<"$out" || { echo "ran while the lock was held: $out"; exit 1; }
-[ "$(visible)" = "$first current " ] || { echo "the locked-out run changed the snapshots"; exit 1; }
+[ "$(visible)" = "$(names "$first" current)" ] || { echo "the locked-out run changed the snapshots"; exit 1; }
 wait
 # Two at once for real: exactly one retrains.
 run >"$tmp/r1" & run >"$tmp/r2" & wait
