@@ -114,6 +114,22 @@ TEST(TaskDialog, NewWordSynonymQuestionsSkipSiblingsAndAntonyms) {
   }
 }
 
+// A hurried worker types more than "yes": the confirmation the reply begins
+// with counts, though the rest does not parse ("it is") or reads as a place
+// ("thats right": right -> east).
+TEST(TaskDialog, AConfirmationTypedWithMoreWordsIsRead) {
+  for (const std::string yes : {"yes, it is", "yes thats right", "Yes it"}) {
+    TaskDialog d(&SeedAgent(), NoConceptQuestions());
+    std::string t = RunScript(d, {"go to the kitchen", yes});
+    EXPECT_TRUE(d.done()) << t;
+    EXPECT_NE(t.find("action=action:walk;goal:3520]"), std::string::npos) << t;
+  }
+  TaskDialog d(&SeedAgent(), NoConceptQuestions());
+  std::string t = RunScript(d, {"go to the kitchen", "no it is not"});
+  EXPECT_FALSE(d.done()) << t;
+  EXPECT_EQ(t.find("Please answer yes or no"), std::string::npos) << t;
+}
+
 TEST(TaskDialog, ThePropertyQuestionIsInPlainWords) {
   TaskDialog d(&SeedAgent(), NoConceptQuestions());
   d.Open();
