@@ -1,5 +1,6 @@
 #include "server/store/backup.h"
 
+#include <fcntl.h>
 #include <sqlite3.h>
 #include <unistd.h>
 
@@ -58,6 +59,33 @@ Status CopyPages(sqlite3* from, sqlite3* to, const std::string& what, BackupFigu
   return Status::Ok();
 }
 
+// The same from a live database, in chunks of kChunkPages, each flushed to
+// disk (fdatasync on `to_path`) before the next: the server's commits never
+// queue behind one writeback of the whole copy. `from` holds one read
+// transaction throughout, so in WAL mode the writer goes on, the picture
+// stays that of one commit, and the backup never restarts.
+Status CopyLivePages(sqlite3* from, sqlite3* to, const std::string& to_path, const std::string& what,
+                     BackupFigures* figures) {
+  constexpr int kChunkPages = 4096;  // 16 MiB of 4 KiB pages
+  GDA_RETURN_IF_ERROR(Exec(from, "BEGIN; SELECT COUNT(*) FROM sqlite_master", what));
+  sqlite3_backup* b = sqlite3_backup_init(to, "main", from, "main");
+  if (!b) {
+    (void)Exec(from, "COMMIT", what);
+    return Status::IoError(what + ": " + sqlite3_errmsg(to));
+  }
+  const int fd = ::open(to_path.c_str(), O_RDONLY | O_CLOEXEC);
+  int rc = SQLITE_OK;
+  while ((rc = sqlite3_backup_step(b, kChunkPages)) == SQLITE_OK) {
+    if (fd >= 0) ::fdatasync(fd);
+  }
+  if (figures) figures->pages = sqlite3_backup_pagecount(b);
+  sqlite3_backup_finish(b);
+  if (fd >= 0) ::close(fd);
+  (void)Exec(from, "COMMIT", what);  // ends the read transaction; nothing to commit
+  if (rc != SQLITE_DONE) return Status::IoError(what + ": " + sqlite3_errstr(rc));
+  return Status::Ok();
+}
+
 // A copy is usable when it passes quick_check and holds gda's migrations table.
 Status CheckCopy(sqlite3* db, const std::string& path) {
   auto check = QueryText(db, "PRAGMA quick_check", path);
@@ -84,7 +112,7 @@ Status BackupDatabase(const std::string& db_path, const std::string& out_path, B
   Status s = [&]() -> Status {
     auto dst = OpenRaw(tmp, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE);
     if (!dst.ok()) return dst.status();
-    GDA_RETURN_IF_ERROR(CopyPages(src->get(), dst->get(), "backup of " + db_path, figures));
+    GDA_RETURN_IF_ERROR(CopyLivePages(src->get(), dst->get(), tmp, "backup of " + db_path, figures));
     // A self-contained file: no -wal beside the copy.
     GDA_RETURN_IF_ERROR(Exec(dst->get(), "PRAGMA journal_mode=DELETE", tmp));
     return CheckCopy(dst->get(), tmp);

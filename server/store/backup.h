@@ -1,7 +1,7 @@
 // Backups of the service's database while it runs. BackupDatabase copies a
-// live SQLite file through SQLite's online backup API in one step inside one
-// read transaction: in WAL mode the server's writer goes on meanwhile, and the
-// copy is the database as of one commit. RestoreDatabase puts such a copy back
+// live SQLite file through SQLite's online backup API, in chunks flushed as
+// they go, inside one read transaction: in WAL mode the server's writer goes
+// on meanwhile, and the copy is the database as of one commit. RestoreDatabase puts such a copy back
 // while no other process has the database open, keeping the file it replaces.
 // Both are blocking calls for offline jobs (gda backup / gda restore).
 #ifndef GDA_SERVER_STORE_BACKUP_H_

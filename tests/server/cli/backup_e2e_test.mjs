@@ -1,5 +1,6 @@
-// gda backup while a real gda serve runs sessions: every backup is a
-// consistent database (quick_check; every dialog's turns without holes), they
+// gda backup while a real gda serve runs sessions: every backup (of a database
+// large enough to be copied in several chunks) is a consistent database
+// (quick_check; every dialog's turns without holes, the ballast whole), they
 // grow as turns commit, the one taken after the sessions holds every turn;
 // gda restore is refused while the server has the database open, and once it
 // is stopped puts a backup back (the replaced database kept beside it) and the
@@ -22,6 +23,9 @@ const run = promisify(execFile);
 
 execFileSync(gda, ['phase', 'create', 'b', '--shape', 'paper', '--split', 'train', '--data-dir', dataDir]);
 execFileSync(gda, ['phase', 'open', 'b', '--data-dir', dataDir]);
+// 48 MiB of ballast: a backup copies it in several chunks while turns commit.
+sql(join(dataDir, 'gda.sqlite3'), `CREATE TABLE ballast (b BLOB); WITH RECURSIVE c(x) AS (SELECT 1 UNION ALL SELECT x + 1 FROM c
+  WHERE x < 768) INSERT INTO ballast SELECT randomblob(65536) FROM c;`);
 let server = await startServerProcess(gda, ['serve', '--port', '0', '--data-dir', dataDir, '--log-level', 'warn']);
 try {
   const directory = await (await fetch(`http://${server.host}/api/world`)).json();
@@ -47,6 +51,7 @@ try {
   let previous = 0;
   for (const b of [...backups, last]) {
     assert.equal(sql(b, 'PRAGMA quick_check'), 'ok', b);
+    assert.equal(sql(b, 'SELECT COUNT(*) FROM ballast'), '768', b);
     assert.ok(!existsSync(b + '-wal'), `${b} is one self-contained file`);
     const n = Number(sql(b, 'SELECT COUNT(*) FROM turns'));
     assert.ok(n >= previous, `${b}: ${n} turns after an earlier backup had ${previous}`);
