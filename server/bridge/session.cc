@@ -238,10 +238,40 @@ Status BridgeSession::Finish() {
     actions_.push_back(record);
     Log(record);
   }
+  if (!reported_.count(task_index_)) {
+    for (const ActionRecord& record : actions_)
+      if (record.task_index == task_index_) {
+        if (Status s = Report(record); !s.ok()) return s;
+      }
+    reported_.insert(task_index_);
+  }
   Result<Json> state = Request({{"type", "next"}}, {"state"});
   if (!state.ok()) return state.status();
   if (state->value("type", "") == "error") return Status::IoError("next refused: " + ErrorWords(*state));
   return Adopt(*state);
+}
+
+// The session stores what the robot did; a server without action_result
+// (unknown_type) or one that refuses it does not stop the dialogs.
+Status BridgeSession::Report(const ActionRecord& record) {
+  Result<Json> answer =
+      Request({{"type", "action_result"}, {"outcome", Outcome(record)}, {"steps", StepsJson(record)}}, {"action_recorded"});
+  if (!answer.ok()) return answer.status();
+  if (answer->value("type", "") == "error")
+    spdlog::warn("bridge: the server did not record task {}'s outcome: {}", record.task_index, ErrorWords(*answer));
+  return Status::Ok();
+}
+
+const char* BridgeSession::Outcome(const ActionRecord& record) {
+  return record.ok() ? "succeeded" : record.steps.empty() ? "not_planned" : record.steps.back().second.result.c_str();
+}
+
+Json BridgeSession::StepsJson(const ActionRecord& record) {
+  Json steps = Json::array();
+  for (const auto& [step, out] : record.steps)
+    steps.push_back({{"kind", ToString(step.kind)}, {"room", step.room}, {"object", step.object},
+                     {"person", step.person}, {"result", out.result}, {"detail", out.detail}});
+  return steps;
 }
 
 Status BridgeSession::KeepAlive() {
@@ -252,15 +282,11 @@ Status BridgeSession::KeepAlive() {
 void BridgeSession::Speak(const std::string& text) { robot_.Say(text); }
 
 void BridgeSession::Log(const ActionRecord& record) const {
-  const char* outcome = record.ok() ? "succeeded" : record.steps.empty() ? "not_planned" : record.steps.back().second.result.c_str();
+  const char* outcome = Outcome(record);
   spdlog::info("bridge: task {} of {}: {}", record.task_index, config_.assignment_id, outcome);
   if (config_.action_log.empty()) return;
-  Json steps = Json::array();
-  for (const auto& [step, out] : record.steps)
-    steps.push_back({{"kind", ToString(step.kind)}, {"room", step.room}, {"object", step.object},
-                     {"person", step.person}, {"result", out.result}, {"detail", out.detail}});
   Json line = {{"assignment_id", config_.assignment_id}, {"task_index", record.task_index},
-               {"task", record.task}, {"steps", steps}, {"outcome", outcome}};
+               {"task", record.task}, {"steps", StepsJson(record)}, {"outcome", outcome}};
   std::ofstream out(config_.action_log, std::ios::app);
   out << line.dump() << "\n";
   if (!out) spdlog::error("bridge: cannot append to the action log {}", config_.action_log);

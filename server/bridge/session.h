@@ -57,10 +57,13 @@ class BridgeSession {
   Status Turn();                       // one step of the dialog
   Status Listen();                     // until an input for the current question is pending
   Status SendInput();
-  Status Finish();                     // carry out the final task, then `next`
+  Status Finish();                     // carry out the final task, report it, then `next`
+  Status Report(const ActionRecord& record);
   Status KeepAlive();
   void Speak(const std::string& text);
   void Log(const ActionRecord& record) const;
+  static const char* Outcome(const ActionRecord& record);
+  static nlohmann::json StepsJson(const ActionRecord& record);
 
   SessionConfig config_;
   ServerLink& server_;
@@ -77,6 +80,7 @@ class BridgeSession {
   std::optional<Json> pending_;         // input heard but not yet answered, for turn current_.turn + 1
   std::optional<int> pointed_;
   std::set<int> executed_;              // task indices whose action was carried out
+  std::set<int> reported_;              // ... and whose action_result the server answered
   std::vector<ActionRecord> actions_;
   bool over_ = false, input_ended_ = false;
   int reconnects_ = 0;

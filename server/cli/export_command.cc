@@ -48,6 +48,11 @@ const Table kTables[] = {
      "t.output, t.record, t.received_at, "
      "t.replied_at, t.agent_ms FROM turns t JOIN dialogs d ON d.id = t.dialog JOIN assignments a ON a.id = "
      "d.assignment WHERE (?1 IS NULL OR a.phase = ?1) AND (?2 = 1 OR a.mode <> 'pilot') ORDER BY t.dialog, t.turn"},
+    // What a robot bridge reported it did for a dialog's task (protocol action_result); workers' dialogs have none.
+    {"action_results",
+     "SELECT r.id, r.dialog, a.assignment_id, d.position, r.outcome, r.steps, r.reported_at FROM action_results r "
+     "JOIN dialogs d ON d.id = r.dialog JOIN assignments a ON a.id = d.assignment WHERE (?1 IS NULL OR a.phase = ?1) "
+     "AND (?2 = 1 OR a.mode <> 'pilot') ORDER BY r.id"},
     {"concept_labels",
      "SELECT l.id, t.dialog, t.turn, a.assignment_id, l.predicate, l.oidx, l.label FROM concept_labels l JOIN turns t "
      "ON t.id = l.turn JOIN dialogs d ON d.id = t.dialog JOIN assignments a ON a.id = d.assignment WHERE (?1 IS NULL "

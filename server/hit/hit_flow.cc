@@ -3,6 +3,7 @@
 // (the busy flag keeps the Dialog to one thread) and replies only from the
 // store's commit callback, so no reply is ever ahead of the database.
 #include <chrono>
+#include <set>
 
 #include "server/hit/completion_code.h"
 #include "server/hit/hit_plan.h"
@@ -300,6 +301,37 @@ HandlerResult HitService::HandleNext(const ConnPtr& conn, const std::shared_ptr<
                                            std::to_string(live->phase.max_turns) + " turns"};
   if (Status a = Advance(*live, status); !a.ok()) return FromStatus(a, StatusSource::kStore);
   conn->Send(StateMessage(*live).dump(-1, ' ', false, Json::error_handler_t::replace));
+  return std::nullopt;
+}
+
+// A robot bridge reports what it did for the dialog's final task, between the
+// agent's last turn and next; the store keeps every report.
+HandlerResult HitService::HandleActionResult(const ConnPtr& conn, const std::shared_ptr<Live>& live, const Json& msg) {
+  std::lock_guard<std::mutex> lock(live->mu);
+  if (live->conn != conn) return ClientError{C::kTakenOver, "this HIT continues in another tab"};
+  store::DialogRow* d = live->current();
+  if (!d || d->status != "done")
+    return ClientError{C::kOutOfOrder, "action_result comes after a dialog ended with an action, before next"};
+  static const std::set<std::string> kOutcomes = {"succeeded", "failed", "preempted", "timed_out", "not_planned"};
+  auto outcome = msg.find("outcome");
+  auto steps = msg.find("steps");
+  if (outcome == msg.end() || !outcome->is_string() || !kOutcomes.count(outcome->get<std::string>()) ||
+      (steps != msg.end() && !steps->is_array()))
+    return ClientError{C::kBadMessage,
+                       "action_result needs \"outcome\" (succeeded, failed, preempted, timed_out or not_planned) and "
+                       "\"steps\", an array"};
+  const std::string outcome_text = outcome->get<std::string>();
+  const std::string steps_text = steps == msg.end() ? "[]" : steps->dump(-1, ' ', false, Json::error_handler_t::replace);
+  const int64_t dialog_id = d->id, session = live->session_id;
+  const std::string at = store::NowIso();
+  Status s = store_.Run([&](store::Database& db) {
+    auto st = db.PrepareCached(
+        "INSERT INTO action_results(dialog, session, outcome, steps, reported_at) VALUES (?, ?, ?, ?, ?)");
+    if (!st.ok()) return st.status();
+    return st->Bind(1, dialog_id).Bind(2, session).Bind(3, outcome_text).Bind(4, steps_text).Bind(5, at).Run();
+  });
+  if (!s.ok()) return FromStatus(s, StatusSource::kStore);
+  conn->Send(Json{{"type", "action_recorded"}, {"task_index", live->row.task_index}}.dump());
   return std::nullopt;
 }
 

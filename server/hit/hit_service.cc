@@ -139,7 +139,7 @@ const std::vector<HitService::MessageType>& HitService::MessageTypes() {
       {"hello", W::kFirst, &HitService::HandleHello},     {"begin", W::kAfterHello, &HitService::HandleBegin},
       {"say", W::kAfterHello, &HitService::HandleSay},     {"init_answer", W::kAfterHello, &HitService::HandleInitAnswer},
       {"next", W::kAfterHello, &HitService::HandleNext},   {"survey", W::kAfterHello, &HitService::HandleSurvey},
-      {"ping", W::kAnyTime, nullptr},
+      {"ping", W::kAnyTime, nullptr},      {"action_result", W::kAfterHello, &HitService::HandleActionResult},
   };
   return kTypes;
 }

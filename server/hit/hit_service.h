@@ -90,6 +90,7 @@ class HitService : public http::WebSocketHandler {
   HandlerResult HandleInitAnswer(const ConnPtr& conn, const std::shared_ptr<Live>& live, const Json& msg);
   HandlerResult HandleNext(const ConnPtr& conn, const std::shared_ptr<Live>& live, const Json& msg);
   HandlerResult HandleSurvey(const ConnPtr& conn, const std::shared_ptr<Live>& live, const Json& msg);
+  HandlerResult HandleActionResult(const ConnPtr& conn, const std::shared_ptr<Live>& live, const Json& msg);
 
   // With live->mu held: loads (or creates) the assignment. A refusal is
   // returned; a repeat worker is sent turned_away here (*turned_away set).

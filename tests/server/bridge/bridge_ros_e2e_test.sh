@@ -134,6 +134,13 @@ assert [s["kind"] for s in a[1]["steps"]] == ["grasp", "navigate", "hand_over"],
 assert a[1]["steps"][1]["room"] == "3420", a[1]
 assert a[2]["task"] == {"action": "walk", "goal": "3520"} and a[2]["outcome"] == "failed", a[2]
 PY
+# The session stores what the robot did, dialog by dialog.
+[ "$(q "SELECT group_concat(d.position || ':' || r.outcome, ' ') FROM (SELECT dialog, outcome FROM action_results ORDER BY id) r JOIN dialogs d ON d.id = r.dialog")" = "0:succeeded 1:succeeded 2:failed" ] \
+  || fail "action_results: $(q "SELECT * FROM action_results")"
+[ "$(q "SELECT json_extract(steps, '\$[0].detail') FROM action_results r JOIN dialogs d ON d.id = r.dialog WHERE d.position = 2")" = "ABORTED: blocked corridor" ] \
+  || fail "the failed step's detail is not stored"
+"$gda" export --format jsonl --data-dir "$data" --out "$tmp/export" >/dev/null
+[ "$(wc -l <"$tmp/export/action_results.jsonl")" = 3 ] || fail "gda export: $(cat "$tmp/export/action_results.jsonl")"
 grep -q "move_base: goal 3420" "$tmp/world.log" || fail "no move_base goal for Dave's office"
 grep -q "heard: I could not reach room thirty-five twenty." "$tmp/world.log" || fail "the failed goal was not said"
 grep -q "hand_over_request" "$tmp/world.log" || fail "no hand-over request"

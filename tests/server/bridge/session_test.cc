@@ -24,6 +24,8 @@ class FakeServer : public ServerLink {
   // The agent's outputs in order: [0] is the opening, one per input after.
   std::vector<Json> outputs;
   std::vector<Json> inputs;      // stored inputs
+  std::vector<Json> reports;     // action_result messages
+  bool refuse_reports = false;   // answer action_result as a server without it would
   int drop_at_say = -1;          // drop the connection instead of answering this say (by count)
   int connects = 0, says = 0, hellos = 0;
   std::string stage = "instructions";
@@ -46,6 +48,11 @@ class FakeServer : public ServerLink {
     if (type == "begin") stage = "tasks", queue_.push_back(State());
     if (type == "ping") queue_.push_back({{"type", "pong"}});
     if (type == "next") stage = "survey", queue_.push_back(State());
+    if (type == "action_result") {
+      reports.push_back(m);
+      queue_.push_back(refuse_reports ? Json{{"type", "error"}, {"code", "unknown_type"}, {"fatal", false}}
+                                      : Json{{"type", "action_recorded"}, {"task_index", 0}});
+    }
     if (type == "say") {
       if (says++ == drop_at_say) {
         connected_ = false;  // the input is lost with the connection
@@ -169,6 +176,20 @@ TEST(BridgeSession, FailedGoalIsSaidAndRecorded) {
   EXPECT_FALSE(session.actions()[0].ok());
   EXPECT_NE(std::find(robot.said.begin(), robot.said.end(), "I could not reach Bob's office, room thirty-five ten."),
             robot.said.end());
+  ASSERT_EQ(server.reports.size(), 1u) << "the session is told";
+  EXPECT_EQ(server.reports[0]["outcome"], "failed");
+  EXPECT_EQ(server.reports[0]["steps"][0]["room"], "3510");
+}
+
+TEST(BridgeSession, AServerWithoutActionResultDoesNotStopTheDialogs) {
+  FakeServer server = WalkDialog();
+  server.refuse_reports = true;
+  FakeRobot robot;
+  robot.heard = {"go to bob's office", "yes"};
+  RoomPoses poses = Poses();
+  BridgeSession session(Config(), server, robot, poses);
+  ASSERT_TRUE(session.Run().ok());
+  EXPECT_EQ(robot.said.back(), "That was the last task. Thank you!");
 }
 
 TEST(BridgeSession, StuckStepTimesOutAndSaysSo) {

@@ -202,6 +202,34 @@ TEST_F(HitServiceTest, WholeHitEarnsAVerifiableCode) {
   EXPECT_EQ(state["submit_url"], "https://www.mturk.com/mturk/externalSubmit");
 }
 
+// The robot bridge's report of what it did for a dialog's task.
+TEST_F(HitServiceTest, ARobotsActionResultIsStoredOnceTheDialogIsDone) {
+  Start();
+  auto c = Open();
+  Hello(c);
+  service_->OnMessage(c, R"({"type":"begin"})");
+  c->Next("state");
+  const json report = {{"type", "action_result"}, {"outcome", "failed"},
+                       {"steps", {{{"kind", "navigate"}, {"room", "3512"}, {"result", "failed"}, {"detail", "blocked"}}}}};
+  service_->OnMessage(c, report.dump());
+  EXPECT_EQ(c->Next("error")["code"], "out_of_order") << "no action before the dialog has ended with one";
+  Say(c, 1, {{"kind", "text"}, {"text", "go to 3512"}});
+  ASSERT_EQ(Say(c, 2, {{"kind", "yes"}})["output"]["done"], true);
+  service_->OnMessage(c, R"({"type":"action_result","outcome":"teleported"})");
+  EXPECT_EQ(c->Next("error")["code"], "bad_message");
+  service_->OnMessage(c, report.dump());
+  EXPECT_EQ(c->Next("action_recorded")["task_index"], 0);
+  std::string stored;
+  ASSERT_TRUE(store_->Run([&](store::Database& db) {
+    auto st = db.Prepare("SELECT d.position, r.outcome, json_extract(r.steps, '$[0].detail') FROM action_results r "
+                         "JOIN dialogs d ON d.id = r.dialog");
+    if (!st.ok()) return st.status();
+    while (st->Step()) stored += st->ColumnText(0) + " " + st->ColumnText(1) + " " + st->ColumnText(2) + ";";
+    return st->status();
+  }).ok());
+  EXPECT_EQ(stored, "0 failed blocked;");
+}
+
 TEST_F(HitServiceTest, ExitingEveryTaskWithoutWorkEarnsNoCode) {
   Start(/*max_turns=*/2, /*min_on_task_turns=*/5);
   auto c = Open();
