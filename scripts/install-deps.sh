@@ -16,6 +16,7 @@ packages=(
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libopencv-ml-dev
   libspdlog-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  libjemalloc-dev                        # gda's allocator: a fifth less CPU per turn in gda serve (scripts/loadtest)
   wordnet-base                           # word similarity for unknown words
   chromium chromium-driver               # browser tests
   procps                                 # pgrep/ps for the server tests

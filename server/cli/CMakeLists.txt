@@ -12,3 +12,12 @@ foreach(lib gda_semantics gda_parser gda_grounding gda_perception gda_dialog gda
     target_link_libraries(gda PRIVATE ${lib})
   endif()
 endforeach()
+# jemalloc as gda's malloc: gda serve spends a fifth less CPU per turn than on
+# glibc's (scripts/loadtest --real 1; mimalloc made no difference). Not under
+# the sanitizers, which bring their own allocator.
+find_library(GDA_JEMALLOC NAMES jemalloc libjemalloc.so.2)
+if(GDA_JEMALLOC AND NOT GDA_SANITIZE AND NOT GDA_FUZZ)
+  target_link_libraries(gda PRIVATE ${GDA_JEMALLOC})
+elseif(NOT GDA_JEMALLOC)
+  message(WARNING "gda links glibc's malloc: libjemalloc-dev not found (scripts/install-deps.sh)")
+endif()

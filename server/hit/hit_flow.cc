@@ -28,14 +28,14 @@ double MsBetween(std::chrono::steady_clock::time_point t0, std::chrono::steady_c
 // apart: a restore replays at most this many stored inputs.
 constexpr int kSnapshotEvery = 8;
 
-// Whether the state after this turn is saved. Besides every kSnapshotEvery
-// turns: at the end, and whenever the turn asks or answers a concept question,
-// so that the keys of the concept questions asked (which the worker's next
-// dialogs read from the saved state, dialog::ConceptQuestionsAsked) are never
-// behind the stored turns.
+// Whether the state after this turn is saved: every kSnapshotEvery turns, at
+// the end, and when the turn answered a concept question (its labels are keys
+// of questions not to ask again, which the worker's later dialogs read from the
+// saved state, dialog::ConceptQuestionsAsked). A question asked but not yet
+// answered is saved when the task is left or the worker goes
+// (HitService::StateIfBehind).
 bool TakesSnapshot(int turn, int state_turn, const dialog::DialogOutput& out, const nlohmann::json& record) {
   if (out.done || turn - state_turn >= kSnapshotEvery) return true;
-  if (out.question.kind.rfind("concept_", 0) == 0) return true;
   auto labels = record.find("labels");
   return labels != record.end() && labels->is_array() && !labels->empty();
 }
@@ -108,6 +108,13 @@ Status HitService::EnsureDialog(Live& live) {
                               " stored turns missing after the snapshot");
   live.dialog = std::move(*restored);
   return Status::Ok();
+}
+
+nlohmann::json HitService::StateIfBehind(Live& live, bool restore) {
+  store::DialogRow* d = live.current();
+  if (!d || live.phase.shape == "init" || d->turns == 0 || d->state_turn >= d->turns - 1) return nullptr;
+  if (!live.dialog && (!restore || !EnsureDialog(live).ok())) return nullptr;  // the stored snapshot and turns stay
+  return live.dialog ? live.dialog->SaveState() : nlohmann::json();
 }
 
 nlohmann::json HitService::StateMessage(const Live& live) const {
@@ -273,11 +280,20 @@ Status HitService::Advance(Live& live, const std::string& finished_status) {
   const bool mark = d->status != finished_status;
   const int next = live.row.task_index + 1;
   const std::string stage = next >= static_cast<int>(live.dialogs.size()) ? "survey" : "tasks";
+  // The dialog's last state is its snapshot from now on: the next task's context reads its asked questions.
+  nlohmann::json state = StateIfBehind(live, /*restore=*/true);
+  d = live.current();
+  const int state_turn = d->turns - 1;
   GDA_RETURN_IF_ERROR(store_.Run([&](store::Database& db) {
+    if (!state.is_null()) GDA_RETURN_IF_ERROR(store::SaveDialogState(db, dialog_id, state, state_turn));
     if (mark) GDA_RETURN_IF_ERROR(store::SetDialogStatus(db, dialog_id, finished_status));
     return store::SetStage(db, assignment, stage, stage == "survey" ? live.row.task_index : next);
   }));
   d->status = finished_status;
+  if (!state.is_null()) {
+    d->state = std::move(state);
+    d->state_turn = state_turn;
+  }
   live.row.stage = stage;
   if (stage == "tasks") live.row.task_index = next;
   live.dialog.reset();

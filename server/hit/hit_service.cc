@@ -116,6 +116,15 @@ void HitService::OnClose(const ConnPtr& conn, const std::string& reason) {
     const int64_t session = live->session_id;
     store_.Submit([session, reason](store::Database& db) { return store::EndSession(db, session, reason); }, nullptr);
     if (live->busy) return;  // the turn's callback still needs it in memory
+    // The worker may not come back: the dialog's state as of its last turn is
+    // kept (a concept question asked since the snapshot is not asked again in their other HITs).
+    if (nlohmann::json state = StateIfBehind(*live, /*restore=*/false); !state.is_null()) {
+      const int64_t dialog = live->current()->id;
+      const int turn = live->current()->turns - 1;
+      store_.Submit([dialog, turn, state = std::move(state)](store::Database& db) {
+        return store::SaveDialogState(db, dialog, state, turn);
+      }, nullptr);
+    }
     // Dropped from memory; a return reloads it from the store and restores its dialog.
     std::lock_guard<std::mutex> map_lock(mu_);
     live->evicted = true;

@@ -98,6 +98,10 @@ class HitService : public http::WebSocketHandler {
   // With live->mu held: makes sure the current task's dialog is live,
   // starting it (and storing its opening) or restoring it from its state.
   Status EnsureDialog(Live& live);
+  // With live->mu held: the current dialog's SaveState() when its stored
+  // snapshot is older than its last turn (restoring it first when `restore`
+  // and it is not in memory), else null.
+  nlohmann::json StateIfBehind(Live& live, bool restore);
   // With live->mu held: moves to the next task (or the survey) and stores it.
   Status Advance(Live& live, const std::string& finished_status);
   // With live->mu held: the whole state the page renders (the "state" message).
