@@ -17,11 +17,19 @@ BeliefState::BeliefState(const RoleCandidates& candidates, const BeliefConfig& c
 void BeliefState::Update(const RoleDistributions& bx, double rho) {
   for (const auto& [role, dist] : bx) {
     if (confirmed(role) || dist.empty()) continue;
+    // Silence is not evidence: readings that do not speak about the role
+    // (its ∅ share of B_x) leave it as it was; the rest moves by rho. Mixing
+    // the ∅ share in (the paper's update) let a one-in-a-thousand command
+    // reading of "robert 's office" halve a settled walk and re-ask the task.
+    auto silent = dist.find(kUnknownValue);
+    const double spoken = 1.0 - (silent == dist.end() ? 0.0 : silent->second);
+    if (spoken <= 1e-12) continue;
     RoleDistribution& d = roles_[role];
-    for (auto& [value, mass] : d) mass *= (1.0 - rho);
+    for (auto& [value, mass] : d) mass *= (1.0 - rho * spoken);
     for (const auto& [value, mass] : dist) {
+      if (value == kUnknownValue) continue;
       d[value] += rho * mass;
-      if (value == kUnknownValue || mass <= config_.name_share) continue;
+      if (mass <= config_.name_share) continue;
       // Named: a worker who says it again after a wrong "no" gets it back.
       if (auto den = denied_.find(role); den != denied_.end()) den->second.erase(value);
       std::vector<std::string>& named = named_[role];
