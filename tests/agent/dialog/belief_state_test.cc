@@ -33,6 +33,21 @@ TEST(BeliefState, UpdateInterpolatesWithRho) {
   EXPECT_EQ(b.Top(Role::kPatient).first, "oidx_6");
 }
 
+// Readings silent on a role (its ∅ share of B_x) are no evidence about it: an
+// answer "robert 's office" with a one-in-a-thousand command reading leaves a
+// settled walk where it was, and what is said moves by rho times its share.
+TEST(BeliefState, SilentReadingsLeaveTheRoleWhereItWas) {
+  BeliefState b(Small(), BeliefConfig{});
+  b.Update({{Role::kAction, {{"walk", 1.0}}}}, 0.5);
+  const double walk = b.Mass(Role::kAction, "walk");
+  b.Update({{Role::kAction, {{"walk", 0.001}, {kUnknownValue, 0.999}}}}, 0.5);
+  EXPECT_NEAR(b.Mass(Role::kAction, "walk"), walk, 1e-3);
+  b.Update({{Role::kGoal, {{"3510", 0.6}, {kUnknownValue, 0.4}}}}, 0.5);
+  // 3510: (1 - 0.5 * 0.6) / 6 + 0.5 * 0.6; the unknown share only shrinks.
+  EXPECT_NEAR(b.Mass(Role::kGoal, "3510"), 0.7 * 0.5 / 3 + 0.3, 1e-12);
+  EXPECT_NEAR(b.UnknownMass(Role::kGoal), 0.7 * 0.5, 1e-12);
+}
+
 TEST(BeliefState, DenialZeroesAndRenormalises) {
   BeliefState b(Small(), BeliefConfig{});
   b.Update({{Role::kRecipient, {{"b", 1.0}}}}, 0.5);  // b 0.625, m 0.125, unknown 0.25
