@@ -2,7 +2,7 @@
 # systemd-analyze, nginx, openssl, Slurm and munge. A test whose package is
 # missing prints why and is skipped (exit 77), never passed.
 add_test(NAME deploy.nightly_retrain COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/nightly_retrain_test.sh $<TARGET_FILE:gda>)
-set_tests_properties(deploy.nightly_retrain PROPERTIES LABELS db TIMEOUT 120)
+set_tests_properties(deploy.nightly_retrain PROPERTIES LABELS db TIMEOUT 240)
 add_test(NAME deploy.systemd_units COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/systemd_units_test.sh $<TARGET_FILE:gda>)
 set_tests_properties(deploy.systemd_units PROPERTIES LABELS db TIMEOUT 60 SKIP_RETURN_CODE 77)
 find_program(GDA_NODE_DEPLOY node)

@@ -11,7 +11,9 @@ study="$root/tests/fixtures/study"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 d="$tmp/d"
-run() { "$nightly" --data-dir "$d" --gda "$gda" --epochs 1 "$@"; }
+# A saved base keeps each run short (--base seed, the default, is what systemd_units_test runs).
+"$gda" snapshot seed --out "$tmp/initial" >/dev/null 2>&1
+run() { "$nightly" --data-dir "$d" --gda "$gda" --base "$tmp/initial" --epochs 1 "$@"; }
 visible() { ls "$d/snapshots" | sort | tr '\n' ' '; }  # what a server or an operator sees
 names() { printf '%s\n' "$@" | sort | tr '\n' ' '; }
 
@@ -20,7 +22,7 @@ grep -q "no database to learn from" "$tmp/err" || { echo "unclear error: $(cat "
 
 "$gda" import-study "$study/icra2019/fold0/train" --phase a --data-dir "$d" >/dev/null 2>&1
 out=$(run)
-grep -qE "^nightly-retrain: promoted [0-9a-f]{64} from seed: new_dialogs=[1-9].* dialogs=[0-9]+ pairs=[0-9]+ .*backup=gda-" <<<"$out" \
+grep -qE "^nightly-retrain: promoted [0-9a-f]{64} from initial: new_dialogs=[1-9].* dialogs=[0-9]+ pairs=[0-9]+ .*backup=gda-" <<<"$out" \
   || { echo "unexpected log line: $out"; exit 1; }
 first=$(readlink "$d/snapshots/current")
 [ -f "$d/snapshots/$first/manifest.json" ] || { echo "current does not point at a snapshot"; exit 1; }
@@ -51,7 +53,8 @@ second=$(readlink "$d/snapshots/current")
 "$gda" import-study "$study/icra2019/init" --phase c --data-dir "$d" >/dev/null 2>&1
 cp "$d/nightly-retrain.json" "$tmp/state-before"
 before=$(visible)
-setsid "$nightly" --data-dir "$d" --gda "$gda" --epochs 1 >/dev/null 2>&1 &
+# Several rounds: the kill lands after the first round is logged and well before the snapshot is saved.
+setsid "$nightly" --data-dir "$d" --gda "$gda" --base "$tmp/initial" --epochs 4 >/dev/null 2>&1 &
 pid=$!
 for _ in $(seq 200); do [ -s "$d/snapshots/.incoming/retrain.log" ] && break; sleep 0.05; done
 [ -d "$d/snapshots/.incoming" ] || { echo "the run never reached gda retrain"; kill -9 -- -"$pid"; exit 1; }

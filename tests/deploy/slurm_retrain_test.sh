@@ -77,7 +77,9 @@ done
 # A real imported phase, retrained on one machine and as 4 shards + merge.
 "$gda" import-study "$root/tests/fixtures/study/icra2019/fold0/train" "$root/tests/fixtures/study/icra2019/init" \
   "$root/tests/fixtures/study/v2/fold2/train" --phase p --data-dir "$t/d" >/dev/null 2>&1
-flags=(--from p --base seed --epochs 2 --validation-share 0 --search-max-millis 0)
+# A saved base (as a phase serves it): --base seed would retrain the Initial parser in every job.
+"$gda" snapshot seed --out "$t/initial" >/dev/null 2>&1
+flags=(--from p --base "$t/initial" --epochs 2 --validation-share 0 --search-max-millis 0)
 "$gda" retrain --data-dir "$t/d" "${flags[@]}" --out "$t/one" --json >/dev/null 2>&1
 "$root/deploy/slurm/retrain.sbatch" submit --data-dir "$t/d" --work "$t/work" --out "$t/merged" --shards 4 \
   --gda "$gda" -- "${flags[@]}" | tee "$t/submit"

@@ -9,14 +9,23 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 "$gda" import-study "$study/icra2019/fold0/train" "$study/icra2019/init" "$study/v2/fold2/train" --phase t \
   --data-dir "$tmp/d" >/dev/null 2>&1
-run=(--data-dir "$tmp/d" --from t --base seed --epochs 2 --validation-share 0 --search-max-millis 0)
+# A saved base: --base seed trains the Initial agent's parser in every process, with a
+# wall-clock bound per parse, so on a loaded machine the shards' bases could differ.
+"$gda" snapshot seed --out "$tmp/initial" >/dev/null 2>&1
+run=(--data-dir "$tmp/d" --from t --base "$tmp/initial" --epochs 2 --validation-share 0 --search-max-millis 0)
+# Runs gda quietly; on failure shows what it said.
+quiet() { "$@" >"$tmp/out" 2>"$tmp/log" || { echo "failed: ${*:2}"; tail -n 5 "$tmp/log"; exit 1; }; }
 id_of() { python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['id'])" "$1/manifest.json"; }
-"$gda" retrain "${run[@]}" --out "$tmp/one" --json >/dev/null 2>&1
+quiet "$gda" retrain "${run[@]}" --out "$tmp/one" --json
 want=$(id_of "$tmp/one")
 for n in 3; do
-  for ((i = 0; i < n; i++)); do "$gda" retrain "${run[@]}" --shard "$i/$n" --partial-out "$tmp/p$n" --json >/dev/null 2>&1 & done
-  wait
-  "$gda" retrain "${run[@]}" --merge "$tmp/p$n" --out "$tmp/m$n" --json >/dev/null 2>&1
+  pids=()
+  for ((i = 0; i < n; i++)); do
+    "$gda" retrain "${run[@]}" --shard "$i/$n" --partial-out "$tmp/p$n" --json >/dev/null 2>"$tmp/shard$i.log" &
+    pids+=($!)
+  done
+  for ((i = 0; i < n; i++)); do wait "${pids[$i]}" || { echo "shard $i/$n failed"; tail -n 5 "$tmp/shard$i.log"; exit 1; }; done
+  quiet "$gda" retrain "${run[@]}" --merge "$tmp/p$n" --out "$tmp/m$n" --json
   got=$(id_of "$tmp/m$n")
   [ "$got" = "$want" ] || { echo "$n shards merged into $got, the one-machine run wrote $want"; exit 1; }
 done
