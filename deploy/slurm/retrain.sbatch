@@ -11,7 +11,10 @@
 # It backs D's database up into DIR first (gda backup), so every job reads the
 # same conversations while the service goes on; each job copies that file to
 # its node's local disk ($TMPDIR), since SQLite must not share a file across
-# machines. Prints the two job ids; `squeue` / `sacct` follow them. Partial
+# machines. Give the retrain flags a saved --base (gda snapshot seed --out DIR):
+# --base seed trains the Initial parser again in every job, with a time bound
+# per parse, and on a loaded node it can differ, which the merge refuses; and
+# --search-max-millis 0. Prints the two job ids; `squeue` / `sacct` follow them. Partial
 # results land in DIR/partials. Extra sbatch options: SBATCH_* environment
 # variables (SBATCH_PARTITION, SBATCH_ACCOUNT, ...).
 #SBATCH --job-name=gda-retrain
@@ -74,5 +77,5 @@ case "$mode" in
     "$gda" retrain --data-dir "$d" "${retrain[@]}" --threads "${SLURM_CPUS_PER_TASK:-1}" \
       --merge "$work/partials" --out "$out" --json
     ;;
-  *) sed -n '2,19p' "$0" | sed 's/^# \{0,1\}//'; [ "$mode" = "-h" ] || [ "$mode" = "--help" ] || exit 1 ;;
+  *) awk 'NR > 1 && /^#/ && !/^#SBATCH/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "$0"; [ "$mode" = "-h" ] || [ "$mode" = "--help" ] || exit 1 ;;
 esac
