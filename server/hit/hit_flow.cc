@@ -40,6 +40,11 @@ bool TakesSnapshot(int turn, int state_turn, const dialog::DialogOutput& out, co
   return labels != record.end() && labels->is_array() && !labels->empty();
 }
 
+// A dialog row's snapshot as a tree (the service keeps it as text).
+nlohmann::json SavedState(const store::DialogRow& d) {
+  return d.state_text.empty() ? d.state : nlohmann::json::parse(d.state_text, nullptr, /*allow_exceptions=*/false);
+}
+
 nlohmann::json ActionJson(const std::optional<world::Task>& action) {
   if (!action) return nullptr;
   nlohmann::json j = {{"action", action->action}};
@@ -60,7 +65,7 @@ Status HitService::EnsureDialog(Live& live) {
     // The session's earlier dialogs' concept questions are not asked again.
     for (const store::DialogRow& earlier : live.dialogs)
       if (earlier.position < d->position)
-        for (const std::string& key : dialog::ConceptQuestionsAsked(earlier.state)) context.asked_before.push_back(key);
+        for (const std::string& key : dialog::ConceptQuestionsAsked(SavedState(earlier))) context.asked_before.push_back(key);
     context.asked_of_worker = live.asked_of_worker;
     auto started = live.agent->StartDialog(context);
     if (!started.ok()) return started.status();
@@ -79,13 +84,14 @@ Status HitService::EnsureDialog(Live& live) {
     GDA_RETURN_IF_ERROR(store_.Run([&w](store::Database& db) { return store::InsertTurn(db, w); }));
     d->turns = 1;
     d->status = w.dialog_status;
-    d->state = std::move(w.state);
+    d->state_text = w.state.dump();
+    d->state = nullptr;
     d->state_turn = 0;
     live.transcript = nlohmann::json::array({{{"turn", 0}, {"input", nullptr}, {"output", w.output}}});
     live.dialog = std::move(dlg);
     return Status::Ok();
   }
-  auto restored = live.agent->RestoreDialog(d->state);
+  auto restored = live.agent->RestoreDialog(SavedState(*d));
   if (!restored.ok()) return restored.status();
   // The turns after the snapshot, replayed from their stored inputs; each must
   // give the output stored with it, or the restore is not exact and refused.
@@ -209,7 +215,7 @@ HandlerResult HitService::HandleSay(const ConnPtr& conn, const std::shared_ptr<L
   // Dumped once: the store keeps this text and the reply carries it.
   w->output_text = w->output.dump(-1, ' ', false, Json::error_handler_t::replace);
   w->record = dlg->TurnRecord();
-  if (TakesSnapshot(turn, state_turn, *out, w->record)) w->state = dlg->SaveState();
+  if (TakesSnapshot(turn, state_turn, *out, w->record)) w->state_text = dlg->SaveState().dump();
   w->received_at = received_at;
   w->agent_ms = MsBetween(t0, options_.clock());
   w->dialog_status = out->done ? "done" : "open";
@@ -229,8 +235,9 @@ HandlerResult HitService::HandleSay(const ConnPtr& conn, const std::shared_ptr<L
                     }
                     cur->turns = w->turn + 1;
                     cur->status = w->dialog_status;
-                    if (!w->state.is_null()) {
-                      cur->state = std::move(w->state);
+                    if (!w->state_text.empty()) {
+                      cur->state_text = std::move(w->state_text);
+                      cur->state = nullptr;
                       cur->state_turn = w->turn;
                     }
                     // Written directly: the output's text is the one stored; the rest are numbers and fixed words.
@@ -291,7 +298,8 @@ Status HitService::Advance(Live& live, const std::string& finished_status) {
   }));
   d->status = finished_status;
   if (!state.is_null()) {
-    d->state = std::move(state);
+    d->state_text = state.dump();
+    d->state = nullptr;
     d->state_turn = state_turn;
   }
   live.row.stage = stage;

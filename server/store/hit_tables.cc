@@ -187,7 +187,7 @@ Status InsertTurn(Database& db, const TurnWrite& t) {
   GDA_RETURN_IF_ERROR(st->Run());
   const int64_t turn_id = db.LastInsertId();
   // The state only with a snapshot; otherwise the dialog row keeps the last one.
-  const bool snapshot = !t.state.is_null();
+  const bool snapshot = !t.state.is_null() || !t.state_text.empty();
   auto d = db.PrepareCached(std::string("UPDATE dialogs SET turns = ?, status = ?, chosen = ?, ") +
                       (snapshot ? "state = ?, state_turn = ?, " : "") +
                       "started_at = COALESCE(started_at, strftime('%Y-%m-%dT%H:%M:%fZ','now')), "
@@ -197,7 +197,7 @@ Status InsertTurn(Database& db, const TurnWrite& t) {
   BindJson(*d, 3, t.chosen);
   int next = 4;
   if (snapshot) {
-    d->Bind(4, t.state.dump()).Bind(5, static_cast<int64_t>(t.turn));
+    d->Bind(4, t.state_text.empty() ? t.state.dump() : t.state_text).Bind(5, static_cast<int64_t>(t.turn));
     next = 6;
   }
   GDA_RETURN_IF_ERROR(d->Bind(next, t.dialog_status).Bind(next + 1, t.dialog).Run());

@@ -37,6 +37,9 @@ struct DialogRow {
   std::string status = "pending";
   int turns = 0;
   nlohmann::json state;   // a snapshot of SaveState(), null until the first turn is stored
+  // The same snapshot as JSON text, where a holder keeps it so (the service
+  // does: a tenth of the tree's memory); then `state` is null.
+  std::string state_text;
   // The turn after which `state` was saved: later turns are replayed from
   // their stored inputs to restore the dialog (databases from before
   // 0004_turn_deltas.sql saved it after every turn: turns - 1).
@@ -63,7 +66,8 @@ struct TurnWrite {
   nlohmann::json input;  // null for the opening
   nlohmann::json output, record;
   std::string output_text;  // `output` as JSON text when the caller has it already ("" : dumped here)
-  nlohmann::json state;     // null: no snapshot with this turn
+  nlohmann::json state;     // null: no snapshot with this turn (unless state_text holds one)
+  std::string state_text;   // the snapshot as JSON text, when the caller dumped it already
   std::string received_at;
   double agent_ms = 0;
   std::string dialog_status = "open";  // open or done
