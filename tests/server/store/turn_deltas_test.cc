@@ -1,0 +1,108 @@
+// Turns stored as what they add (migrations/0004_turn_deltas.sql): a turn
+// without a snapshot keeps the dialog's last one and its turn, a turn with one
+// replaces both, and a database written before 0004 (a state after every turn)
+// reads as saved after its last turn once the migration has run.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "server/store/hit_tables.h"
+#include "server/store/migrations.h"
+#include "server/store/phase_tables.h"
+
+namespace gda::store {
+namespace {
+
+std::unique_ptr<Database> DbAtVersion(const std::string& name, int max_version) {
+  std::string path = ::testing::TempDir() + "/" + name + ".sqlite3";
+  std::filesystem::remove(path);
+  auto db = Database::Open(path);
+  EXPECT_TRUE(db.ok());
+  auto m = ReadMigrations(GDA_TEST_MIGRATIONS_DIR);
+  EXPECT_TRUE(m.ok());
+  std::vector<Migration> upto;
+  for (const Migration& x : *m)
+    if (x.version <= max_version) upto.push_back(x);
+  EXPECT_TRUE(ApplyMigrations(**db, upto).ok());
+  return std::move(*db);
+}
+
+int64_t OneDialog(Database& db) {
+  PhaseRow p;
+  p.name = "p";
+  p.conditions = {{"initial", "s0"}};
+  EXPECT_TRUE(InsertPhase(db, p).ok());
+  AssignmentRow a;
+  a.assignment_id = "A";
+  a.worker_id = "W";
+  a.phase = "p";
+  a.mode = "mturk";
+  a.condition = "initial";
+  a.snapshot_id = "s0";
+  std::vector<DialogRow> dialogs(1);
+  dialogs[0].task_type = "walking";
+  dialogs[0].task = {{"action", "walk"}, {"goal", "3512"}};
+  EXPECT_TRUE(InsertAssignment(db, a, dialogs).ok());
+  return a.id;
+}
+
+TurnWrite Turn(int64_t dialog, int turn) {
+  TurnWrite t;
+  t.dialog = dialog;
+  t.turn = turn;
+  if (turn > 0) t.input = {{"kind", "no"}};
+  t.output = {{"text", "turn " + std::to_string(turn)}};
+  t.record = {{"turn", turn}};
+  t.received_at = NowIso();
+  return t;
+}
+
+TEST(TurnDeltas, ATurnWithoutASnapshotKeepsTheLastOne) {
+  auto db = DbAtVersion("deltas", 1 << 30);
+  const int64_t assignment = OneDialog(*db);
+  const int64_t dialog = (*LoadDialogs(*db, assignment))[0].id;
+  TurnWrite t0 = Turn(dialog, 0);
+  t0.state = {{"step", 0}};
+  ASSERT_TRUE(InsertTurn(*db, t0).ok());
+  ASSERT_TRUE(InsertTurn(*db, Turn(dialog, 1)).ok());
+  DialogRow d = (*LoadDialogs(*db, assignment))[0];
+  EXPECT_EQ(d.turns, 2);
+  EXPECT_EQ(d.state["step"], 0);
+  EXPECT_EQ(d.state_turn, 0);
+  TurnWrite t2 = Turn(dialog, 2);
+  t2.state_text = R"({"step":2})";
+  ASSERT_TRUE(InsertTurn(*db, t2).ok());
+  d = (*LoadDialogs(*db, assignment))[0];
+  EXPECT_EQ(d.state["step"], 2);
+  EXPECT_EQ(d.state_turn, 2);
+  // The stored record leaves input and output to their columns; reading puts them back.
+  auto turns = LoadTurns(*db, dialog);
+  ASSERT_TRUE(turns.ok());
+  EXPECT_EQ((*turns)[1].record["input"]["kind"], "no");
+  EXPECT_EQ((*turns)[1].record["output"]["text"], "turn 1");
+  // A state saved later is taken only for the dialog's last turn.
+  ASSERT_TRUE(InsertTurn(*db, Turn(dialog, 3)).ok());
+  ASSERT_TRUE(SaveDialogState(*db, dialog, {{"step", 9}}, 2).ok());  // turn 3 is stored: stale, no change
+  EXPECT_EQ((*LoadDialogs(*db, assignment))[0].state_turn, 2);
+  ASSERT_TRUE(SaveDialogState(*db, dialog, {{"step", 3}}, 3).ok());
+  d = (*LoadDialogs(*db, assignment))[0];
+  EXPECT_EQ(d.state["step"], 3);
+  EXPECT_EQ(d.state_turn, 3);
+}
+
+TEST(TurnDeltas, ADatabaseFromBeforeReadsAsSavedAfterItsLastTurn) {
+  auto db = DbAtVersion("before_deltas", 3);
+  const int64_t assignment = OneDialog(*db);
+  ASSERT_TRUE(db->Exec("UPDATE dialogs SET turns = 3, status = 'open', state = '{\"step\": 2}'").ok());
+  auto m = ReadMigrations(GDA_TEST_MIGRATIONS_DIR);
+  ASSERT_TRUE(m.ok());
+  int applied = 0, version = 0;
+  ASSERT_TRUE(ApplyMigrations(*db, *m, &applied, &version).ok());
+  EXPECT_GE(applied, 1);
+  DialogRow d = (*LoadDialogs(*db, assignment))[0];
+  EXPECT_EQ(d.state["step"], 2);
+  EXPECT_EQ(d.state_turn, 2);  // turns - 1: nothing to replay
+}
+
+}  // namespace
+}  // namespace gda::store
