@@ -223,8 +223,16 @@ class ChartBuilder {
     for (const std::string& stem : SingularStems(tok))
       if (seed_word(stem)) out.push_back(Neighbour{stem, 0.95f, "n"});
     if (!out.empty() || tok.size() < 4 || sim_->HasVector(tok)) return out;
-    for (const std::string& w : lex_->Words())
-      if (w.size() >= 4 && !HasDigit(w) && OneEditApart(tok, w) && seed_word(w)) out.push_back(Neighbour{w, 0.9f, ""});
+    // In lexicon order (Words()'s), without copying the lexicon's words per token.
+    std::vector<std::pair<size_t, std::string>> near;  // first one-word entry, word
+    lex_->ForEachFirstWord([&](const std::string& w, const std::vector<size_t>& ids) {
+      if (w.size() < 4 || HasDigit(w) || !OneEditApart(tok, w)) return;
+      for (size_t id : ids)
+        if (lex_->entry(id).tokens.size() == 1) return near.push_back({id, w});
+    });
+    std::sort(near.begin(), near.end());
+    for (const auto& [id, w] : near)
+      if (seed_word(w)) out.push_back(Neighbour{w, 0.9f, ""});
     return out;
   }
 

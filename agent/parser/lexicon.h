@@ -61,6 +61,12 @@ class Lexicon {
   // Indices of entries whose first word is `token` (nullptr if none).
   const std::vector<size_t>* EntriesStartingWith(const std::string& token) const;
   bool HasWord(const std::string& token) const { return EntriesStartingWith(token) != nullptr; }
+  // f(token, ids) for every first token of an entry, with its entries' indices in
+  // ascending order; no copies (the parser scans it per misspelt word).
+  template <typename F>
+  void ForEachFirstWord(F&& f) const {
+    for (const auto& [token, ids] : by_first_word_) f(token, ids);
+  }
   // Distinct single-word surfaces, in first-seen order.
   std::vector<std::string> Words() const;
   // The words an unknown word may borrow entries from: words with a seed
