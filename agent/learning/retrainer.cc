@@ -392,8 +392,6 @@ Result<std::unique_ptr<dialog::AgentModel>> Retrain(const dialog::AgentModel& ba
   parser::ParserModel& held_out = p.held_out;
   perception::ConceptStore& held_out_concepts = *p.held_out_concepts;
   const perception::ConceptModelOptions& concept_options = p.concept_options;
-
-
   const PairInductionStats& pair_stats = p.pair_stats;
   const std::vector<GroundedPair>& train_pairs = p.train_pairs;
   r.dialogs = pair_stats.dialogs;
