@@ -28,6 +28,9 @@ double MsBetween(std::chrono::steady_clock::time_point t0, std::chrono::steady_c
 // apart: a restore replays at most this many stored inputs.
 constexpr int kSnapshotEvery = 8;
 
+// Action results kept per dialog (a resumed bridge reports again; nothing needs more).
+constexpr int kMaxActionReports = 16;
+
 // Whether the state after this turn is saved: every kSnapshotEvery turns, at
 // the end, and when the turn answered a concept question (its labels are keys
 // of questions not to ask again, which the worker's later dialogs read from the
@@ -348,13 +351,23 @@ HandlerResult HitService::HandleActionResult(const ConnPtr& conn, const std::sha
   const std::string steps_text = steps == msg.end() ? "[]" : steps->dump(-1, ' ', false, Json::error_handler_t::replace);
   const int64_t dialog_id = d->id, session = live->session_id;
   const std::string at = store::NowIso();
+  bool full = false;
   Status s = store_.Run([&](store::Database& db) {
+    // A bridge that resumed may report a dialog again; a page that sends reports forever may not fill the disk.
+    auto count = db.PrepareCached("SELECT COUNT(*) FROM action_results WHERE dialog = ?");
+    if (!count.ok()) return count.status();
+    count->Bind(1, dialog_id);
+    if (!count->Step()) return count->status().ok() ? Status::Corruption("action_results: COUNT gave no row") : count->status();
+    if ((full = count->ColumnInt(0) >= kMaxActionReports)) return Status::Ok();
     auto st = db.PrepareCached(
         "INSERT INTO action_results(dialog, session, outcome, steps, reported_at) VALUES (?, ?, ?, ?, ?)");
     if (!st.ok()) return st.status();
     return st->Bind(1, dialog_id).Bind(2, session).Bind(3, outcome_text).Bind(4, steps_text).Bind(5, at).Run();
   });
   if (!s.ok()) return FromStatus(s, StatusSource::kStore);
+  if (full)
+    return ClientError{C::kRateLimited, "this dialog already has " + std::to_string(kMaxActionReports) +
+                                            " action results; no more are kept"};
   conn->Send(Json{{"type", "action_recorded"}, {"task_index", live->row.task_index}}.dump());
   return std::nullopt;
 }

@@ -228,6 +228,21 @@ TEST_F(HitServiceTest, ARobotsActionResultIsStoredOnceTheDialogIsDone) {
     return st->status();
   }).ok());
   EXPECT_EQ(stored, "0 failed blocked;");
+  // A page that sends reports forever is refused after 16 per dialog, and nothing more is kept.
+  for (int i = 1; i < 16; ++i) {
+    service_->OnMessage(c, report.dump());
+    ASSERT_EQ(c->Next("action_recorded")["task_index"], 0) << i;
+  }
+  service_->OnMessage(c, report.dump());
+  EXPECT_EQ(c->Next("error")["code"], "rate_limited");
+  int64_t rows = 0;
+  ASSERT_TRUE(store_->Run([&](store::Database& db) {
+    auto st = db.Prepare("SELECT COUNT(*) FROM action_results");
+    if (!st.ok()) return st.status();
+    if (st->Step()) rows = st->ColumnInt(0);
+    return st->status();
+  }).ok());
+  EXPECT_EQ(rows, 16);
 }
 
 TEST_F(HitServiceTest, ExitingEveryTaskWithoutWorkEarnsNoCode) {
