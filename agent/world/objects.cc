@@ -23,8 +23,6 @@ std::vector<int> FeatureContext::RowsOf(int oidx) const {
 }
 
 Result<FeatureContext> LoadFeatureContext(const std::string& path, const std::vector<Object>& objects) {
-  auto table = ReadCsv(path, {"oidx", "trial"});
-  if (!table.ok()) return table.status();
   FeatureContext ctx;
   std::string stem = std::filesystem::path(path).stem().string();
   size_t dash = stem.find('-');
@@ -32,30 +30,42 @@ Result<FeatureContext> LoadFeatureContext(const std::string& path, const std::ve
   ctx.name = stem;
   ctx.behavior = stem.substr(0, dash);
   ctx.modality = stem.substr(dash + 1);
-  ctx.dim = static_cast<int>(table->header.size()) - 2;
-  if (ctx.dim <= 0) return Status::AtLine(path, 1, "no feature columns");
-  ctx.features.resize(static_cast<Eigen::Index>(table->rows.size()), ctx.dim);
   std::set<std::pair<int, int>> seen;
   std::map<int, int> trials_per_object;
-  for (size_t r = 0; r < table->rows.size(); ++r) {
-    const CsvRow& row = table->rows[r];
-    auto oidx = ParseInt(row.fields[0]);
-    auto trial = ParseInt(row.fields[1]);
-    if (!oidx || !trial) return Status::AtLine(path, row.line, "oidx and trial must be integers");
+  std::vector<std::string> header;
+  std::vector<float> values;  // row-major, read straight from the file's fields
+  Status read = ForEachCsvRow(path, {"oidx", "trial"}, &header,
+                              [&](int line, const std::vector<std::string_view>& fields) -> Status {
+    if (ctx.dim == 0) {
+      ctx.dim = static_cast<int>(header.size()) - 2;
+      if (ctx.dim <= 0) return Status::AtLine(path, 1, "no feature columns");
+    }
+    auto oidx = ParseInt(fields[0]);
+    auto trial = ParseInt(fields[1]);
+    if (!oidx || !trial) return Status::AtLine(path, line, "oidx and trial must be integers");
     bool known = std::any_of(objects.begin(), objects.end(), [&](const Object& o) { return o.oidx == *oidx; });
-    if (!known) return Status::AtLine(path, row.line, "unknown object " + row.fields[0]);
+    if (!known) return Status::AtLine(path, line, "unknown object " + std::string(fields[0]));
     if (!seen.insert({*oidx, *trial}).second)
-      return Status::AtLine(path, row.line, "duplicate trial " + row.fields[1] + " of object " + row.fields[0]);
+      return Status::AtLine(path, line, "duplicate trial " + std::string(fields[1]) + " of object " +
+                                            std::string(fields[0]));
     for (int d = 0; d < ctx.dim; ++d) {
-      auto v = ParseDouble(row.fields[d + 2]);
-      if (!v) return Status::AtLine(path, row.line, "column " + table->header[d + 2] + " is not a finite number: '" +
-                                                        row.fields[d + 2] + "'");
-      ctx.features(static_cast<Eigen::Index>(r), d) = static_cast<float>(*v);
+      auto v = ParseDouble(fields[d + 2]);
+      if (!v) return Status::AtLine(path, line, "column " + header[d + 2] + " is not a finite number: '" +
+                                                    std::string(fields[d + 2]) + "'");
+      values.push_back(static_cast<float>(*v));
     }
     ctx.row_oidx.push_back(*oidx);
     ctx.row_trial.push_back(*trial);
     ++trials_per_object[*oidx];
+    return Status::Ok();
+  });
+  if (!read.ok()) return read;
+  if (ctx.dim == 0) {  // a header and no rows
+    ctx.dim = static_cast<int>(header.size()) - 2;
+    if (ctx.dim <= 0) return Status::AtLine(path, 1, "no feature columns");
   }
+  ctx.features = Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+      values.data(), static_cast<Eigen::Index>(ctx.row_oidx.size()), ctx.dim);
   for (const Object& o : objects) {
     if (!trials_per_object.count(o.oidx)) return Status::Corruption(path + ": object " + std::to_string(o.oidx) + " has no trials");
     if (trials_per_object[o.oidx] != trials_per_object.begin()->second)
