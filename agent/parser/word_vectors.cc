@@ -1,8 +1,10 @@
 #include "agent/parser/word_vectors.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -30,11 +32,20 @@ Status WordVectors::AddRow(std::string word, const float* v) {
   return Status::Ok();
 }
 
+void WordVectors::Reserve(size_t words) {
+  // Without it, loading the 39k WordNet rows spent as long growing data_ as reading them.
+  data_.reserve(words * static_cast<size_t>(dim_));
+  lengths_.reserve(words);
+  words_.reserve(words);
+  index_.reserve(words);
+}
+
 Result<WordVectors> WordVectors::FromRows(std::vector<std::string> words, const std::vector<std::vector<float>>& rows) {
   WordVectors wv;
   if (words.size() != rows.size()) return Status::InvalidArgument("words and rows differ in count");
   if (rows.empty()) return wv;
   wv.dim_ = static_cast<int>(rows[0].size());
+  wv.Reserve(rows.size());
   for (size_t i = 0; i < rows.size(); ++i) {
     if (static_cast<int>(rows[i].size()) != wv.dim_) return Status::InvalidArgument("rows differ in length");
     if (words[i].empty() || wv.index_.count(words[i])) {
@@ -59,6 +70,10 @@ Result<WordVectors> WordVectors::LoadWord2VecBinary(const std::string& path, siz
   wv.dim_ = static_cast<int>(dim);
   size_t n = static_cast<size_t>(count);
   if (max_words > 0 && max_words < n) n = max_words;
+  // A corrupt count must not reserve more rows than the file could hold.
+  std::error_code ec;
+  const uintmax_t bytes = std::filesystem::file_size(path, ec);
+  wv.Reserve(ec ? 0 : std::min<uintmax_t>(n, bytes / (static_cast<uintmax_t>(dim) * sizeof(float) + 2)));
   std::vector<float> row(static_cast<size_t>(dim));
   for (size_t i = 0; i < n; ++i) {
     std::string word;

@@ -45,6 +45,8 @@ class WordVectors {
 
  private:
   Status AddRow(std::string word, const float* v);
+  // Room for `words` rows of dim_ floats.
+  void Reserve(size_t words);
 
   int dim_ = 0;
   std::vector<std::string> words_;
