@@ -29,8 +29,12 @@ struct DialogContext {
   std::vector<std::string> asked_of_worker;
 };
 
-// The concept-question keys a saved dialog state has asked (for the next dialog's context).
+// The concept-question keys a saved dialog state has asked itself (for the next
+// dialog's context; the keys its own context gave it are not repeated).
 std::vector<std::string> ConceptQuestionsAsked(const nlohmann::json& saved_state);
+
+// Whether a saved state is a Dialog::ClosedState() (nothing to restore).
+bool IsClosedState(const nlohmann::json& saved_state);
 
 class Dialog {
  public:
@@ -43,6 +47,9 @@ class Dialog {
   virtual bool done() const = 0;
   // Everything needed to continue identically (belief, history, learned labels, random state).
   virtual nlohmann::json SaveState() const = 0;
+  // What a finished dialog keeps: only what later dialogs read (the concept
+  // questions it asked), a tenth of SaveState(). It cannot be restored.
+  virtual nlohmann::json ClosedState() const { return SaveState(); }
   // What the last Open()/Respond() recorded for later learning: the utterance, the
   // question it answered, parses and groundings considered, belief after, labels, synonymy.
   virtual nlohmann::json TurnRecord() const = 0;

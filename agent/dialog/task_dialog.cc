@@ -25,8 +25,9 @@ TaskDialog::TaskDialog(const AgentModel* model, DialogContext context)
   for (const world::Person& p : model_->world().office().people()) candidates_.people.push_back(p.id);
   for (const world::Room& r : model_->world().office().rooms()) candidates_.rooms.push_back(r.id);
   belief_ = BeliefState(candidates_, model_->config().belief);
-  asked_.insert(context_.asked_before.begin(), context_.asked_before.end());
-  asked_.insert(context_.asked_of_worker.begin(), context_.asked_of_worker.end());
+  inherited_.insert(context_.asked_before.begin(), context_.asked_before.end());
+  inherited_.insert(context_.asked_of_worker.begin(), context_.asked_of_worker.end());
+  asked_ = inherited_;
   framed_before_ = std::any_of(context_.asked_before.begin(), context_.asked_before.end(),
                                [](const std::string& k) { return StartsWith(k, "concept_"); });
 }
@@ -37,6 +38,12 @@ std::vector<std::string> ConceptQuestionsAsked(const nlohmann::json& saved_state
   for (const auto& k : saved_state["asked"])
     if (k.is_string() && StartsWith(k.get<std::string>(), "concept_")) keys.push_back(k.get<std::string>());
   return keys;
+}
+
+bool IsClosedState(const nlohmann::json& saved_state) {
+  if (!saved_state.is_object()) return false;
+  auto it = saved_state.find("closed");
+  return it != saved_state.end() && it->is_boolean() && it->get<bool>();
 }
 
 grounding::Grounder TaskDialog::MakeGrounder() const {

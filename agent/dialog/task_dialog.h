@@ -32,12 +32,14 @@ class TaskDialog : public Dialog {
   Result<DialogOutput> Respond(const DialogInput& input) override;
   bool done() const override { return pending_.kind == QuestionKind::kDone; }
   nlohmann::json SaveState() const override;
+  nlohmann::json ClosedState() const override;
   nlohmann::json TurnRecord() const override { return record_; }
 
   const BeliefState& belief() const { return belief_; }
   const perception::ConceptStore& concepts() const { return concepts_; }
 
  private:
+  std::vector<std::string> OwnKeys() const;  // asked_ without inherited_
   // A change to the belief, kept so the belief can be recomputed when the
   // concept models change (the command is re-grounded with what was learnt).
   struct BeliefEvent {
@@ -95,6 +97,9 @@ class TaskDialog : public Dialog {
   Question pending_;
   std::string last_key_;
   std::set<std::string> asked_;  // keys of every question asked
+  // The keys of asked_ that came with the context (earlier dialogs, other HITs):
+  // saved apart so that a state lists only its own and the lists do not grow.
+  std::set<std::string> inherited_;
   int turns_ = 0;
   bool opening_answered_ = false;
   std::string preface_;  // said before the next question ("Thanks. Now, back to business.")

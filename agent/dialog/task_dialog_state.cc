@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "agent/dialog/task_dialog.h"
+#include "agent/util/strings.h"
 
 namespace gda::dialog {
 namespace {
@@ -86,7 +87,8 @@ nlohmann::json TaskDialog::SaveState() const {
           {"events", events},
           {"pending", pending_.ToJson()},
           {"last_key", last_key_},
-          {"asked", std::vector<std::string>(asked_.begin(), asked_.end())},
+          {"asked", OwnKeys()},
+          {"inherited", std::vector<std::string>(inherited_.begin(), inherited_.end())},
           {"turns", turns_},
           {"opening_answered", opening_answered_},
           {"preface", preface_},
@@ -109,9 +111,24 @@ nlohmann::json TaskDialog::SaveState() const {
           {"synonymy", synonymy}};  // no "record": the last turn's is stored with the turn
 }
 
+std::vector<std::string> TaskDialog::OwnKeys() const {
+  std::vector<std::string> own;
+  for (const std::string& k : asked_)
+    if (!inherited_.count(k)) own.push_back(k);
+  return own;
+}
+
+nlohmann::json TaskDialog::ClosedState() const {
+  std::vector<std::string> concept;
+  for (std::string& k : OwnKeys())
+    if (StartsWith(k, "concept_")) concept.push_back(std::move(k));
+  return {{"version", kStateVersion}, {"closed", true}, {"asked", concept}};
+}
+
 Result<std::unique_ptr<TaskDialog>> TaskDialog::Restore(const AgentModel* model, const nlohmann::json& s) {
   if (!s.is_object() || s.value("version", 0) != kStateVersion)
     return Status::InvalidArgument("dialog state: missing or unsupported version");
+  if (IsClosedState(s)) return Status::InvalidArgument("dialog state: the dialog is closed (finished) and cannot go on");
   try {
     DialogContext context{s.at("nearby").get<std::vector<int>>(), s.at("seed").get<uint64_t>(), {}, {}};
     auto d = std::make_unique<TaskDialog>(model, context);
@@ -148,6 +165,9 @@ Result<std::unique_ptr<TaskDialog>> TaskDialog::Restore(const AgentModel* model,
     d->stashed_question_ = *stashed;
     d->last_key_ = s.at("last_key").get<std::string>();
     for (const auto& k : s.at("asked")) d->asked_.insert(k.get<std::string>());
+    // States saved before "inherited" listed every key under "asked".
+    for (const auto& k : s.value("inherited", nlohmann::json::array())) d->inherited_.insert(k.get<std::string>());
+    d->asked_.insert(d->inherited_.begin(), d->inherited_.end());
     d->turns_ = s.at("turns").get<int>();
     d->opening_answered_ = s.at("opening_answered").get<bool>();
     d->preface_ = s.at("preface").get<std::string>();

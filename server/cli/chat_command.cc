@@ -32,7 +32,7 @@ class ChatCommand : public Command {
     auto model = agent_.Load();
     if (!model.ok()) return 1;
     model_ = model->get();
-    dialog::TaskDialog dialog(model_, {*nearby, static_cast<uint64_t>(seed_), {}});
+    dialog::TaskDialog dialog(model_, {*nearby, static_cast<uint64_t>(seed_), {}, {}});
     dialog::DialogOutput out = dialog.Open();
     std::string line;
     while (true) {

@@ -14,6 +14,7 @@
 #include "server/cli/command.h"
 #include "server/cli/commands.h"
 #include "server/cli/store_flags.h"
+#include "server/store/turn_record.h"
 
 namespace gda::cli {
 
@@ -143,7 +144,11 @@ class ExportCommand : public Command {
             std::string text = st->ColumnText(c);
             // JSON columns become nested JSON in JSONL; other text stays text.
             bool json_column = name == "task" || name == "chosen" || name == "input" || name == "output" || name == "record";
-            auto parsed = json_column ? nlohmann::json::parse(text, nullptr, false) : nlohmann::json();
+            // A turn's record as readers see it (labels, groundings and defaults written out again).
+            auto parsed = name == "record"   ? store::ReadStoredRecord(text, "", "")
+                          : name == "output" ? store::ReadStoredOutput(text)
+                          : json_column      ? nlohmann::json::parse(text, nullptr, false)
+                                             : nlohmann::json();
             row[name] = json_column && !parsed.is_discarded() ? parsed : nlohmann::json(text);
           }
         }

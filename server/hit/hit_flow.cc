@@ -126,6 +126,18 @@ nlohmann::json HitService::StateIfBehind(Live& live, bool restore) {
   return live.dialog ? live.dialog->SaveState() : nlohmann::json();
 }
 
+nlohmann::json HitService::ClosingState(Live& live) {
+  store::DialogRow* d = live.current();
+  if (!d || live.phase.shape == "init" || d->turns == 0) return nullptr;
+  if (!live.dialog) {
+    if (dialog::IsClosedState(SavedState(*d))) return nullptr;
+    // A dialog left mid-task is restored once to close it; a state saved before
+    // closed states existed (a done dialog is never restored) stays as it is.
+    if (!EnsureDialog(live).ok() || !live.dialog) return nullptr;
+  }
+  return live.dialog->ClosedState();
+}
+
 nlohmann::json HitService::StateMessage(const Live& live) const {
   auto& l = const_cast<Live&>(live);
   Json tasks = Json::array();
@@ -218,7 +230,8 @@ HandlerResult HitService::HandleSay(const ConnPtr& conn, const std::shared_ptr<L
   // Dumped once: the store keeps this text and the reply carries it.
   w->output_text = w->output.dump(-1, ' ', false, Json::error_handler_t::replace);
   w->record = dlg->TurnRecord();
-  if (TakesSnapshot(turn, state_turn, *out, w->record)) w->state_text = dlg->SaveState().dump();
+  if (TakesSnapshot(turn, state_turn, *out, w->record))
+    w->state_text = (out->done ? dlg->ClosedState() : dlg->SaveState()).dump();
   w->received_at = received_at;
   w->agent_ms = MsBetween(t0, options_.clock());
   w->dialog_status = out->done ? "done" : "open";
@@ -290,8 +303,8 @@ Status HitService::Advance(Live& live, const std::string& finished_status) {
   const bool mark = d->status != finished_status;
   const int next = live.row.task_index + 1;
   const std::string stage = next >= static_cast<int>(live.dialogs.size()) ? "survey" : "tasks";
-  // The dialog's last state is its snapshot from now on: the next task's context reads its asked questions.
-  nlohmann::json state = StateIfBehind(live, /*restore=*/true);
+  // The dialog's closed state is its snapshot from now on: the next task's context reads its asked questions.
+  nlohmann::json state = ClosingState(live);
   d = live.current();
   const int state_turn = d->turns - 1;
   GDA_RETURN_IF_ERROR(store_.Run([&](store::Database& db) {

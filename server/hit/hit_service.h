@@ -102,6 +102,9 @@ class HitService : public http::WebSocketHandler {
   // snapshot is older than its last turn (restoring it first when `restore`
   // and it is not in memory), else null.
   nlohmann::json StateIfBehind(Live& live, bool restore);
+  // With live->mu held: the current dialog's ClosedState() as it finishes
+  // (restoring it when needed), or null when its stored state is closed already.
+  nlohmann::json ClosingState(Live& live);
   // With live->mu held: moves to the next task (or the survey) and stores it.
   Status Advance(Live& live, const std::string& finished_status);
   // With live->mu held: the whole state the page renders (the "state" message).

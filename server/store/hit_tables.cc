@@ -153,7 +153,7 @@ Result<std::vector<TurnRow>> LoadTurns(Database& db, int64_t dialog) {
     t.turn = static_cast<int>(st->ColumnInt(0));
     const std::string input = st->ColumnText(1), output = st->ColumnText(2);
     t.input = ParseOrNull(input);
-    t.output = ParseOrNull(output);
+    t.output = ReadStoredOutput(output);
     t.received_at = st->ColumnText(3);
     t.replied_at = st->ColumnText(4);
     t.record = ReadStoredRecord(st->ColumnText(5), input, output);
@@ -181,9 +181,11 @@ Status InsertTurn(Database& db, const TurnWrite& t) {
   if (t.session > 0) st->Bind(3, t.session);
   else st->BindNull(3);
   BindJson(*st, 4, t.input);
-  thread_local std::string record;  // the writer thread's buffer, reused turn after turn
+  thread_local std::string record, output;  // the writer thread's buffers, reused turn after turn
   WriteStoredRecord(t.record, &record);
-  st->Bind(5, t.output_text.empty() ? t.output.dump() : t.output_text).Bind(6, record).Bind(7, t.received_at).Bind(8, t.agent_ms);
+  if (!t.output.is_null()) WriteStoredOutput(t.output, &output);
+  else output = t.output_text;
+  st->Bind(5, output).Bind(6, record).Bind(7, t.received_at).Bind(8, t.agent_ms);
   GDA_RETURN_IF_ERROR(st->Run());
   const int64_t turn_id = db.LastInsertId();
   // The state only with a snapshot; otherwise the dialog row keeps the last one.

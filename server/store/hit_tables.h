@@ -65,7 +65,9 @@ struct TurnWrite {
   int64_t session = 0;
   nlohmann::json input;  // null for the opening
   nlohmann::json output, record;
-  std::string output_text;  // `output` as JSON text when the caller has it already ("" : dumped here)
+  // `output` as JSON text when the caller has it already; stored only when `output` is null
+  // (the store writes the shortened form of `output`, turn_record.h).
+  std::string output_text;
   nlohmann::json state;     // null: no snapshot with this turn (unless state_text holds one)
   std::string state_text;   // the snapshot as JSON text, when the caller dumped it already
   std::string received_at;

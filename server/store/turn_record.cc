@@ -31,23 +31,95 @@ constexpr int kMinFolded = 3;
 // Where a value sits in a record, which says how its children are written.
 enum class Shape {
   kPlain,
-  kRecord,         // the record: "belief", "understanding" are shaped
+  kRecord,         // the record: "belief", "understanding", "question", "labels" are shaped
   kBelief,         // role -> {confirmed, denied, mass, named}
-  kBeliefRole,     // "mass" is a distribution
-  kUnderstanding,  // "bx" is role -> distribution
+  kBeliefRole,     // "mass" is a distribution; false and empty members left out
+  kUnderstanding,  // "bx" is role -> distribution; "readings" a list
   kBx,
   kDistribution,   // value -> mass: small masses left out
+  kQuestion,       // members at their default left out
+  kLabels,         // [{predicate, oidx, label}] written as [[predicate, oidx, label]]
+  kReadings,       // readings under kMinMass left out (the best always stays)
+  kReading,        // "groundings" is a kGroundings list
+  kGroundings,     // [{confidence, denotation}] written as [[denotation, confidence]]
+  kOutput,         // a DialogOutput: members at their default left out; "question" a kOutputQuestion
+  kOutputQuestion,
 };
 
 Shape ChildShape(Shape shape, const std::string& key) {
   switch (shape) {
-    case Shape::kRecord: return key == "belief" ? Shape::kBelief : key == "understanding" ? Shape::kUnderstanding : Shape::kPlain;
+    case Shape::kRecord:
+      return key == "belief"          ? Shape::kBelief
+             : key == "understanding" ? Shape::kUnderstanding
+             : key == "question"      ? Shape::kQuestion
+             : key == "labels"        ? Shape::kLabels
+                                      : Shape::kPlain;
     case Shape::kBelief: return Shape::kBeliefRole;
     case Shape::kBeliefRole: return key == "mass" ? Shape::kDistribution : Shape::kPlain;
-    case Shape::kUnderstanding: return key == "bx" ? Shape::kBx : Shape::kPlain;
+    case Shape::kUnderstanding: return key == "bx" ? Shape::kBx : key == "readings" ? Shape::kReadings : Shape::kPlain;
     case Shape::kBx: return Shape::kDistribution;
+    case Shape::kReading: return key == "groundings" ? Shape::kGroundings : Shape::kPlain;
+    case Shape::kOutput: return key == "question" ? Shape::kOutputQuestion : Shape::kPlain;
     default: return Shape::kPlain;
   }
+}
+
+// The members a question or a belief role has when they say nothing; the
+// stored form leaves them out and reading puts them back.
+const Json& Defaults(Shape shape) {
+  static const Json kQuestion = {{"known", Json::object()}, {"neighbour", ""}, {"objects", Json::array()},
+                                 {"oidx", -1},              {"options", Json::array()}, {"value", ""},
+                                 {"variant", 0},            {"word", ""}};
+  static const Json kBeliefRole = {{"confirmed", false}, {"denied", Json::array()}, {"named", Json::array()}};
+  static const Json kOutput = {{"action", nullptr}, {"done", false}, {"objects", Json::array()},
+                                {"options", Json::array()}, {"spans", Json::array()}};
+  static const Json kOutputQuestion = {{"task", Json::object()}, {"value", ""}, {"word", ""}};
+  static const Json kNone = Json::object();
+  switch (shape) {
+    case Shape::kQuestion: return kQuestion;
+    case Shape::kBeliefRole: return kBeliefRole;
+    case Shape::kOutput: return kOutput;
+    case Shape::kOutputQuestion: return kOutputQuestion;
+    default: return kNone;
+  }
+}
+
+bool AtDefault(Shape shape, const std::string& key, const Json& value) {
+  const Json& defaults = Defaults(shape);
+  auto it = defaults.find(key);
+  return it != defaults.end() && *it == value;
+}
+
+void Write(const Json& j, Shape shape, std::string* out);
+
+// A reading whose weight (its share of the parses' mass) no role's mass would keep.
+bool NegligibleReading(const Json& r) {
+  auto w = r.is_object() ? r.find("weight") : r.end();
+  return r.is_object() && w != r.end() && w->is_number() && w->get<double>() < kMinMass;
+}
+
+// A list whose elements are objects written as arrays of some of their members, in this order.
+void WriteRows(const Json& list, std::initializer_list<const char*> members, std::string* out) {
+  out->push_back('[');
+  bool first = true;
+  for (const Json& e : list) {
+    if (!first) out->push_back(',');
+    first = false;
+    if (!e.is_object()) {
+      Write(e, Shape::kPlain, out);
+      continue;
+    }
+    out->push_back('[');
+    bool first_member = true;
+    for (const char* m : members) {
+      if (!first_member) out->push_back(',');
+      first_member = false;
+      auto it = e.find(m);
+      Write(it == e.end() ? Json() : *it, Shape::kPlain, out);
+    }
+    out->push_back(']');
+  }
+  out->push_back(']');
 }
 
 void Write(const Json& j, Shape shape, std::string* out) {
@@ -59,12 +131,15 @@ void Write(const Json& j, Shape shape, std::string* out) {
     case Json::value_t::number_float: WriteNumber(j.get<double>(), out); return;
     case Json::value_t::string: WriteString(j.get_ref<const std::string&>(), out); return;
     case Json::value_t::array: {
+      if (shape == Shape::kLabels) return WriteRows(j, {"predicate", "oidx", "label"}, out);
+      if (shape == Shape::kGroundings) return WriteRows(j, {"denotation", "confidence"}, out);
       out->push_back('[');
       bool first = true;
       for (const Json& e : j) {
+        if (shape == Shape::kReadings && !first && NegligibleReading(e)) continue;
         if (!first) out->push_back(',');
         first = false;
-        Write(e, Shape::kPlain, out);
+        Write(e, shape == Shape::kReadings ? Shape::kReading : Shape::kPlain, out);
       }
       out->push_back(']');
       return;
@@ -79,7 +154,8 @@ void Write(const Json& j, Shape shape, std::string* out) {
     for (const auto& item : j.items()) {
       if (!item.value().is_number()) continue;
       largest = std::max(largest, item.value().get<double>());
-      if (!item.key().empty()) ++shares[Rounded(item.value().get<double>())];
+      // A mass that would be left out anyway is not folded either.
+      if (!item.key().empty() && item.value().get<double>() >= kMinMass) ++shares[Rounded(item.value().get<double>())];
     }
     int most = kMinFolded - 1;
     for (const auto& [mass, count] : shares)
@@ -91,6 +167,7 @@ void Write(const Json& j, Shape shape, std::string* out) {
     const std::string& key = item.key();
     const Json& value = item.value();
     if (shape == Shape::kRecord && (key == "input" || key == "output")) continue;  // the turn's own columns
+    if (AtDefault(shape, key, value)) continue;
     if (shape == Shape::kDistribution && value.is_number() && !key.empty()) {
       const double mass = value.get<double>();
       if (mass < kMinMass && mass != largest) continue;
@@ -109,6 +186,33 @@ void Write(const Json& j, Shape shape, std::string* out) {
   out->push_back('}');
 }
 
+// Rows written by WriteRows back into objects with these members.
+void ExpandRows(Json& list, std::initializer_list<const char*> members) {
+  if (!list.is_array()) return;
+  for (Json& e : list) {
+    if (!e.is_array() || e.size() != members.size()) continue;
+    Json object = Json::object();
+    size_t i = 0;
+    for (const char* m : members) object[m] = std::move(e[i++]);
+    e = std::move(object);
+  }
+}
+
+// Undoes what Write left out or reshaped (rounding and dropped masses stay as stored).
+void Expand(Json& j, Shape shape) {
+  if (shape == Shape::kLabels) return ExpandRows(j, {"predicate", "oidx", "label"});
+  if (shape == Shape::kGroundings) return ExpandRows(j, {"denotation", "confidence"});
+  if (j.is_array()) {
+    if (shape == Shape::kReadings)
+      for (Json& e : j) Expand(e, Shape::kReading);
+    return;
+  }
+  if (!j.is_object()) return;
+  for (const auto& [key, value] : Defaults(shape).items())
+    if (!j.contains(key)) j[key] = value;
+  for (auto& item : j.items()) Expand(item.value(), ChildShape(shape, item.key()));
+}
+
 }  // namespace
 
 void WriteStoredRecord(const Json& record, std::string* out) {
@@ -116,11 +220,25 @@ void WriteStoredRecord(const Json& record, std::string* out) {
   Write(record, Shape::kRecord, out);
 }
 
+void WriteStoredOutput(const Json& output, std::string* out) {
+  out->clear();
+  Write(output, Shape::kOutput, out);
+}
+
+Json ReadStoredOutput(const std::string& stored) {
+  if (stored.empty()) return nullptr;
+  Json output = Json::parse(stored, nullptr, /*allow_exceptions=*/false);
+  if (output.is_discarded()) return nullptr;
+  Expand(output, Shape::kOutput);
+  return output;
+}
+
 Json ReadStoredRecord(const std::string& stored, const std::string& input, const std::string& output) {
   Json record = Json::parse(stored, nullptr, /*allow_exceptions=*/false);
   if (!record.is_object()) return record;
+  Expand(record, Shape::kRecord);
   if (!record.contains("input") && !input.empty()) record["input"] = Json::parse(input, nullptr, false);
-  if (!record.contains("output") && !output.empty()) record["output"] = Json::parse(output, nullptr, false);
+  if (!record.contains("output") && !output.empty()) record["output"] = ReadStoredOutput(output);
   return record;
 }
 

@@ -24,6 +24,13 @@ constexpr double kMinMass = 0.0005;
 // Appends the stored form of `record` to `*out` (cleared first; its capacity is reused).
 void WriteStoredRecord(const nlohmann::json& record, std::string* out);
 
+// A turn's output (dialog::ToJson(DialogOutput), what the page was sent) as
+// stored: the members at their default (no action, not done, no objects,
+// options or spans, an empty task, value or word) left out.
+void WriteStoredOutput(const nlohmann::json& output, std::string* out);
+// The output as it was sent (null for empty or unreadable text).
+nlohmann::json ReadStoredOutput(const std::string& stored);
+
 // The record as a reader wants it: `stored` with "input" and "output" from
 // the turn's columns where it lacks them (null input: the opening).
 nlohmann::json ReadStoredRecord(const std::string& stored, const std::string& input, const std::string& output);

@@ -1,5 +1,7 @@
 #include "agent/dialog/task_dialog.h"
 
+#include <algorithm>
+
 #include <gtest/gtest.h>
 
 #include "tests/agent/dialog/seed_agent.h"
@@ -277,6 +279,31 @@ TEST(TaskDialog, ConceptQuestionsOfTheWorkersOtherHitsAreNotAskedAgain) {
   EXPECT_EQ(t.find("show me one you would use the word 'yellow'"), std::string::npos) << t;
   EXPECT_EQ(t.find("'yellow' when describing this object? [yes_no patient=oidx_10]"), std::string::npos) << t;
   EXPECT_NE(t.find("I'm still learning"), std::string::npos) << "a new HIT frames its questions:\n" << t;
+}
+
+// A finished dialog keeps only the concept questions it asked itself (the
+// ones its context gave it are the earlier dialogs' to list), and a dialog
+// restored mid-way still knows both.
+TEST(TaskDialog, AClosedStateListsTheDialogsOwnConceptQuestions) {
+  TaskDialog first(&SeedAgent(), {kFold0, 11, {}, {}});
+  RunScript(first, {"bring the yellow can to bob", "the yellow can", "object:2"});
+  std::vector<std::string> before = ConceptQuestionsAsked(first.SaveState());
+  ASSERT_FALSE(before.empty());
+  EXPECT_EQ(ConceptQuestionsAsked(first.ClosedState()), before);
+  EXPECT_TRUE(IsClosedState(first.ClosedState()));
+  EXPECT_FALSE(IsClosedState(first.SaveState()));
+  EXPECT_LT(first.ClosedState().dump().size() * 4, first.SaveState().dump().size());
+  EXPECT_FALSE(TaskDialog::Restore(&SeedAgent(), first.ClosedState()).ok()) << "nothing to go on from";
+
+  TaskDialog second(&SeedAgent(), {kFold0, 11, before, {}});
+  RunScript(second, {"bring the yellow can to bob", "the yellow can", "none"});
+  std::vector<std::string> own = ConceptQuestionsAsked(second.ClosedState());
+  ASSERT_FALSE(own.empty()) << "the second dialog asks other words";
+  for (const std::string& k : before) EXPECT_EQ(std::count(own.begin(), own.end(), k), 0) << k;
+  auto restored = TaskDialog::Restore(&SeedAgent(), second.SaveState());
+  ASSERT_TRUE(restored.ok()) << restored.status().message();
+  EXPECT_EQ((*restored)->SaveState(), second.SaveState());
+  EXPECT_EQ(ConceptQuestionsAsked((*restored)->ClosedState()), own);
 }
 
 TEST(TaskDialog, TurnRecordsCarryWhatLearningNeeds) {

@@ -31,17 +31,19 @@ TEST(TurnRecord, StoredFormDropsTheColumnsAndFoldsTheFlatRemainder) {
   EXPECT_FALSE(j.contains("input"));
   EXPECT_FALSE(j.contains("output"));
   EXPECT_EQ(j["turn"], 3);
-  EXPECT_EQ(j["labels"], record["labels"]);
+  EXPECT_EQ(j["labels"], json::parse(R"([["red",3,true]])"));
   EXPECT_EQ(j["question"], record["question"]);
   EXPECT_EQ(j["belief"]["goal"]["mass"], json({{"", 0.25}, {"3514", 0.5096}, {"*", 0.009615}})) << stored;
   EXPECT_EQ(j["belief"]["goal"]["named"], json({"3514"}));
+  EXPECT_FALSE(j["belief"]["goal"].contains("confirmed")) << "false is the default";
   EXPECT_EQ(j["understanding"]["bx"]["goal"], json({{"3420", 1.0}})) << stored;  // the 1e-8 tail dropped
   EXPECT_EQ(j["understanding"]["readings"][0]["score"], 20.99);
   EXPECT_LT(stored.size(), record.dump().size());
 
   json read = ReadStoredRecord(stored, R"({"kind":"no"})", R"({"text":"Where should I go?"})");
   EXPECT_EQ(read["input"], record["input"]);
-  EXPECT_EQ(read["output"], record["output"]);
+  EXPECT_EQ(read["output"]["text"], "Where should I go?");
+  EXPECT_EQ(read["labels"], record["labels"]);
 }
 
 TEST(TurnRecord, TheLargestMassStaysAndRecordsThatHaveInputKeepIt) {
@@ -52,6 +54,56 @@ TEST(TurnRecord, TheLargestMassStaysAndRecordsThatHaveInputKeepIt) {
   json read = ReadStoredRecord(R"({"input":{"kind":"yes"}})", R"({"kind":"no"})", "");
   EXPECT_EQ(read["input"]["kind"], "yes");
   EXPECT_FALSE(read.contains("output"));
+}
+
+TEST(TurnRecord, LabelsGroundingsAndDefaultsAreShortenedAndReadBackWhole) {
+  json question = {{"kind", "concept_show"}, {"role", "action"}, {"word", "yellow"}, {"known", json::object()},
+                   {"neighbour", ""}, {"objects", {10, 3}}, {"oidx", -1}, {"options", json::array()},
+                   {"value", ""}, {"variant", 0}};
+  json labels = json::array({{{"predicate", "yellow"}, {"oidx", 10}, {"label", false}},
+                             {{"predicate", "yellow"}, {"oidx", 3}, {"label", true}}});
+  json best = {{"category", "M"}, {"form", "walk(3402)"}, {"score", 21.0}, {"weight", 1.0},
+               {"groundings", json::array({{{"confidence", 1.0}, {"denotation", "walk(3402)"}}})}};
+  json faint = {{"category", "M"}, {"form", "walk(a_l(office))"}, {"score", 4.9}, {"weight", 1e-7},
+                {"groundings", json::array({{{"confidence", 0.5}, {"denotation", "walk(3404)"}}})}};
+  json record = {{"question", question},
+                 {"labels", labels},
+                 {"belief", {{"goal", {{"confirmed", false}, {"denied", json::array()}, {"named", json::array()},
+                                       {"mass", {{"3402", 1.0}}}}}}},
+                 {"understanding", {{"readings", json::array({best, faint})}}}};
+  std::string stored;
+  WriteStoredRecord(record, &stored);
+  json j = json::parse(stored);
+  EXPECT_EQ(j["labels"], json::parse(R"([["yellow",10,false],["yellow",3,true]])"));
+  EXPECT_EQ(j["question"], json({{"kind", "concept_show"}, {"role", "action"}, {"word", "yellow"}, {"objects", {10, 3}}}));
+  EXPECT_EQ(j["belief"]["goal"], json({{"mass", {{"3402", 1.0}}}}));
+  ASSERT_EQ(j["understanding"]["readings"].size(), 1u) << "a reading of weight 1e-7 carries no mass";
+  EXPECT_EQ(j["understanding"]["readings"][0]["groundings"], json::parse(R"x([["walk(3402)",1]])x"));
+
+  json read = ReadStoredRecord(stored, "", "");
+  EXPECT_EQ(read["labels"], labels);
+  EXPECT_EQ(read["question"], question);
+  EXPECT_EQ(read["belief"], record["belief"]);
+  EXPECT_EQ(read["understanding"]["readings"], json::array({best}));
+}
+
+TEST(TurnRecord, AnOutputIsStoredWithoutItsDefaultsAndReadBackAsSent) {
+  json opening = json::parse(R"({"action":null,"done":false,"expects":"text","objects":[],"options":[],
+      "question":{"kind":"open_task","role":"action","task":{},"value":"","word":""},"spans":[],
+      "text":"What should I do?"})");
+  json done = json::parse(R"({"action":{"action":"walk","goal":"3418"},"done":true,"expects":"nothing",
+      "objects":[],"options":[],"question":{"kind":"done","role":"action","task":{"action":"walk","goal":"3418"},
+      "value":"","word":""},"spans":[{"begin":21,"end":30,"referent":"3418","role":"goal"}],
+      "text":"Thanks! I will go to this room."})");
+  std::string stored;
+  WriteStoredOutput(opening, &stored);
+  EXPECT_EQ(json::parse(stored), json::parse(R"({"expects":"text","question":{"kind":"open_task","role":"action"},
+      "text":"What should I do?"})"));
+  EXPECT_EQ(ReadStoredOutput(stored), opening);
+  WriteStoredOutput(done, &stored);
+  EXPECT_EQ(ReadStoredOutput(stored), done);
+  EXPECT_TRUE(ReadStoredOutput("").is_null());
+  EXPECT_TRUE(ReadStoredOutput("{not json").is_null());
 }
 
 }  // namespace
