@@ -3,7 +3,7 @@
 file(GLOB GDA_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_command.cc)
 add_library(gda_cli_flags STATIC flags.cc world_flags.cc)
 target_link_libraries(gda_cli_flags PUBLIC gda_world)
-add_executable(gda main.cc commands.cc agent_flags.cc ${GDA_COMMAND_SOURCES})
+add_executable(gda main.cc commands.cc agent_flags.cc huge_pages.cc ${GDA_COMMAND_SOURCES})
 set_target_properties(gda PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_link_libraries(gda PRIVATE gda_cli_flags gda_world gda_store_learning gda_store gda_http)
 # Libraries of the agent join as they appear (parser, grounding, perception, dialog, ...).
@@ -18,6 +18,7 @@ endforeach()
 find_library(GDA_JEMALLOC NAMES jemalloc libjemalloc.so.2)
 if(GDA_JEMALLOC AND NOT GDA_SANITIZE AND NOT GDA_FUZZ)
   target_link_libraries(gda PRIVATE ${GDA_JEMALLOC})
+  target_compile_definitions(gda PRIVATE GDA_JEMALLOC)  # huge_pages.cc talks to it
 elseif(NOT GDA_JEMALLOC)
   message(WARNING "gda links glibc's malloc: libjemalloc-dev not found (scripts/install-deps.sh)")
 endif()

@@ -23,6 +23,7 @@
 #include "server/cli/agent_flags.h"
 #include "server/cli/command.h"
 #include "server/cli/commands.h"
+#include "server/cli/huge_pages.h"
 #include "server/cli/progress_bar.h"
 #include "server/cli/store_flags.h"
 #include "server/store/conversation_tables.h"
@@ -172,10 +173,13 @@ class RetrainCommand : public Command {
                                             "soft, soft_or_relative, relative, relative_soft, margin, majority "
                                             "(default: the base snapshot's)");
     flags.Add("json", &json_, "print only the final JSON line");
+    flags.Add("huge-pages", &huge_pages_, "back the heap with transparent huge pages: a shard faults 3k pages "
+                                          "instead of 16k, for ~25 % more RSS (--no-huge-pages)");
     agent_.world.Define(flags);
     flags.Add("word-vectors", &agent_.word_vectors, "let unknown words borrow the entries of similar words");
   }
   int Run() override {
+    if (huge_pages_) AdviseHugePages();
     const auto phases = SplitComma(from_);
     if (phases.empty()) return Fail("give --from PHASE[,PHASE...]");
     if (base_.empty()) return Fail("give --base SNAPSHOT (a snapshot folder, or 'seed')");
@@ -326,7 +330,7 @@ class RetrainCommand : public Command {
   std::string from_, base_, out_, what_ = "all", assemble_ = "all", shard_, partial_out_;
   std::vector<std::string> merge_;
   int seed_ = 1;
-  bool include_pilot_ = false, json_ = false;
+  bool include_pilot_ = false, json_ = false, huge_pages_ = true;
   std::string vote_target_;
   learning::RetrainOptions options_;
 };
