@@ -53,6 +53,9 @@ class Dialog {
   // What the last Open()/Respond() recorded for later learning: the utterance, the
   // question it answered, parses and groundings considered, belief after, labels, synonymy.
   virtual nlohmann::json TurnRecord() const = 0;
+  // The same record moved out, for a caller that stores it once (the server):
+  // TurnRecord() is empty until the next turn.
+  virtual nlohmann::json TakeTurnRecord() { return TurnRecord(); }
 };
 
 class Agent {

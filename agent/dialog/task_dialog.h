@@ -10,6 +10,7 @@
 #include <random>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "agent/dialog/agent_model.h"
@@ -34,6 +35,7 @@ class TaskDialog : public Dialog {
   nlohmann::json SaveState() const override;
   nlohmann::json ClosedState() const override;
   nlohmann::json TurnRecord() const override { return record_; }
+  nlohmann::json TakeTurnRecord() override { return std::exchange(record_, nlohmann::json::object()); }
 
   const BeliefState& belief() const { return belief_; }
   const perception::ConceptStore& concepts() const { return concepts_; }

@@ -54,7 +54,7 @@ int main(int argc, char** argv) {
   std::vector<double> plain, retrain;
   const std::vector<int> nearby = {10, 3, 27, 7, 18, 2, 20, 17};
   for (size_t i = 0; i < sample.size(); ++i) {
-    dialog::TaskDialog d(model->get(), {nearby, seed + i, {}});
+    dialog::TaskDialog d(model->get(), {nearby, seed + i, {}, {}});
     sim::SimulatedWorker worker(shared.get(), sample[i]);
     dialog::DialogOutput out = d.Open();
     while (auto input = worker.Reply(out)) {

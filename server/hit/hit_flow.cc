@@ -31,16 +31,15 @@ constexpr int kSnapshotEvery = 8;
 // Action results kept per dialog (a resumed bridge reports again; nothing needs more).
 constexpr int kMaxActionReports = 16;
 
-// Whether the state after this turn is saved: every kSnapshotEvery turns, at
-// the end, and when the turn answered a concept question (its labels are keys
-// of questions not to ask again, which the worker's later dialogs read from the
-// saved state, dialog::ConceptQuestionsAsked). A question asked but not yet
-// answered is saved when the task is left or the worker goes
-// (HitService::StateIfBehind).
-bool TakesSnapshot(int turn, int state_turn, const dialog::DialogOutput& out, const nlohmann::json& record) {
-  if (out.done || turn - state_turn >= kSnapshotEvery) return true;
-  auto labels = record.find("labels");
-  return labels != record.end() && labels->is_array() && !labels->empty();
+// Whether the state after this turn is saved: every kSnapshotEvery turns and
+// at the end (the closed state). The concept questions asked since the last
+// snapshot reach the worker's later dialogs without one: the next task's
+// context is read from the closed state (HitService::ClosingState restores the
+// dialog to close it), and a worker who leaves mid-dialog has the state saved
+// as they go (HitService::StateIfBehind), so only a crash before that lets
+// another HIT of theirs ask one of those questions again.
+bool TakesSnapshot(int turn, int state_turn, const dialog::DialogOutput& out) {
+  return out.done || turn - state_turn >= kSnapshotEvery;
 }
 
 // A dialog row's snapshot as a tree (the service keeps it as text).
@@ -79,7 +78,7 @@ Status HitService::EnsureDialog(Live& live) {
     w.turn = 0;
     w.session = live.session_id;
     w.output = dialog::ToJson(out);
-    w.record = dlg->TurnRecord();
+    w.record = dlg->TakeTurnRecord();
     w.state = dlg->SaveState();
     w.received_at = store::NowIso();
     w.agent_ms = MsBetween(t0, options_.clock());
@@ -229,8 +228,8 @@ HandlerResult HitService::HandleSay(const ConnPtr& conn, const std::shared_ptr<L
   w->output = dialog::ToJson(*out);
   // Dumped once: the store keeps this text and the reply carries it.
   w->output_text = w->output.dump(-1, ' ', false, Json::error_handler_t::replace);
-  w->record = dlg->TurnRecord();
-  if (TakesSnapshot(turn, state_turn, *out, w->record))
+  w->record = dlg->TakeTurnRecord();
+  if (TakesSnapshot(turn, state_turn, *out))
     w->state_text = (out->done ? dlg->ClosedState() : dlg->SaveState()).dump();
   w->received_at = received_at;
   w->agent_ms = MsBetween(t0, options_.clock());

@@ -1,8 +1,8 @@
 #include "server/store/turn_record.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <map>
 
 namespace gda::store {
@@ -19,8 +19,9 @@ void WriteString(const std::string& s, std::string* out) {
 std::string Rounded(double v) {
   if (!std::isfinite(v)) return "null";
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4g", v);
-  return buf;
+  // As printf's %.4g (0.009615, 9.396e-09), without its locale and format parsing.
+  auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 4);
+  return ec == std::errc() ? std::string(buf, end) : "null";
 }
 
 void WriteNumber(double v, std::string* out) { out->append(Rounded(v)); }

@@ -12,7 +12,7 @@ namespace {
 
 const std::vector<int> kFold0 = {10, 3, 27, 7, 18, 2, 20, 17};
 
-DialogContext NoConceptQuestions() { return {{}, 7, {}}; }
+DialogContext NoConceptQuestions() { return {{}, 7, {}, {}}; }
 
 TEST(TaskDialog, OpensWithTheOpenQuestion) {
   TaskDialog d(&SeedAgent(), NoConceptQuestions());
@@ -62,7 +62,7 @@ TEST(TaskDialog, ShortListWhenTheBeliefSitsOnAFewValues) {
 // reply to it is a task question) and only while the object is what the agent
 // cannot find.
 TEST(TaskDialog, ActiveLearningSubDialog) {
-  TaskDialog d(&SeedAgent(), {kFold0, 11, {}});
+  TaskDialog d(&SeedAgent(), {kFold0, 11, {}, {}});
   std::string t = RunScript(d, {"bring the yellow can to bob", "the yellow can", "object:2", "no", "yes", "a yellow can",
                                 "choice:oidx_11", "yes"});
   ExpectGolden("active_learning.txt", t);
@@ -72,7 +72,7 @@ TEST(TaskDialog, ActiveLearningSubDialog) {
 
 // Regression: concept questions came before the agent had tried the command.
 TEST(TaskDialog, OffTopicConceptQuestionsWaitUntilTheTaskIsSettled) {
-  TaskDialog d(&SeedAgent(), {kFold0, 11, {}});
+  TaskDialog d(&SeedAgent(), {kFold0, 11, {}, {}});
   d.Open();
   DialogOutput out = *d.Respond(Input("go to walter 's office"));
   EXPECT_EQ(out.question.kind, "confirm_task") << out.text;
@@ -228,7 +228,7 @@ TEST(TaskDialog, InputThatDoesNotFitIsRefusedAndChangesNothing) {
 TEST(TaskDialog, SaveAndRestoreMidDialogContinuesIdentically) {
   const std::vector<std::string> first = {"bring the yellow can to bob", "object:2"};
   const std::vector<std::string> rest = {"none", "no", "yes", "yes", "yes"};
-  TaskDialog a(&SeedAgent(), {kFold0, 11, {}});
+  TaskDialog a(&SeedAgent(), {kFold0, 11, {}, {}});
   RunScript(a, first);
   auto b = TaskDialog::Restore(&SeedAgent(), nlohmann::json::parse(a.SaveState().dump()));
   ASSERT_TRUE(b.ok()) << b.status().message();
@@ -247,7 +247,7 @@ TEST(TaskDialog, SaveAndRestoreMidDialogContinuesIdentically) {
 // Regression: a worker was asked the same word about the same object in task 1
 // and task 3 of a HIT, and the "I'm still learning" framing came in every task.
 TEST(TaskDialog, ConceptQuestionsOfEarlierDialogsAreNotAskedAgain) {
-  TaskDialog first(&SeedAgent(), {kFold0, 11, {}});
+  TaskDialog first(&SeedAgent(), {kFold0, 11, {}, {}});
   first.Open();
   ASSERT_TRUE(first.Respond(Input("bring the yellow can to bob")).ok());
   DialogOutput out = *first.Respond(Input("the yellow can"));
@@ -256,7 +256,7 @@ TEST(TaskDialog, ConceptQuestionsOfEarlierDialogsAreNotAskedAgain) {
   ASSERT_TRUE(first.Respond(Input("object:2")).ok());  // yellow: object 2
   std::vector<std::string> asked = ConceptQuestionsAsked(first.SaveState());
   ASSERT_FALSE(asked.empty());
-  TaskDialog second(&SeedAgent(), {kFold0, 11, asked});
+  TaskDialog second(&SeedAgent(), {kFold0, 11, asked, {}});
   std::string t = RunScript(second, {"bring the yellow can to bob", "the yellow can", "none", "no", "no", "no"});
   EXPECT_EQ(t.find("I'm still learning"), std::string::npos) << "framed once per HIT:\n" << t;
   EXPECT_EQ(t.find("show me one you would use the word 'yellow'"), std::string::npos) << t;
@@ -268,11 +268,11 @@ TEST(TaskDialog, ConceptQuestionsOfEarlierDialogsAreNotAskedAgain) {
 // The keys follow the worker into their next HIT: nothing asked there is asked
 // again, but this HIT still frames its concept questions once.
 TEST(TaskDialog, ConceptQuestionsOfTheWorkersOtherHitsAreNotAskedAgain) {
-  TaskDialog first(&SeedAgent(), {kFold0, 11, {}});
+  TaskDialog first(&SeedAgent(), {kFold0, 11, {}, {}});
   RunScript(first, {"bring the yellow can to bob", "the yellow can", "object:2"});
   std::vector<std::string> asked = ConceptQuestionsAsked(first.SaveState());
   ASSERT_FALSE(asked.empty());
-  DialogContext next_hit{kFold0, 11, {}};
+  DialogContext next_hit{kFold0, 11, {}, {}};
   next_hit.asked_of_worker = asked;
   TaskDialog again(&SeedAgent(), next_hit);
   std::string t = RunScript(again, {"bring the yellow can to bob", "the yellow can", "none", "no", "no", "no"});
@@ -307,7 +307,7 @@ TEST(TaskDialog, AClosedStateListsTheDialogsOwnConceptQuestions) {
 }
 
 TEST(TaskDialog, TurnRecordsCarryWhatLearningNeeds) {
-  TaskDialog d(&SeedAgent(), {kFold0, 3, {}});
+  TaskDialog d(&SeedAgent(), {kFold0, 3, {}, {}});
   d.Open();
   ASSERT_TRUE(d.Respond(Input("go to walter 's office")).ok());
   nlohmann::json r = d.TurnRecord();
