@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "agent/dialog/new_words.h"
+#include "agent/parser/features.h"
 #include "agent/parser/perceptron_trainer.h"
 #include "agent/parser/training_pairs.h"
 #include "agent/parser/wordnet_vectors.h"
@@ -41,6 +42,21 @@ Status AddConceptWords(const std::vector<std::string>& words, parser::Lexicon* l
     for (const std::string& line : NewConceptEntryLines(w)) text += line + "\n";
   }
   return lexicon->LoadText(text, "world concepts", parser::EntrySource::kSeed);
+}
+
+// A person's name read as their office ("go to dave") is a metonymy: where the
+// person reads as well ("take the can to dave": a delivery, not a relocation to
+// his office) the person wins, by this prior, unless training says otherwise.
+constexpr float kMetonymyPrior = -2.0f;
+
+void DoubtMetonymies(const parser::Lexicon& lexicon, parser::Weights* weights) {
+  for (size_t i = 0; i < lexicon.entries().size(); ++i) {
+    const std::string line = lexicon.EntryLine(i);
+    const size_t form = line.find(" :- NP : a_l(");
+    if (form != std::string::npos && line.find("possesses(") != std::string::npos &&
+        line.find("and(") == std::string::npos)
+      weights->Set(parser::feature::LexicalKey(lexicon.entries()[i].key), kMetonymyPrior);
+  }
 }
 
 const char* const kFiles[] = {"parser/MODEL", "parser/ontology.lex", "parser/lexicon.lex", "parser/weights.bin",
@@ -136,6 +152,10 @@ Result<std::unique_ptr<AgentModel>> AgentModel::BuildSeed(std::shared_ptr<const 
     GDA_RETURN_IF_ERROR(m->lexicon().LoadText(world::WorldLexiconText(m->world_->office()), "world names",
                                               parser::EntrySource::kSeed));
     GDA_RETURN_IF_ERROR(AddConceptWords(m->world_->predicates(), &m->lexicon()));
+    auto initial = ReadFile(parsing + "lex_initial.txt");
+    if (!initial.ok()) return initial.status();
+    GDA_RETURN_IF_ERROR(m->lexicon().LoadText(*initial, parsing + "lex_initial.txt", parser::EntrySource::kSeed));
+    DoubtMetonymies(m->lexicon(), &m->parser_model_.weights);
   }
   GDA_RETURN_IF_ERROR(m->Finish(options.word_vectors));
   auto pairs = parser::LoadTrainingPairs(parsing + options.pairs);

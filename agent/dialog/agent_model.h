@@ -32,8 +32,9 @@ struct SeedOptions {
   int epochs = 10;
   bool word_vectors = true;  // load (or build and cache) the WordNet vectors for unknown words
   // Add the world's names (people's names, nicknames, last names, picture
-  // letters, possessives without an apostrophe) to the seed lexicon. Off: the
-  // paper's Initial agent exactly (`gda snapshot seed --paper`).
+  // letters, possessives without an apostrophe), its perceptual words and
+  // data/parsing/lex_initial.txt to the seed lexicon. Off: the paper's Initial
+  // agent exactly (`gda snapshot seed --paper`).
   bool world_names = true;
 
   static SeedOptions WithVectors(bool on) {

@@ -209,7 +209,10 @@ void TaskDialog::ApplyUtterance(const Understanding& u, std::optional<Role> aske
                   events_.end());
     retracted = true;
   }
-  if (retracted) Replay(/*reground=*/false);
+  // Grounded again (to the same groundings: the concept models have not changed
+  // since the last Reground) so that every reading has its roles, as it has in
+  // a dialog restored from its state, whose readings keep only their top groundings.
+  if (retracted) Replay();
 }
 
 void TaskDialog::Confirm(Role role, const std::string& value) {

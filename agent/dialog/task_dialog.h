@@ -75,10 +75,10 @@ class TaskDialog : public Dialog {
   void HandleConceptAnswer(const DialogInput& input);
   void LearnLabel(const std::string& word, int oidx, bool applies);
   Status AddEntries(const std::vector<std::string>& lines);
-  void Reground();  // Replay(true)
+  void Reground();  // Replay(), after the concept models changed
   // Recomputes the belief from events_, grounding each reading again with the
-  // current concept models when `reground` (else with the groundings kept).
-  void Replay(bool reground);
+  // current concept models (which also gives every reading its roles).
+  void Replay();
   // Picks and renders the next question (a concept question or the policy's).
   DialogOutput Next();
   // A concept question to ask before `task_question`, when one serves now.

@@ -115,9 +115,9 @@ void TaskDialog::HandleConceptAnswer(const DialogInput& input) {
   Reground();
 }
 
-void TaskDialog::Reground() { Replay(/*reground=*/true); }
+void TaskDialog::Reground() { Replay(); }
 
-void TaskDialog::Replay(bool reground) {
+void TaskDialog::Replay() {
   BeliefState belief(candidates_, model_->config().belief);
   std::lock_guard<std::mutex> lock(model_->parse_mutex());
   grounding::Grounder grounder = MakeGrounder();
@@ -133,16 +133,11 @@ void TaskDialog::Replay(bool reground) {
     }
     semantics::TermPool pool(&model_->lexicon().pool());
     for (Reading& r : e.readings) {
-      if (!reground) break;
       auto term = semantics::ReadTerm(&pool, r.form);
       if (!term.ok()) continue;  // keeps the groundings it had
       auto groundings = grounder.Ground(&pool, *term);
       if (!groundings.ok()) continue;
-      r.groundings.clear();
-      for (const grounding::Grounding& g : *groundings) {
-        if (static_cast<int>(r.groundings.size()) >= kGroundingsKept) break;
-        r.groundings.push_back({g.denotation.ToString(ontology), g.confidence});
-      }
+      KeepGroundings(*groundings, ontology, e.asked_role, &r);
     }
     belief.Update(RoleDistributionsOf(e.readings, ontology, e.asked_role), e.rho);
   }

@@ -72,18 +72,20 @@ RoleDistributions RoleDistributionsOf(const std::vector<Reading>& readings, cons
   RoleDistributions bx;
   std::map<Role, double> mentioned;  // reading weight that spoke about each role
   for (const Reading& r : readings) {
-    std::map<Role, RoleDistribution> local;
-    for (const auto& [denotation, conf] : r.groundings) {
-      auto [head, args] = SplitDenotation(denotation);
-      auto head_id = ontology.Find(head);
-      if (!head_id) continue;
-      const std::string type = ontology.types().ToString(ontology.constant(*head_id).type);
-      if (!args.empty()) {  // an action
-        local[Role::kAction][head] += conf;
-        std::vector<Role> roles = RolesOfAction(head);
-        for (size_t a = 0; a < args.size() && a < roles.size(); ++a) local[roles[a]][args[a]] += conf;
-      } else if (auto role = RoleOfAtom(type, asked_role)) {
-        local[*role][head] += conf;
+    std::map<Role, RoleDistribution> local = r.roles;
+    if (local.empty()) {
+      for (const auto& [denotation, conf] : r.groundings) {
+        auto [head, args] = SplitDenotation(denotation);
+        auto head_id = ontology.Find(head);
+        if (!head_id) continue;
+        const std::string type = ontology.types().ToString(ontology.constant(*head_id).type);
+        if (!args.empty()) {  // an action
+          local[Role::kAction][head] += conf;
+          std::vector<Role> roles = RolesOfAction(head);
+          for (size_t a = 0; a < args.size() && a < roles.size(); ++a) local[roles[a]][args[a]] += conf;
+        } else if (auto role = RoleOfAtom(type, asked_role)) {
+          local[*role][head] += conf;
+        }
       }
     }
     for (auto& [role, dist] : local) {
@@ -102,6 +104,30 @@ RoleDistributions RoleDistributionsOf(const std::vector<Reading>& readings, cons
     for (auto& [v, m] : dist) m /= total;
   }
   return bx;
+}
+
+void KeepGroundings(const std::vector<grounding::Grounding>& all, const semantics::Ontology& ontology,
+                    std::optional<Role> asked_role, Reading* r) {
+  r->groundings.clear();
+  r->roles.clear();
+  // Per action head, its roles in argument order (the few heads, looked up once).
+  std::map<semantics::ConstId, std::vector<Role>> roles_of;
+  for (const grounding::Grounding& g : all) {
+    const grounding::Denotation& d = g.denotation;
+    if (static_cast<int>(r->groundings.size()) < kGroundingsKept)
+      r->groundings.push_back({d.ToString(ontology), g.confidence});
+    if (d.kind == grounding::Denotation::Kind::kTruth || d.head < 0) continue;
+    const semantics::Constant& head = ontology.constant(d.head);
+    if (d.kind == grounding::Denotation::Kind::kAction) {
+      r->roles[Role::kAction][head.name] += g.confidence;
+      auto it = roles_of.find(d.head);
+      if (it == roles_of.end()) it = roles_of.emplace(d.head, RolesOfAction(head.name)).first;
+      for (size_t a = 0; a < d.args.size() && a < it->second.size(); ++a)
+        r->roles[it->second[a]][ontology.constant(d.args[a]).name] += g.confidence;
+    } else if (auto role = RoleOfAtom(ontology.types().ToString(head.type), asked_role)) {
+      r->roles[*role][head.name] += g.confidence;
+    }
+  }
 }
 
 Understanding Understand(const parser::CkyParser& parser, const grounding::Grounder& grounder,
@@ -128,10 +154,7 @@ Understanding Understand(const parser::CkyParser& parser, const grounding::Groun
     r.category = pr.CategoryString(p);
     r.form = pr.FormString(p);
     r.score = p.score;
-    for (const grounding::Grounding& g : *groundings) {
-      if (static_cast<int>(r.groundings.size()) >= kGroundingsKept) break;
-      r.groundings.push_back({g.denotation.ToString(ontology), g.confidence});
-    }
+    KeepGroundings(*groundings, ontology, options.asked_role, &r);
     if (u.perceptual_predicates.empty() && u.readings.empty()) {
       std::vector<semantics::ConstId> constants;
       pr.pool().CollectConstants(p.term, &constants);

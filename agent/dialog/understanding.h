@@ -25,8 +25,16 @@ struct Reading {  // one parse of the utterance and what it grounds to
   std::string form;
   double score = 0;
   double weight = 0;  // share of the utterance's belief (softmax over scores of readings that ground)
-  std::vector<std::pair<std::string, double>> groundings;  // denotations, best first (the top few)
+  std::vector<std::pair<std::string, double>> groundings;  // denotations, best first (at most kGroundingsKept)
+  // Each role's values over every grounding, not only the kept ones: "take the
+  // coke to the pod" moves it from some location, and the first 64 of its 1,040
+  // groundings name one source. Not saved: Replay grounds the readings again.
+  RoleDistributions roles;
 };
+
+// Fills r->groundings (the best kGroundingsKept) and r->roles (from all of them).
+void KeepGroundings(const std::vector<grounding::Grounding>& all, const semantics::Ontology& ontology,
+                    std::optional<Role> asked_role, Reading* r);
 
 struct Understanding {
   std::vector<std::string> tokens;
@@ -55,8 +63,8 @@ Understanding Understand(const parser::CkyParser& parser, const grounding::Groun
                          const grounding::KnowledgeBase& kb, const std::string& utterance,
                          const UnderstandingOptions& options);
 
-// B_x from readings whose groundings are given as denotation strings (used to
-// re-ground after the concept models change). Exposed for tests.
+// B_x from readings: their `roles`, or where a reading has none (a test's,
+// a restored state's before Replay) its kept groundings as denotation strings.
 RoleDistributions RoleDistributionsOf(const std::vector<Reading>& readings, const semantics::Ontology& ontology,
                                       std::optional<Role> asked_role);
 

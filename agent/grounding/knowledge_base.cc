@@ -17,7 +17,9 @@ Result<KnowledgeBase> KnowledgeBase::Build(const world::Office& office, const se
   const std::string path = office.dir() + "/static_facts.txt";
   for (const world::Fact& fact : office.facts()) {
     auto pred = ontology.Find(fact.predicate);
-    if (!pred) return Status::AtLine(path, fact.line, "predicate '" + fact.predicate + "' is not in the ontology");
+    // The office checked the predicate's name (world::Office::KnownPredicates);
+    // a snapshot saved before the world had it (location) has no use for it.
+    if (!pred) continue;
     const semantics::TypeTable& types = ontology.types();
     TypeId t = ontology.constant(*pred).type;
     if (types.Arity(t) != static_cast<int>(fact.args.size()))

@@ -130,6 +130,32 @@ TEST(CommandGrounding, TheWorldsPerceptualWordsAreNotBorrowed) {
   EXPECT_FALSE(a.model.concepts().Find("red")->trained());  // nobody has labelled anything red yet
 }
 
+// A relocation that leaves its source unsaid (held-out ICRA commands: "take the
+// coke to the pod", "Take the red lid to the Lounge") is a move from some
+// location: the goal and the object are read, the source stays open for the
+// dialog to ask, spread over every room rather than the first few groundings'.
+TEST(CommandGrounding, ARelocationWithoutItsSourceLeavesTheSourceOpen) {
+  const Agent& a = TheAgent();
+  Understanding u = a.Read("move the pringles can to the kitchen");
+  ASSERT_FALSE(u.readings.empty());
+  EXPECT_EQ(u.readings[0].form,
+            "move(a_i(lambda x:i.(and(pringles(x), can(x)))), a_l(lambda y:l.(location(y))), a_l(lambda z:l.(kitchen(z))))");
+  EXPECT_EQ(TopAction(u), (TaskValues{{Role::kAction, "move"}, {Role::kGoal, "3520"}}));
+  ASSERT_TRUE(u.bx.count(Role::kSource));
+  double most = 0;
+  int rooms = 0;
+  for (const auto& [room, mass] : u.bx.at(Role::kSource)) {
+    if (room == kUnknownValue) continue;  // the share of readings silent on the source
+    most = std::max(most, mass);
+    ++rooms;
+  }
+  EXPECT_EQ(rooms, 26);
+  EXPECT_LT(most, 0.05) << "no room is the source more than another";
+  // To a person it is a delivery, as with "bring" and "give".
+  EXPECT_EQ(TopAction(a.Read("take the pringles can to walter")).at(Role::kAction), "bring");
+  EXPECT_EQ(TopAction(a.Read("take the red lid to the lounge")).at(Role::kAction), "move");
+}
+
 // Every reading of every fixture command (and role answer) is normalised, and
 // every B_x sums to one; nothing crashes on what workers typed.
 TEST(CommandGrounding, FixtureCommandsGroundNormalised) {
