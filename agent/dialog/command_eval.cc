@@ -16,9 +16,8 @@ const char* const kActions[] = {"walk", "bring", "move"};
 // The action's role values, or {} when `d` is not an action denotation.
 TaskValues ActionValues(const std::string& d) {
   auto [head, args] = SplitDenotation(d);
-  if (args.empty()) return {};
   std::vector<Role> roles = RolesOfAction(head);
-  if (roles.empty()) return {};
+  if (roles.empty()) return {};  // an atom; an action's name alone is a bare verb ("deliver")
   TaskValues v{{Role::kAction, head}};
   for (size_t a = 0; a < args.size() && a < roles.size(); ++a) v[roles[a]] = args[a];
   return v;

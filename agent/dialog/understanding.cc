@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 
 #include "agent/parser/tokenizer.h"
 #include "agent/semantics/term_writer.h"
@@ -79,7 +80,7 @@ RoleDistributions RoleDistributionsOf(const std::vector<Reading>& readings, cons
         auto head_id = ontology.Find(head);
         if (!head_id) continue;
         const std::string type = ontology.types().ToString(ontology.constant(*head_id).type);
-        if (!args.empty()) {  // an action
+        if (!args.empty() || !RolesOfAction(head).empty()) {  // an action (alone: a bare verb)
           local[Role::kAction][head] += conf;
           std::vector<Role> roles = RolesOfAction(head);
           for (size_t a = 0; a < args.size() && a < roles.size(); ++a) local[roles[a]][args[a]] += conf;
@@ -105,6 +106,45 @@ RoleDistributions RoleDistributionsOf(const std::vector<Reading>& readings, cons
   }
   return bx;
 }
+
+namespace {
+
+// The action a command's verb names when the words give it no arguments: a
+// parse of category M/... ("deliver" :- M/PP/NP, "move" :- M/PP) whose body
+// applies an action constant. Empty for anything else.
+std::string BareVerbAction(parser::ParseResult& pr, const parser::Parse& p) {
+  const std::string category = pr.CategoryString(p);
+  if (category.size() < 2 || category[0] != 'M' || (category[1] != '/' && category[1] != '\\')) return "";
+  const semantics::TermPool& pool = pr.pool();
+  semantics::TermId t = p.term;
+  while (pool.kind(t) == semantics::TermKind::kLambda) t = pool.body(t);
+  if (pool.kind(t) != semantics::TermKind::kApply) return "";
+  semantics::TermId head = pool.child(t, 0);
+  if (pool.kind(head) != semantics::TermKind::kConstant) return "";
+  const std::string name = pool.ontology().constant(pool.node(head).sym).name;
+  return RolesOfAction(name).empty() ? "" : name;
+}
+
+// A hurried worker's bare verb ("deliver", "Go", "move"): no parse of the
+// words is a command, but a verb's parses say which action is meant. Each
+// becomes a reading with only the action (its roles stay open for the dialog
+// to ask), grounded to the action's name; the first such parse per action.
+void AddBareVerbs(parser::ParseResult& pr, std::vector<Reading>* readings) {
+  std::set<std::string> seen;
+  for (const parser::Parse& p : pr.parses()) {
+    const std::string action = BareVerbAction(pr, p);
+    if (action.empty() || !seen.insert(action).second) continue;
+    Reading r;
+    r.category = pr.CategoryString(p);
+    r.form = pr.FormString(p);
+    r.score = p.score;
+    r.groundings = {{action, 1.0}};
+    r.roles[Role::kAction][action] = 1.0;
+    readings->push_back(std::move(r));
+  }
+}
+
+}  // namespace
 
 void KeepGroundings(const std::vector<grounding::Grounding>& all, const semantics::Ontology& ontology,
                     std::optional<Role> asked_role, Reading* r) {
@@ -169,6 +209,7 @@ Understanding Understand(const parser::CkyParser& parser, const grounding::Groun
     auto is_action = [](const Reading& r) {
       return r.category == "M" && !r.groundings.empty() && !SplitDenotation(r.groundings.front().first).second.empty();
     };
+    if (!std::any_of(u.readings.begin(), u.readings.end(), is_action)) AddBareVerbs(pr, &u.readings);
     if (std::any_of(u.readings.begin(), u.readings.end(), is_action))
       u.readings.erase(std::remove_if(u.readings.begin(), u.readings.end(),
                                       [&](const Reading& r) { return r.category != "M"; }),

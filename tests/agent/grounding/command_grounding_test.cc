@@ -156,6 +156,30 @@ TEST(CommandGrounding, ARelocationWithoutItsSourceLeavesTheSourceOpen) {
   EXPECT_EQ(TopAction(a.Read("take the red lid to the lounge")).at(Role::kAction), "move");
 }
 
+// A hurried worker's first command is sometimes the verb alone (held-out ICRA
+// commands: "deliver", "DELIVER", "Go", "move"): its action is read, its roles
+// stay open for the dialog to ask; words that are no verb ("YES", "good") are
+// no command.
+TEST(CommandGrounding, ABareVerbIsItsActionWithTheRolesOpen) {
+  const Agent& a = TheAgent();
+  auto command = [&](const std::string& text) {
+    UnderstandingOptions options;
+    options.command = true;
+    return Understand(a.model.parser(), a.grounder, a.model.kb(), text, options);
+  };
+  Understanding deliver = command("deliver");
+  ASSERT_FALSE(deliver.readings.empty());
+  EXPECT_EQ(TopAction(deliver), (TaskValues{{Role::kAction, "bring"}}));
+  EXPECT_EQ(deliver.bx.size(), 1u) << "only the action is spoken of";
+  EXPECT_GT(deliver.bx.at(Role::kAction).at("bring"), 0.9);
+  EXPECT_EQ(TopAction(command("Go")), (TaskValues{{Role::kAction, "walk"}}));
+  EXPECT_TRUE(TopAction(command("good")).empty());
+  EXPECT_TRUE(command("good").bx.empty());
+  EXPECT_EQ(TopAction(command("go to walter 's office")),
+            (TaskValues{{Role::kAction, "walk"}, {Role::kGoal, "3422"}})) << "a whole command is read as before";
+  EXPECT_TRUE(TopAction(a.Read("deliver")).empty()) << "only a command (the opening's answer) reads a bare verb";
+}
+
 // Every reading of every fixture command (and role answer) is normalised, and
 // every B_x sums to one; nothing crashes on what workers typed.
 TEST(CommandGrounding, FixtureCommandsGroundNormalised) {
