@@ -119,6 +119,8 @@ struct RoundRunner {
       t.seed = options->seed * 1000 + round;
       t.induction.max_entry_constants = options->max_entry_constants;
       t.induction.plain_function_words = true;
+      t.induction.fixed_words = dialog::NameWords(world->office());
+      t.induction.no_lone_people_or_rooms = true;
       parser::PerceptronTrainer trainer(&trainer_parser, t);
       auto epoch = trainer.Train(training, &model->weights);
       if (!epoch.ok()) return epoch.status();

@@ -67,7 +67,11 @@ void LexiconInducer::Solve(Search* s, int b, int e, CategoryId c, TermId goal, i
   if (satisfied) return;
   std::vector<std::string> words(res.tokens().begin() + b, res.tokens().begin() + e);
   const bool plain = options_.plain_function_words && std::all_of(words.begin(), words.end(), IsFunctionWord);
-  if (e - b <= options_.max_entry_tokens &&
+  const bool fixed = std::any_of(words.begin(), words.end(),
+                                 [&](const std::string& w) { return options_.fixed_words.count(w) > 0; });
+  const bool lone_atom = options_.no_lone_people_or_rooms && pool.kind(goal) == semantics::TermKind::kConstant &&
+                         (pool.types().ToString(pool.type(goal)) == "p" || pool.types().ToString(pool.type(goal)) == "l");
+  if (e - b <= options_.max_entry_tokens && !fixed && !lone_atom &&
       ContentConstants(pool, goal) <= (plain ? 0 : options_.max_entry_constants)) {
     std::string line = Join(words, " ") + " :- " + cats.ToString(c) + " : " +
                        semantics::WriteTerm(pool, pool.Prettify(goal));

@@ -11,6 +11,7 @@
 #ifndef GDA_AGENT_PARSER_LEXICON_INDUCER_H_
 #define GDA_AGENT_PARSER_LEXICON_INDUCER_H_
 
+#include <set>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,14 @@ struct InductionOptions {
   // command and then took over every delivery said with "the" or "to". The
   // seed pairs need it off (44/44 fall to 42/44).
   bool plain_function_words = false;
+  // Words whose meaning the world fixes (people's names): no new sense is
+  // induced for them. A worker who wrote "mallory" for Walter's task had made
+  // "mallory :- NP : w", and "mal" a whole relocation.
+  std::set<std::string> fixed_words;
+  // No new entry means a lone person or room ("can :- NP : p", "deliver :- NP :
+  // h", "b :- NP : h" from workers' commands): the world's lexicon names every
+  // person and room already, and such an entry only records one worker's slip.
+  bool no_lone_people_or_rooms = false;
   int max_depth = 10;         // nesting of reverse-application steps
   int max_candidates = 16;    // candidates tried per round
   int max_rounds = 4;         // rounds of propose-and-reparse (new senses per utterance)

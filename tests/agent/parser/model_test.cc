@@ -79,6 +79,34 @@ TEST(Induction, FunctionWordsGetNoContentOfTheirOwn) {
   EXPECT_TRUE(IsFunctionWord("the") && IsFunctionWord("to") && !IsFunctionWord("can") && !IsFunctionWord("mal"));
 }
 
+TEST(Induction, NamesAndLonePeopleAreTheWorldsNotAWorkersSlip) {
+  // A worker who typed "mallory" for a delivery to Walter (the retrained lexicon
+  // had gained "mallory :- NP : w", "can :- NP : p", "deliver :- NP : h").
+  auto model = ParserModel::LoadSeed(kDataDir);
+  ASSERT_TRUE(model.ok());
+  CkyParser parser(model->lexicon.get(), &model->weights);
+  InductionOptions options;
+  options.max_entry_constants = 1;
+  options.plain_function_words = true;
+  const std::vector<std::string> words = {"give", "the", "can", "to", "mallory"};
+  const std::string slip = "bring(a_i(lambda x:i.(can(x))), w)";
+  LexiconInducer loose(&parser, options, ParseOptions());
+  auto before = loose.Induce(words, "M", slip);
+  ASSERT_TRUE(before.ok());
+  ASSERT_FALSE(before->empty()) << "without the constraints the slip is learnt";
+  EXPECT_EQ(model->lexicon->EntryLine((*before)[0]), "mallory :- NP : w");
+  options.fixed_words = {"mallory"};
+  options.no_lone_people_or_rooms = true;
+  LexiconInducer strict(&parser, options, ParseOptions());
+  auto after = strict.Induce(words, "M", slip);
+  ASSERT_TRUE(after.ok());
+  for (const LexicalEntry& e : *after) {
+    const std::string line = model->lexicon->EntryLine(e);
+    EXPECT_EQ(line.find("mallory"), std::string::npos) << line;
+    EXPECT_EQ(line.find(":- NP : w"), std::string::npos) << line;
+  }
+}
+
 TEST(Training, SeedPairsAllParseToGoldAndModelReloadsToIdenticalScores) {
   auto model = ParserModel::LoadSeed(kDataDir);
   ASSERT_TRUE(model.ok());
