@@ -57,15 +57,22 @@ TEST(Induction, ProposesAnEntryForAnUnknownName) {
   EXPECT_EQ(model->lexicon->EntryLine((*verb)[0]).substr(0, 12), "navigate :- ");
 }
 
+// Induction on workers' commands as retraining runs it (agent/learning/retrainer.cc), less
+// the world's names and lone atoms, which a test adds where it checks them.
+InductionOptions OnWorkersCommands() {
+  InductionOptions options;
+  options.max_entry_constants = 1;
+  options.plain_function_words = true;
+  return options;
+}
+
 TEST(Induction, FunctionWordsGetNoContentOfTheirOwn) {
   // A worker's "take the coke to the pod" for a relocation of oidx_26 from 3410
   // to 3408: 'the' must not become the object, the room or the whole task.
   auto model = ParserModel::LoadSeed(kDataDir);
   ASSERT_TRUE(model.ok());
   CkyParser parser(model->lexicon.get(), &model->weights);
-  InductionOptions options;
-  options.max_entry_constants = 1;
-  options.plain_function_words = true;
+  InductionOptions options = OnWorkersCommands();
   LexiconInducer inducer(&parser, options, ParseOptions());
   auto entries = inducer.Induce({"give", "the", "the", "can"}, "M", "bring(a_i(lambda x:i.(can(x))), m)");
   ASSERT_TRUE(entries.ok());
@@ -85,9 +92,7 @@ TEST(Induction, NamesAndLonePeopleAreTheWorldsNotAWorkersSlip) {
   auto model = ParserModel::LoadSeed(kDataDir);
   ASSERT_TRUE(model.ok());
   CkyParser parser(model->lexicon.get(), &model->weights);
-  InductionOptions options;
-  options.max_entry_constants = 1;
-  options.plain_function_words = true;
+  InductionOptions options = OnWorkersCommands();
   const std::vector<std::string> words = {"give", "the", "can", "to", "mallory"};
   const std::string slip = "bring(a_i(lambda x:i.(can(x))), w)";
   LexiconInducer loose(&parser, options, ParseOptions());
