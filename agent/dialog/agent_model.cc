@@ -49,14 +49,13 @@ Status AddConceptWords(const std::vector<std::string>& words, parser::Lexicon* l
 // his office) the person wins, by this prior, unless training says otherwise.
 constexpr float kMetonymyPrior = -2.0f;
 
-void DoubtMetonymies(const parser::Lexicon& lexicon, parser::Weights* weights) {
-  for (size_t i = 0; i < lexicon.entries().size(); ++i) {
-    const std::string line = lexicon.EntryLine(i);
-    const size_t form = line.find(" :- NP : a_l(");
-    if (form != std::string::npos && line.find("possesses(") != std::string::npos &&
-        line.find("and(") == std::string::npos)
-      weights->Set(parser::feature::LexicalKey(lexicon.entries()[i].key), kMetonymyPrior);
+Status DoubtMetonymies(const world::Office& office, parser::Lexicon* lexicon, parser::Weights* weights) {
+  for (const std::string& line : world::OfficeForNameLines(office)) {
+    auto entry = lexicon->ParseLine(line);
+    if (!entry.ok()) return entry.status();
+    weights->Set(parser::feature::LexicalKey(entry->key), kMetonymyPrior);
   }
+  return Status::Ok();
 }
 
 const char* const kFiles[] = {"parser/MODEL", "parser/ontology.lex", "parser/lexicon.lex", "parser/weights.bin",
@@ -155,7 +154,7 @@ Result<std::unique_ptr<AgentModel>> AgentModel::BuildSeed(std::shared_ptr<const 
     auto initial = ReadFile(parsing + "lex_initial.txt");
     if (!initial.ok()) return initial.status();
     GDA_RETURN_IF_ERROR(m->lexicon().LoadText(*initial, parsing + "lex_initial.txt", parser::EntrySource::kSeed));
-    DoubtMetonymies(m->lexicon(), &m->parser_model_.weights);
+    GDA_RETURN_IF_ERROR(DoubtMetonymies(m->world_->office(), &m->lexicon(), &m->parser_model_.weights));
   }
   GDA_RETURN_IF_ERROR(m->Finish(options.word_vectors));
   auto pairs = parser::LoadTrainingPairs(parsing + options.pairs);

@@ -32,6 +32,20 @@ std::optional<Role> RoleOfAtom(const std::string& type, std::optional<Role> aske
   return std::nullopt;
 }
 
+// One denotation's mass added to the roles it fills: an action to its
+// arguments' roles (alone, a bare verb: the action only), an atom to the role
+// its type answers.
+void AddToRoles(const std::string& head, semantics::TypeId type, const std::vector<std::string>& args, double conf,
+                const semantics::Ontology& ontology, std::optional<Role> asked_role, RoleDistributions* roles) {
+  const std::vector<Role> action_roles = RolesOfAction(head);
+  if (!action_roles.empty()) {
+    (*roles)[Role::kAction][head] += conf;
+    for (size_t a = 0; a < args.size() && a < action_roles.size(); ++a) (*roles)[action_roles[a]][args[a]] += conf;
+  } else if (auto role = RoleOfAtom(ontology.types().ToString(type), asked_role)) {
+    (*roles)[*role][head] += conf;
+  }
+}
+
 }  // namespace
 
 std::pair<std::string, std::vector<std::string>> SplitDenotation(const std::string& d) {
@@ -78,15 +92,7 @@ RoleDistributions RoleDistributionsOf(const std::vector<Reading>& readings, cons
       for (const auto& [denotation, conf] : r.groundings) {
         auto [head, args] = SplitDenotation(denotation);
         auto head_id = ontology.Find(head);
-        if (!head_id) continue;
-        const std::string type = ontology.types().ToString(ontology.constant(*head_id).type);
-        if (!args.empty() || !RolesOfAction(head).empty()) {  // an action (alone: a bare verb)
-          local[Role::kAction][head] += conf;
-          std::vector<Role> roles = RolesOfAction(head);
-          for (size_t a = 0; a < args.size() && a < roles.size(); ++a) local[roles[a]][args[a]] += conf;
-        } else if (auto role = RoleOfAtom(type, asked_role)) {
-          local[*role][head] += conf;
-        }
+        if (head_id) AddToRoles(head, ontology.constant(*head_id).type, args, conf, ontology, asked_role, &local);
       }
     }
     for (auto& [role, dist] : local) {
@@ -150,23 +156,16 @@ void KeepGroundings(const std::vector<grounding::Grounding>& all, const semantic
                     std::optional<Role> asked_role, Reading* r) {
   r->groundings.clear();
   r->roles.clear();
-  // Per action head, its roles in argument order (the few heads, looked up once).
-  std::map<semantics::ConstId, std::vector<Role>> roles_of;
+  std::vector<std::string> args;
   for (const grounding::Grounding& g : all) {
     const grounding::Denotation& d = g.denotation;
     if (static_cast<int>(r->groundings.size()) < kGroundingsKept)
       r->groundings.push_back({d.ToString(ontology), g.confidence});
     if (d.kind == grounding::Denotation::Kind::kTruth || d.head < 0) continue;
+    args.clear();
+    for (semantics::ConstId a : d.args) args.push_back(ontology.constant(a).name);
     const semantics::Constant& head = ontology.constant(d.head);
-    if (d.kind == grounding::Denotation::Kind::kAction) {
-      r->roles[Role::kAction][head.name] += g.confidence;
-      auto it = roles_of.find(d.head);
-      if (it == roles_of.end()) it = roles_of.emplace(d.head, RolesOfAction(head.name)).first;
-      for (size_t a = 0; a < d.args.size() && a < it->second.size(); ++a)
-        r->roles[it->second[a]][ontology.constant(d.args[a]).name] += g.confidence;
-    } else if (auto role = RoleOfAtom(ontology.types().ToString(head.type), asked_role)) {
-      r->roles[*role][head.name] += g.confidence;
-    }
+    AddToRoles(head.name, head.type, args, g.confidence, ontology, asked_role, &r->roles);
   }
 }
 

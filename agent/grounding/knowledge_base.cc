@@ -1,5 +1,8 @@
 #include "agent/grounding/knowledge_base.h"
 
+#include <set>
+#include <string>
+
 namespace gda::grounding {
 
 using semantics::TypeId;
@@ -17,9 +20,12 @@ Result<KnowledgeBase> KnowledgeBase::Build(const world::Office& office, const se
   const std::string path = office.dir() + "/static_facts.txt";
   for (const world::Fact& fact : office.facts()) {
     auto pred = ontology.Find(fact.predicate);
-    // The office checked the predicate's name (world::Office::KnownPredicates);
-    // a snapshot saved before the world had it (location) has no use for it.
-    if (!pred) continue;
+    // Predicates the world gained after snapshots were first saved: an older
+    // snapshot's ontology lacks them and has no use for their facts. Any other
+    // missing predicate is a broken ontology and named.
+    static const std::set<std::string> kAddedSince = {"location"};
+    if (!pred && kAddedSince.count(fact.predicate)) continue;
+    if (!pred) return Status::AtLine(path, fact.line, "predicate '" + fact.predicate + "' is not in the ontology");
     const semantics::TypeTable& types = ontology.types();
     TypeId t = ontology.constant(*pred).type;
     if (types.Arity(t) != static_cast<int>(fact.args.size()))

@@ -33,7 +33,25 @@ NameParts Split(const std::string& display) {
   return parts;
 }
 
+bool OwnsARoom(const Office& office, const Person& p) {
+  for (const Room& r : office.rooms())
+    if (r.owner == p.id) return true;
+  return false;
+}
+
+std::string OfficeForName(const std::string& name, const std::string& id) {
+  return name + " :- NP : a_l(lambda y:l.(possesses(" + id + ", y)))";
+}
+
 }  // namespace
+
+std::vector<std::string> OfficeForNameLines(const Office& office) {
+  std::vector<std::string> lines;
+  for (const Person& p : office.people())
+    if (OwnsARoom(office, p))
+      for (const std::string& name : PersonNames(p)) lines.push_back(OfficeForName(name, p.id));
+  return lines;
+}
 
 std::vector<std::string> PersonNames(const Person& person) {
   NameParts parts = Split(person.display_name);
@@ -59,13 +77,12 @@ std::string WorldLexiconText(const Office& office) {
   out << "# from people.csv: every name of a person, of an owner also for their office, and the\n"
          "# possessive without an apostrophe (\"daves office\", \"dave office\")\n";
   for (const Person& p : office.people()) {
-    bool owns = false;
-    for (const Room& r : office.rooms()) owns |= r.owner == p.id;
+    const bool owns = OwnsARoom(office, p);
     for (const std::string& name : PersonNames(p)) {
       out << name << " :- NP : " << p.id << "\n";
       if (!owns) continue;
       // The person for their office: "go to dave", "go to S", "the lounge next to richard rogue".
-      out << name << " :- NP : a_l(lambda y:l.(possesses(" << p.id << ", y)))\n";
+      out << OfficeForName(name, p.id) << "\n";
       const bool one_word = name.find(' ') == std::string::npos;
       if (one_word && name.size() == 1) continue;
       const std::string form = possessive + p.id + ", y)))))";

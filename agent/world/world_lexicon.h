@@ -22,6 +22,11 @@ std::vector<std::string> PersonNames(const Person& person);
 // Lexicon lines, one entry each, with '#' comments saying where they come from.
 std::string WorldLexiconText(const Office& office);
 
+// The lines of WorldLexiconText that read an owner's name as their office
+// ("dave :- NP : a_l(lambda y:l.(possesses(d, y)))"): metonymies, which the
+// Initial agent doubts where the person reads as well.
+std::vector<std::string> OfficeForNameLines(const Office& office);
+
 }  // namespace gda::world
 
 #endif  // GDA_AGENT_WORLD_WORLD_LEXICON_H_

@@ -128,12 +128,11 @@ nlohmann::json HitService::StateIfBehind(Live& live, bool restore) {
 nlohmann::json HitService::ClosingState(Live& live) {
   store::DialogRow* d = live.current();
   if (!d || live.phase.shape == "init" || d->turns == 0) return nullptr;
-  if (!live.dialog) {
-    if (dialog::IsClosedState(SavedState(*d))) return nullptr;
-    // A dialog left mid-task is restored once to close it; a state saved before
-    // closed states existed (a done dialog is never restored) stays as it is.
-    if (!EnsureDialog(live).ok() || !live.dialog) return nullptr;
-  }
+  // Closed already: its last turn ended the task and stored the closed state.
+  if (d->state_turn >= d->turns - 1 && dialog::IsClosedState(SavedState(*d))) return nullptr;
+  // A dialog left mid-task is restored once to close it; a state saved before
+  // closed states existed (a done dialog is never restored) stays as it is.
+  if (!live.dialog && (!EnsureDialog(live).ok() || !live.dialog)) return nullptr;
   return live.dialog->ClosedState();
 }
 

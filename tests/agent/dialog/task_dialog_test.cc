@@ -225,8 +225,17 @@ TEST(TaskDialog, InputThatDoesNotFitIsRefusedAndChangesNothing) {
   ASSERT_TRUE(ok.ok());
 }
 
-TEST(TaskDialog, SaveAndRestoreMidDialogContinuesIdentically) {
-  const std::vector<std::string> first = {"bring the yellow can to bob", "object:2"};
+// Whole commands, a bare verb and a relocation without its source (readings
+// whose roles come from more groundings than a saved state keeps).
+class SaveAndRestore : public testing::TestWithParam<std::vector<std::string>> {};
+
+INSTANTIATE_TEST_SUITE_P(TaskDialog, SaveAndRestore,
+                         testing::Values(std::vector<std::string>{"bring the yellow can to bob", "object:2"},
+                                         std::vector<std::string>{"deliver", "bob"},
+                                         std::vector<std::string>{"move the pringles can to the kitchen", "object:2"}));
+
+TEST_P(SaveAndRestore, MidDialogContinuesIdentically) {
+  const std::vector<std::string> first = GetParam();
   const std::vector<std::string> rest = {"none", "no", "yes", "yes", "yes"};
   TaskDialog a(&SeedAgent(), {kFold0, 11, {}, {}});
   RunScript(a, first);
