@@ -187,6 +187,12 @@ HandlerResult HitService::HandleSay(const ConnPtr& conn, const std::shared_ptr<L
   const auto t0 = options_.clock();
   const std::string received_at = store::NowIso();
   std::unique_lock<std::mutex> lock(live->mu);
+  return SayLocked(conn, live, msg, lock, t0, received_at);
+}
+
+HandlerResult HitService::SayLocked(const ConnPtr& conn, const std::shared_ptr<Live>& live, const Json& msg,
+                                    std::unique_lock<std::mutex>& lock, std::chrono::steady_clock::time_point t0,
+                                    const std::string& received_at) {
   if (live->conn != conn) return ClientError{C::kTakenOver, "this HIT continues in another tab"};
   store::DialogRow* d = live->current();
   if (!d || live->phase.shape == "init") return ClientError{C::kOutOfOrder, "there is no dialog to talk to right now"};
@@ -236,38 +242,45 @@ HandlerResult HitService::HandleSay(const ConnPtr& conn, const std::shared_ptr<L
   w->chosen = ActionJson(out->action);
   store_.Submit([w](store::Database& db) { return store::InsertTurn(db, *w); },
                 [this, live, w, t0](const Status& s) {
-                  // On the writer thread: hand over to the pool, never block the writer.
+                  // On the writer thread. The assignment's lock only when free: a
+                  // handler holding it may be waiting for this very writer
+                  // (Advance), so then the pool finishes the turn.
+                  std::unique_lock<std::mutex> relock(live->mu, std::try_to_lock);
+                  if (relock.owns_lock()) return FinishTurn(*live, *w, t0, s);
                   pool_.Post([this, live, w, t0, s] {
-                    std::lock_guard<std::mutex> relock(live->mu);
-                    live->busy = false;
-                    store::DialogRow* cur = live->current();
-                    if (!s.ok() || !cur || cur->id != w->dialog) {
-                      live->dialog.reset();  // the next turn restores from the last stored state
-                      const ClientError e = FromStatus(s.ok() ? Status::IoError("task moved on") : s, StatusSource::kStore);
-                      if (live->conn) Send(live->conn, e);
-                      return;
-                    }
-                    cur->turns = w->turn + 1;
-                    cur->status = w->dialog_status;
-                    if (!w->state_text.empty()) {
-                      cur->state_text = std::move(w->state_text);
-                      cur->state = nullptr;
-                      cur->state_turn = w->turn;
-                    }
-                    // Written directly: the output's text is the one stored; the rest are numbers and fixed words.
-                    std::string reply = R"({"type":"agent","turn":)";
-                    reply.append(std::to_string(w->turn)).append(R"(,"output":)").append(w->output_text);
-                    reply.append(R"(,"user_turns":)").append(std::to_string(live->user_turns()));
-                    reply.append(R"(,"max_turns":)").append(std::to_string(live->phase.max_turns));
-                    reply.append(R"(,"task_status":")").append(cur->status).append("\"}");
-                    SendToLive(*live, reply);
-                    live->transcript.push_back(
-                        {{"turn", w->turn}, {"input", std::move(w->input)}, {"output", std::move(w->output)}});
-                    metrics_.Increment("gda_turns_total");
-                    metrics_.Observe("gda_turn_latency_seconds", MsBetween(t0, options_.clock()) / 1000.0);
+                    std::lock_guard<std::mutex> wait(live->mu);
+                    FinishTurn(*live, *w, t0, s);
                   });
                 });
   return std::nullopt;
+}
+
+void HitService::FinishTurn(Live& live, store::TurnWrite& w, std::chrono::steady_clock::time_point t0, const Status& s) {
+  live.busy = false;
+  store::DialogRow* cur = live.current();
+  if (!s.ok() || !cur || cur->id != w.dialog) {
+    live.dialog.reset();  // the next turn restores from the last stored state
+    const ClientError e = FromStatus(s.ok() ? Status::IoError("task moved on") : s, StatusSource::kStore);
+    if (live.conn) Send(live.conn, e);
+    return;
+  }
+  cur->turns = w.turn + 1;
+  cur->status = w.dialog_status;
+  if (!w.state_text.empty()) {
+    cur->state_text = std::move(w.state_text);
+    cur->state = nullptr;
+    cur->state_turn = w.turn;
+  }
+  // Written directly: the output's text is the one stored; the rest are numbers and fixed words.
+  std::string reply = R"({"type":"agent","turn":)";
+  reply.append(std::to_string(w.turn)).append(R"(,"output":)").append(w.output_text);
+  reply.append(R"(,"user_turns":)").append(std::to_string(live.user_turns()));
+  reply.append(R"(,"max_turns":)").append(std::to_string(live.phase.max_turns));
+  reply.append(R"(,"task_status":")").append(cur->status).append("\"}");
+  SendToLive(live, reply);
+  live.transcript.push_back({{"turn", w.turn}, {"input", std::move(w.input)}, {"output", std::move(w.output)}});
+  metrics_.Increment("gda_turns_total");
+  metrics_.Observe("gda_turn_latency_seconds", MsBetween(t0, options_.clock()) / 1000.0);
 }
 
 HandlerResult HitService::HandleInitAnswer(const ConnPtr& conn, const std::shared_ptr<Live>& live, const Json& msg) {

@@ -153,6 +153,18 @@ const std::vector<HitService::MessageType>& HitService::MessageTypes() {
   return kTypes;
 }
 
+template <typename Handle>
+HandlerResult HitService::Guarded(const std::string& type, const std::shared_ptr<Live>& live, const Handle& handle) {
+  // The barrier: anything a handler did not expect becomes an `internal`
+  // error to this client; the details go to the log, never to the worker.
+  try {
+    return handle();
+  } catch (const std::exception& e) {
+    spdlog::error("{} handler failed (assignment {}): {}", type, live ? live->row.assignment_id : "-", e.what());
+    return ClientError{C::kInternal, ""};
+  }
+}
+
 void HitService::OnMessage(const ConnPtr& conn, std::string text) {
   if (HandlerResult e = Dispatch(conn, text)) Send(conn, *e);
 }
@@ -194,18 +206,21 @@ HandlerResult HitService::Dispatch(const ConnPtr& conn, const std::string& text)
     }
   }
   std::shared_ptr<Live> live = c->live;
-  const auto handle = entry->handle;
-  pool_.Post([this, conn, live, type, msg = std::move(msg), handle] {
-    // The barrier: anything a handler did not expect becomes an `internal`
-    // error to this client; the details go to the log, never to the worker.
-    HandlerResult error;
-    try {
-      error = (this->*handle)(conn, live, msg);
-    } catch (const std::exception& e) {
-      spdlog::error("{} handler failed (assignment {}): {}", type, live ? live->row.assignment_id : "-", e.what());
-      error = ClientError{C::kInternal, ""};
+  const Handler handle = entry->handle;
+  if (handle == &HitService::HandleSay && live) {
+    // A turn whose dialog is in memory runs here, on the I/O thread, when the
+    // assignment is free: the agent's work is short and waits on nothing, and
+    // the pool's two thread hand-offs cost more CPU than it. A held lock (a
+    // handler waiting on the store) or a dialog to restore goes to the pool.
+    const auto t0 = options_.clock();
+    std::unique_lock<std::mutex> lock(live->mu, std::try_to_lock);
+    if (lock.owns_lock() && live->dialog) {
+      const std::string received_at = store::NowIso();
+      return Guarded(type, live, [&] { return SayLocked(conn, live, msg, lock, t0, received_at); });
     }
-    if (error) Send(conn, *error);
+  }
+  pool_.Post([this, conn, live, type, msg = std::move(msg), handle] {
+    if (HandlerResult error = Guarded(type, live, [&] { return (this->*handle)(conn, live, msg); })) Send(conn, *error);
   });
   return std::nullopt;
 }

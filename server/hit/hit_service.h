@@ -3,7 +3,8 @@
 // and submission, and runs each dialog turn on the worker pool, sending the
 // reply only after the store has committed the turn. One live connection per
 // assignment (a second one takes over). Thread-safe: called on I/O threads,
-// works on the pool, replies from the store's writer thread.
+// works on the pool (a turn whose dialog is in memory and whose assignment is
+// free runs on the I/O thread), replies from the store's writer thread.
 #ifndef GDA_SERVER_HIT_HIT_SERVICE_H_
 #define GDA_SERVER_HIT_HIT_SERVICE_H_
 
@@ -26,6 +27,10 @@
 #include "server/http/metrics.h"
 #include "server/http/websocket.h"
 #include "server/store/store.h"
+
+namespace gda::store {
+struct TurnWrite;
+}  // namespace gda::store
 
 namespace gda::hit {
 
@@ -83,10 +88,23 @@ class HitService : public http::WebSocketHandler {
   static ClientError FromStatus(const Status& status, StatusSource source);
   // Parses and routes one message; the error to send, if any.
   HandlerResult Dispatch(const ConnPtr& conn, const std::string& text);
+  using Handler = HandlerResult (HitService::*)(const ConnPtr&, const std::shared_ptr<Live>&, const Json&);
+  // Runs `handle` behind the barrier: an exception becomes an `internal` error
+  // (its text logged). The error to send, if any.
+  template <typename Handle>
+  HandlerResult Guarded(const std::string& type, const std::shared_ptr<Live>& live, const Handle& handle);
   // The handlers (one MessageType entry each), on the pool. `live` is null for hello.
   HandlerResult HandleHello(const ConnPtr& conn, const std::shared_ptr<Live>& live, const Json& msg);
   HandlerResult HandleBegin(const ConnPtr& conn, const std::shared_ptr<Live>& live, const Json& msg);
   HandlerResult HandleSay(const ConnPtr& conn, const std::shared_ptr<Live>& live, const Json& msg);
+  // HandleSay with live->mu held by `lock` (released while the agent works);
+  // `t0` and `received_at` are when the input arrived.
+  HandlerResult SayLocked(const ConnPtr& conn, const std::shared_ptr<Live>& live, const Json& msg,
+                          std::unique_lock<std::mutex>& lock, std::chrono::steady_clock::time_point t0,
+                          const std::string& received_at);
+  // With live.mu held, once the store has answered for turn `w`: the turn
+  // joins the live assignment and its reply goes out (or the error, if `s` is one).
+  void FinishTurn(Live& live, store::TurnWrite& w, std::chrono::steady_clock::time_point t0, const Status& s);
   HandlerResult HandleInitAnswer(const ConnPtr& conn, const std::shared_ptr<Live>& live, const Json& msg);
   HandlerResult HandleNext(const ConnPtr& conn, const std::shared_ptr<Live>& live, const Json& msg);
   HandlerResult HandleSurvey(const ConnPtr& conn, const std::shared_ptr<Live>& live, const Json& msg);
