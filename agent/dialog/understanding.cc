@@ -135,8 +135,12 @@ std::string BareVerbAction(parser::ParseResult& pr, const parser::Parse& p) {
 // words is a command, but a verb's parses say which action is meant. Each
 // becomes a reading with only the action (its roles stay open for the dialog
 // to ask), grounded to the action's name; the first such parse per action.
+// The verb alone does not say which of its actions is meant ("move": go, or
+// move something), and its entries' weights were learnt from commands with
+// their arguments, so every action it can mean gets the best one's score.
 void AddBareVerbs(parser::ParseResult& pr, std::vector<Reading>* readings) {
   std::set<std::string> seen;
+  const size_t first = readings->size();
   for (const parser::Parse& p : pr.parses()) {
     const std::string action = BareVerbAction(pr, p);
     if (action.empty() || !seen.insert(action).second) continue;
@@ -148,6 +152,10 @@ void AddBareVerbs(parser::ParseResult& pr, std::vector<Reading>* readings) {
     r.roles[Role::kAction][action] = 1.0;
     readings->push_back(std::move(r));
   }
+  if (readings->size() <= first) return;
+  double best = (*readings)[first].score;
+  for (size_t i = first; i < readings->size(); ++i) best = std::max(best, (*readings)[i].score);
+  for (size_t i = first; i < readings->size(); ++i) (*readings)[i].score = best;
 }
 
 }  // namespace

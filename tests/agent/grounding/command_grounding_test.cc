@@ -116,6 +116,37 @@ TEST(CommandGrounding, TheWorldsNamesAndWorkersSpelling) {
             (TaskValues{{Role::kAction, "bring"}, {Role::kRecipient, "s"}}));  // no labels: no object picked
 }
 
+// Where a room is, as the studies' workers described it on the map
+// (data/parsing/lex_initial.txt): corners, "across from", "beside", "closest
+// to", "located", the owner's letter after "office", "be in".
+TEST(CommandGrounding, WhereARoomIsAsWorkersSayIt) {
+  const Agent& a = TheAgent();
+  auto walk = [](const std::string& room) { return TaskValues{{Role::kAction, "walk"}, {Role::kGoal, room}}; };
+  EXPECT_EQ(TopAction(a.Read("go to the bottom right pod")), walk("3518"));  // south and east
+  EXPECT_EQ(TopAction(a.Read("go to the top left pod")), walk("3408"));
+  EXPECT_EQ(TopAction(a.Read("go to the lab across from dr sybil smalt 's office")), walk("3414b"));
+  EXPECT_EQ(TopAction(a.Read("go to the lab closest to the printer")), walk("3414a"));
+  EXPECT_EQ(TopAction(a.Read("go to the lounge located beside richard rogue 's office")), walk("3514"));
+  EXPECT_EQ(TopAction(a.Read("go to the pod near the printer")), (TaskValues{{Role::kAction, "walk"}}));  // two pods
+  EXPECT_EQ(TopAction(a.Read("go to office m")), walk("3502"));
+  EXPECT_EQ(TopAction(a.Read("Robot should be in Dr. Heidi Hughes's office.")), walk("3402"));
+}
+
+// A bare "move" says go or move something: both actions stay open, at one
+// score, for the dialog to ask (the verb's entries were weighted by commands
+// with their arguments).
+TEST(CommandGrounding, ABareVerbWithTwoActionsLeavesTheActionOpen) {
+  const Agent& a = TheAgent();
+  UnderstandingOptions command;
+  command.command = true;
+  auto read = [&](const std::string& text) { return Understand(a.model.parser(), a.grounder, a.model.kb(), text, command); };
+  Understanding u = read("move");
+  ASSERT_EQ(u.readings.size(), 2u);
+  EXPECT_EQ(u.readings[0].score, u.readings[1].score);
+  EXPECT_NEAR(u.bx.at(Role::kAction).at("walk"), u.bx.at(Role::kAction).at("move"), 1e-9);
+  EXPECT_EQ(read("deliver").readings.size(), 1u);
+}
+
 // The world's perceptual words (data/ispy32/predicates.txt) are the agent's
 // own: "the red can" is red and can, not blue and can borrowed from the nearest
 // seed word; the paper's seed lexicon (--paper) still lacks them.
