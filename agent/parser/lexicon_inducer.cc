@@ -130,11 +130,16 @@ Result<std::vector<LexicalEntry>> LexiconInducer::Induce(const std::vector<std::
   std::vector<semantics::ConstId> allowed;
   lex.pool().CollectConstants(*gold_base, &allowed);
   std::sort(allowed.begin(), allowed.end());
-  // Entities of the gold form, for unknown-token NP candidates.
+  // Entities of the gold form, for unknown-token NP candidates (not a lone
+  // person or room where the options forbid those: "know :- NP : r" and
+  // "hallway :- NP : r" came this way from workers' commands).
   std::vector<std::string> entities;
   for (semantics::ConstId id : allowed) {
     const semantics::Constant& k = lex.ontology().constant(id);
-    if (!lex.ontology().types().IsFunction(k.type)) entities.push_back(k.name);
+    if (lex.ontology().types().IsFunction(k.type)) continue;
+    const std::string type = lex.ontology().types().ToString(k.type);
+    if (options_.no_lone_people_or_rooms && (type == "p" || type == "l")) continue;
+    entities.push_back(k.name);
   }
 
   std::vector<LexicalEntry> extra;
@@ -194,7 +199,7 @@ Result<std::vector<LexicalEntry>> LexiconInducer::Induce(const std::vector<std::
       }
       if (round == 0) {
         for (const std::string& tok : tokens) {
-          if (lex.HasWord(tok)) continue;
+          if (lex.HasWord(tok) || options_.fixed_words.count(tok)) continue;
           for (const std::string& ent : entities) new_lines.insert(new_lines.begin(), tok + " :- NP : " + ent);
         }
       }

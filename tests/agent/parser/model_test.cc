@@ -112,6 +112,29 @@ TEST(Induction, NamesAndLonePeopleAreTheWorldsNotAWorkersSlip) {
   }
 }
 
+// An unknown word next to a name is no second name for that person: the
+// unknown-token guesses ("hallway :- NP : r", "know :- NP : r" were learnt from
+// workers' commands) obey the same rule as the rest of induction.
+TEST(Induction, AnUnknownWordIsNoLonePersonEither) {
+  auto model = ParserModel::LoadSeed(kDataDir);
+  ASSERT_TRUE(model.ok());
+  CkyParser parser(model->lexicon.get(), &model->weights);
+  InductionOptions options = OnWorkersCommands();
+  const std::vector<std::string> words = {"give", "the", "can", "to", "hallway"};
+  const std::string task = "bring(a_i(lambda x:i.(can(x))), r)";
+  auto loose = LexiconInducer(&parser, options, ParseOptions()).Induce(words, "M", task);
+  ASSERT_TRUE(loose.ok());
+  ASSERT_FALSE(loose->empty()) << "without the rule the guess is learnt";
+  EXPECT_EQ(model->lexicon->EntryLine((*loose)[0]), "hallway :- NP : r");
+  options.no_lone_people_or_rooms = true;
+  auto strict = LexiconInducer(&parser, options, ParseOptions()).Induce(words, "M", task);
+  ASSERT_TRUE(strict.ok());
+  for (const LexicalEntry& e : *strict) {
+    const std::string line = model->lexicon->EntryLine(e);
+    EXPECT_EQ(line.find(":- NP : r"), std::string::npos) << line;
+  }
+}
+
 TEST(Training, SeedPairsAllParseToGoldAndModelReloadsToIdenticalScores) {
   auto model = ParserModel::LoadSeed(kDataDir);
   ASSERT_TRUE(model.ok());
