@@ -130,6 +130,8 @@ TEST(CommandGrounding, WhereARoomIsAsWorkersSayIt) {
   EXPECT_EQ(TopAction(a.Read("go to the pod near the printer")), (TaskValues{{Role::kAction, "walk"}}));  // two pods
   EXPECT_EQ(TopAction(a.Read("go to office m")), walk("3502"));
   EXPECT_EQ(TopAction(a.Read("Robot should be in Dr. Heidi Hughes's office.")), walk("3402"));
+  EXPECT_EQ(TopAction(a.Read("Go inside Dr. Sybil Smalt's office")), walk("3430"));
+  EXPECT_EQ(TopAction(a.Read("goto David \"Dave\" Daniel's office")), walk("3420"));
 }
 
 // A bare "move" says go or move something: both actions stay open, at one
