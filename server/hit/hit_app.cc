@@ -44,6 +44,9 @@ Result<std::unique_ptr<HitApp>> HitApp::Start(HitAppOptions options, const world
   auto left_open = store::CloseSessionsLeftOpen(**db);
   if (!left_open.ok()) return left_open.status();
   if (*left_open > 0) spdlog::info("closed {} session(s) left open by the last run ('server restart')", *left_open);
+  // The writer's page cache holds the pages that live dialogs touch (with the
+  // default 2 MB they are read back from the WAL turn after turn).
+  GDA_RETURN_IF_ERROR((*db)->Exec("PRAGMA cache_size=-32768;"));
   app->store_ = std::make_unique<store::StoreWriter>(std::move(*db));
   app->service_ = std::make_shared<HitService>(world, *app->store_, app->metrics_, std::move(agents), options.hit);
   app->admin_ = std::make_unique<AdminApi>(*app->store_, options.admin_token, options.hit.secret, options.hit.work_rule);

@@ -79,14 +79,14 @@ Status HitService::EnsureDialog(Live& live) {
     w.session = live.session_id;
     w.output = dialog::ToJson(out);
     w.record = dlg->TakeTurnRecord();
-    w.state = dlg->SaveState();
+    w.state_text = dlg->SaveState().dump();
     w.received_at = store::NowIso();
     w.agent_ms = MsBetween(t0, options_.clock());
     w.dialog_status = out.done ? "done" : "open";
     GDA_RETURN_IF_ERROR(store_.Run([&w](store::Database& db) { return store::InsertTurn(db, w); }));
     d->turns = 1;
     d->status = w.dialog_status;
-    d->state_text = w.state.dump();
+    d->state_text = std::move(w.state_text);
     d->state = nullptr;
     d->state_turn = 0;
     live.transcript = nlohmann::json::array({{{"turn", 0}, {"input", nullptr}, {"output", w.output}}});
@@ -315,17 +315,18 @@ Status HitService::Advance(Live& live, const std::string& finished_status) {
   const int next = live.row.task_index + 1;
   const std::string stage = next >= static_cast<int>(live.dialogs.size()) ? "survey" : "tasks";
   // The dialog's closed state is its snapshot from now on: the next task's context reads its asked questions.
-  nlohmann::json state = ClosingState(live);
+  nlohmann::json closing = ClosingState(live);
+  std::string state = closing.is_null() ? std::string() : closing.dump();
   d = live.current();
   const int state_turn = d->turns - 1;
   GDA_RETURN_IF_ERROR(store_.Run([&](store::Database& db) {
-    if (!state.is_null()) GDA_RETURN_IF_ERROR(store::SaveDialogState(db, dialog_id, state, state_turn));
+    if (!state.empty()) GDA_RETURN_IF_ERROR(store::SaveDialogStateText(db, dialog_id, state, state_turn));
     if (mark) GDA_RETURN_IF_ERROR(store::SetDialogStatus(db, dialog_id, finished_status));
     return store::SetStage(db, assignment, stage, stage == "survey" ? live.row.task_index : next);
   }));
   d->status = finished_status;
-  if (!state.is_null()) {
-    d->state_text = state.dump();
+  if (!state.empty()) {
+    d->state_text = std::move(state);
     d->state = nullptr;
     d->state_turn = state_turn;
   }

@@ -226,9 +226,13 @@ Status InsertTurn(Database& db, const TurnWrite& t) {
 }
 
 Status SaveDialogState(Database& db, int64_t dialog, const nlohmann::json& state, int state_turn) {
-  auto st = db.Prepare("UPDATE dialogs SET state = ?, state_turn = ? WHERE id = ? AND turns = ?");
+  return SaveDialogStateText(db, dialog, state.dump(), state_turn);
+}
+
+Status SaveDialogStateText(Database& db, int64_t dialog, const std::string& state, int state_turn) {
+  auto st = db.PrepareCached("UPDATE dialogs SET state = ?, state_turn = ? WHERE id = ? AND turns = ?");
   if (!st.ok()) return st.status();
-  return st->Bind(1, state.dump()).Bind(2, static_cast<int64_t>(state_turn)).Bind(3, dialog)
+  return st->Bind(1, state).Bind(2, static_cast<int64_t>(state_turn)).Bind(3, dialog)
       .Bind(4, static_cast<int64_t>(state_turn + 1)).Run();
 }
 

@@ -100,6 +100,8 @@ Status SetDialogStatus(Database& db, int64_t dialog, const std::string& status);
 Status InsertTurn(Database& db, const TurnWrite& turn);
 // Stores `state` as the dialog's snapshot after turn `state_turn` (already stored).
 Status SaveDialogState(Database& db, int64_t dialog, const nlohmann::json& state, int state_turn);
+// The same with the state as JSON text (dumped once by a caller that keeps the text).
+Status SaveDialogStateText(Database& db, int64_t dialog, const std::string& state, int state_turn);
 Status SaveInitAnswer(Database& db, int64_t dialog, const std::string& command, const std::string& rephrasing);
 
 Result<int64_t> InsertSession(Database& db, int64_t assignment, const std::string& remote, const std::string& user_agent);

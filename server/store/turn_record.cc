@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <map>
+#include <vector>
 
 namespace gda::store {
 namespace {
@@ -11,8 +12,15 @@ namespace {
 using Json = nlohmann::json;
 
 void WriteString(const std::string& s, std::string* out) {
-  // Control characters and quotes escaped; invalid UTF-8 replaced, as the service's replies do.
-  out->append(Json(s).dump(-1, ' ', false, Json::error_handler_t::replace));
+  // Printable ASCII without quotes or backslashes (keys, ids, most words) is
+  // its own JSON text; anything else goes through the library, which escapes
+  // control characters and quotes and replaces invalid UTF-8, as the service's replies do.
+  for (char c : s)
+    if (c < 0x20 || c > 0x7e || c == '"' || c == '\\')
+      return out->append(Json(s).dump(-1, ' ', false, Json::error_handler_t::replace)), void();
+  out->push_back('"');
+  out->append(s);
+  out->push_back('"');
 }
 
 // Four significant digits: a mass or a confidence means no more.
@@ -149,30 +157,56 @@ void Write(const Json& j, Shape shape, std::string* out) {
     default: out->append("null"); return;  // binary and discarded values never occur in a record
   }
   double largest = -1;
-  std::string flat;  // the rounded mass shared by most values, folded into "*"
+  std::string flat;              // the rounded mass shared by most values, folded into "*"
+  std::vector<std::string> rounded;  // kDistribution: each member's rounded mass, in member order
   if (shape == Shape::kDistribution) {
-    std::map<std::string, int> shares;
+    rounded.reserve(j.size());
+    for (const auto& item : j.items())
+      if (item.value().is_number()) {
+        largest = std::max(largest, item.value().get<double>());
+        rounded.push_back(Rounded(item.value().get<double>()));
+      }
+    // The mass most values share (the least as text among ties); a mass that
+    // would be left out anyway is not folded either.
+    std::vector<const std::string*> eligible;
+    eligible.reserve(rounded.size());
+    size_t i = 0;
     for (const auto& item : j.items()) {
       if (!item.value().is_number()) continue;
-      largest = std::max(largest, item.value().get<double>());
-      // A mass that would be left out anyway is not folded either.
-      if (!item.key().empty() && item.value().get<double>() >= kMinMass) ++shares[Rounded(item.value().get<double>())];
+      const std::string& mass = rounded[i++];
+      if (!item.key().empty() && item.value().get<double>() >= kMinMass) eligible.push_back(&mass);
     }
+    std::sort(eligible.begin(), eligible.end(), [](const std::string* a, const std::string* b) { return *a < *b; });
     int most = kMinFolded - 1;
-    for (const auto& [mass, count] : shares)
-      if (count > most) most = count, flat = mass;
+    for (size_t run = 0; run < eligible.size();) {
+      size_t end = run;
+      while (end < eligible.size() && *eligible[end] == *eligible[run]) ++end;
+      if (static_cast<int>(end - run) > most) most = static_cast<int>(end - run), flat = *eligible[run];
+      run = end;
+    }
   }
   out->push_back('{');
   bool first = true;
+  size_t number = 0;  // index into `rounded`
   for (const auto& item : j.items()) {
     const std::string& key = item.key();
     const Json& value = item.value();
     if (shape == Shape::kRecord && (key == "input" || key == "output")) continue;  // the turn's own columns
     if (AtDefault(shape, key, value)) continue;
-    if (shape == Shape::kDistribution && value.is_number() && !key.empty()) {
-      const double mass = value.get<double>();
-      if (mass < kMinMass && mass != largest) continue;
-      if (!flat.empty() && Rounded(mass) == flat) continue;
+    if (shape == Shape::kDistribution && value.is_number()) {
+      const std::string& mass_text = rounded[number++];
+      if (!key.empty()) {
+        const double mass = value.get<double>();
+        if (mass < kMinMass && mass != largest) continue;
+        if (!flat.empty() && mass_text == flat) continue;
+      }
+      if (!first) out->push_back(',');
+      first = false;
+      WriteString(key, out);
+      out->push_back(':');
+      if (value.is_number_float()) out->append(mass_text);
+      else Write(value, Shape::kPlain, out);  // an integer keeps its digits
+      continue;
     }
     if (!first) out->push_back(',');
     first = false;
