@@ -2,7 +2,8 @@
 # Replays the 2017-18 studies: imports the ICRA 2019 initialization and three
 # training folds (and the later v2 folds) as phases, then retrains in the
 # paper's order and prints each snapshot's figures on the validation slice
-# (the ICRA workers every retrain held out; none of them was learnt from).
+# (the ICRA workers every retrain held out; none of them was learnt from) and,
+# for the snapshots learnt from ICRA only, on every first command of the v2 study.
 #
 # usage: scripts/replay-study.sh OUT [STUDY_DIR]
 #   OUT        new folder: OUT/store (the database) and the snapshot folders
@@ -57,13 +58,12 @@ retrain --from "$all" --base "$out/initial" --out "$out/trained-all"
 
 echo "== validation slice: first commands of the ICRA workers held out (share 0.2, seed 1)" >&2
 printf '%-20s %9s %8s %8s %8s %8s %8s %11s %9s\n' snapshot commands full walk bring move action "no parse" promotable
-for s in initial after-fold0 after-fold1 trained trained-perception trained-all; do
-  "$gda" eval-parser "${store[@]}" --from icra-fold0,icra-fold1,icra-fold2 --held-out 0.2 --seed 1 \
-    --model "$out/$s" --json 2>/dev/null >"$out/$s.eval.json"
-  python3 - "$out/$s" <<'PY'
+# row SNAPSHOT EVAL_JSON: one line of the table
+row() {
+  python3 - "$1" "$2" <<'PY'
 import json, sys, os
 snap = sys.argv[1]
-e = json.load(open(snap + ".eval.json"))["commands"]
+e = json.load(open(sys.argv[2]))["commands"]
 m = json.load(open(os.path.join(snap, "manifest.json")))
 pct = lambda t, k: 100.0 * t[k]
 a = e["all"]
@@ -72,4 +72,20 @@ print("%-20s %9d %7.1f%% %7.1f%% %7.1f%% %7.1f%% %7.1f%% %10.1f%% %9s" % (
     os.path.basename(snap), a["n"], pct(a, "exact"), pct(e["walk"], "exact"), pct(e["bring"], "exact"),
     pct(e["move"], "exact"), pct(a, "action"), 100 - pct(a, "coverage"), promotable))
 PY
+}
+for s in initial after-fold0 after-fold1 trained trained-perception trained-all; do
+  "$gda" eval-parser "${store[@]}" --from icra-fold0,icra-fold1,icra-fold2 --held-out 0.2 --seed 1 \
+    --model "$out/$s" --json 2>/dev/null >"$out/$s.eval.json"
+  row "$out/$s" "$out/$s.eval.json"
 done
+if [ ${#v2[@]} -gt 0 ]; then
+  # Another study's workers and HITs, which none of the ICRA snapshots learnt
+  # from: the nearest thing here to the studies' test conditions.
+  echo "== every first command of the v2 study (no snapshot below learnt from it)" >&2
+  printf '%-20s %9s %8s %8s %8s %8s %8s %11s %9s\n' snapshot commands full walk bring move action "no parse" promotable
+  v2_phases=$(IFS=,; echo "${v2[*]}")
+  for s in initial after-fold0 after-fold1 trained trained-perception; do
+    "$gda" eval-parser "${store[@]}" --from "$v2_phases" --model "$out/$s" --json 2>/dev/null >"$out/$s.eval-v2.json"
+    row "$out/$s" "$out/$s.eval-v2.json"
+  done
+fi
