@@ -240,9 +240,10 @@ HandlerResult HitService::SayLocked(const ConnPtr& conn, const std::shared_ptr<L
   w->agent_ms = MsBetween(t0, options_.clock());
   w->dialog_status = out->done ? "done" : "open";
   w->chosen = ActionJson(out->action);
-  store_.Submit([w](store::Database& db) { return store::InsertTurn(db, *w); },
+  // This thread holds no lock here: it may commit the turn itself (SubmitHere).
+  store_.SubmitHere([w](store::Database& db) { return store::InsertTurn(db, *w); },
                 [this, live, w, t0](const Status& s) {
-                  // On the writer thread. The assignment's lock only when free: a
+                  // On the store's thread (or this one). The assignment's lock only when free: a
                   // handler holding it may be waiting for this very writer
                   // (Advance), so then the pool finishes the turn.
                   std::unique_lock<std::mutex> relock(live->mu, std::try_to_lock);

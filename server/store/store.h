@@ -24,6 +24,11 @@ class Store {
 
   virtual ~Store() = default;
   virtual void Submit(Job job, Done done) = 0;
+  // Submit for a caller that holds no lock any `done` may take: when the store
+  // is idle, the calling thread may commit the queued jobs and run their
+  // callbacks itself instead of waking the store's thread (two thread
+  // hand-offs less). The default is Submit.
+  virtual void SubmitHere(Job job, Done done) { Submit(std::move(job), std::move(done)); }
   // Submits and waits; for callers off the I/O threads (CLI, worker pool).
   virtual Status Run(Job job) = 0;
 };

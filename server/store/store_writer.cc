@@ -3,7 +3,6 @@
 #include <spdlog/spdlog.h>
 
 #include <future>
-#include <vector>
 
 namespace gda::store {
 
@@ -24,6 +23,33 @@ void StoreWriter::Submit(Job job, Done done) {
     queue_.push_back({std::move(job), std::move(done)});
   }
   cv_.notify_one();
+}
+
+void StoreWriter::SubmitHere(Job job, Done done) {
+  std::vector<Entry> batch;
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    queue_.push_back({std::move(job), std::move(done)});
+    if (writing_ || stopping_) return cv_.notify_one();  // the writer thread (or the running batch's owner) takes it
+    batch = TakeBatch();
+  }
+  // What came meanwhile goes to the writer thread: this caller has its own work.
+  auto release = [this] {
+    bool more;
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      writing_ = false;
+      more = !queue_.empty() || stopping_;
+    }
+    if (more) cv_.notify_one();
+  };
+  try {
+    RunBatch(batch);
+  } catch (...) {  // a callback threw: the store must not stay marked busy
+    release();
+    throw;
+  }
+  release();
 }
 
 Status StoreWriter::Run(Job job) {
@@ -50,69 +76,83 @@ Status StoreWriter::RunJob(const Job& job) {
   }
 }
 
+// At most this many jobs share a transaction, so one slow batch cannot hold
+// every reply back for long.
+constexpr size_t kMaxBatch = 256;
+
+std::vector<StoreWriter::Entry> StoreWriter::TakeBatch() {
+  std::vector<Entry> batch;
+  while (!queue_.empty() && batch.size() < kMaxBatch) {
+    batch.push_back(std::move(queue_.front()));
+    queue_.pop_front();
+  }
+  writing_ = true;
+  return batch;
+}
+
 void StoreWriter::Loop() {
-  // At most this many jobs share a transaction, so one slow batch cannot hold
-  // every reply back for long.
-  constexpr size_t kMaxBatch = 256;
   for (;;) {
     std::vector<Entry> batch;
     {
       std::unique_lock<std::mutex> lock(mu_);
-      cv_.wait(lock, [this] { return stopping_ || !queue_.empty(); });
+      cv_.wait(lock, [this] { return (stopping_ || !queue_.empty()) && !writing_; });
       if (queue_.empty()) return;  // stopping and drained
-      while (!queue_.empty() && batch.size() < kMaxBatch) {
-        batch.push_back(std::move(queue_.front()));
-        queue_.pop_front();
-      }
+      batch = TakeBatch();
     }
-    std::vector<Status> results(batch.size());
-    Status begin = db_->ExecCached("BEGIN IMMEDIATE");
-    Status batch_status = begin;
-    // First the whole batch without savepoints (a savepoint makes SQLite copy
-    // every page a job touches into a sub-journal: a tenth of a turn's cost).
-    // When a job fails, the batch is rolled back and run again below, each job
-    // in its own savepoint, so that the failing one is undone alone.
-    bool all_ok = begin.ok();
-    for (size_t i = 0; i < batch.size() && all_ok; ++i) {
+    RunBatch(batch);
+    std::lock_guard<std::mutex> lock(mu_);
+    writing_ = false;
+  }
+}
+
+void StoreWriter::RunBatch(std::vector<Entry>& batch) {
+  std::vector<Status> results(batch.size());
+  Status begin = db_->ExecCached("BEGIN IMMEDIATE");
+  Status batch_status = begin;
+  // First the whole batch without savepoints (a savepoint makes SQLite copy
+  // every page a job touches into a sub-journal: a tenth of a turn's cost).
+  // When a job fails, the batch is rolled back and run again below, each job
+  // in its own savepoint, so that the failing one is undone alone.
+  bool all_ok = begin.ok();
+  for (size_t i = 0; i < batch.size() && all_ok; ++i) {
+    results[i] = RunJob(batch[i].job);
+    all_ok = results[i].ok();
+  }
+  if (begin.ok() && !all_ok) {
+    if (Status rollback = db_->Exec("ROLLBACK"); !rollback.ok()) batch_status = rollback;
+    else batch_status = begin = db_->ExecCached("BEGIN IMMEDIATE");
+    for (size_t i = 0; i < batch.size() && batch_status.ok(); ++i) {
+      Status sp = db_->ExecCached("SAVEPOINT job");
+      if (!sp.ok()) {
+        results[i] = sp;
+        continue;
+      }
       results[i] = RunJob(batch[i].job);
-      all_ok = results[i].ok();
-    }
-    if (begin.ok() && !all_ok) {
-      if (Status rollback = db_->Exec("ROLLBACK"); !rollback.ok()) batch_status = rollback;
-      else batch_status = begin = db_->ExecCached("BEGIN IMMEDIATE");
-      for (size_t i = 0; i < batch.size() && batch_status.ok(); ++i) {
-        Status sp = db_->ExecCached("SAVEPOINT job");
-        if (!sp.ok()) {
-          results[i] = sp;
-          continue;
-        }
-        results[i] = RunJob(batch[i].job);
-        // When the savepoint cannot be undone or released, the job's rows may be
-        // half there: the whole batch fails and rolls back rather than commit them.
-        if (!results[i].ok()) {
-          if (Status undo = db_->Exec("ROLLBACK TO job"); !undo.ok()) batch_status = undo;
-        }
-        if (Status release = db_->ExecCached("RELEASE job"); !release.ok() && batch_status.ok()) batch_status = release;
+      // When the savepoint cannot be undone or released, the job's rows may be
+      // half there: the whole batch fails and rolls back rather than commit them.
+      if (!results[i].ok()) {
+        if (Status undo = db_->Exec("ROLLBACK TO job"); !undo.ok()) batch_status = undo;
       }
+      if (Status release = db_->ExecCached("RELEASE job"); !release.ok() && batch_status.ok()) batch_status = release;
     }
-    Status commit = batch_status.ok() ? db_->ExecCached("COMMIT") : batch_status;
-    if (!commit.ok() && begin.ok()) {
-      // Every job is told `commit`. A failed ROLLBACK (SQLite may have rolled
-      // back already, e.g. on a full disk) leaves nothing more to undo: logged.
-      if (Status rollback = db_->Exec("ROLLBACK"); !rollback.ok())
-        spdlog::warn("store: rollback after '{}': {}", commit.message(), rollback.message());
+  }
+  Status commit = batch_status.ok() ? db_->ExecCached("COMMIT") : batch_status;
+  if (!commit.ok() && begin.ok()) {
+    // Every job is told `commit`. A failed ROLLBACK (SQLite may have rolled
+    // back already, e.g. on a full disk) leaves nothing more to undo: logged.
+    if (Status rollback = db_->Exec("ROLLBACK"); !rollback.ok())
+      spdlog::warn("store: rollback after '{}': {}", commit.message(), rollback.message());
+  }
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    if (commit.ok()) {
+      ++transactions_;
+      for (const Status& s : results) committed_ += s.ok() ? 1 : 0;
     }
-    {
-      std::lock_guard<std::mutex> lock(mu_);
-      if (commit.ok()) {
-        ++transactions_;
-        for (const Status& s : results) committed_ += s.ok() ? 1 : 0;
-      }
-    }
-    for (size_t i = 0; i < batch.size(); ++i) {
-      if (!batch[i].done) continue;
-      batch[i].done(commit.ok() ? results[i] : commit);
-    }
+  }
+  for (size_t i = 0; i < batch.size(); ++i) {
+    if (!batch[i].done) continue;
+    batch[i].done(commit.ok() ? results[i] : commit);
   }
 }
 

@@ -5,7 +5,9 @@
 // the disk (the Store the service runs on). A failing job takes nothing else
 // down: its batch is rolled back and run again with a savepoint per job, so a
 // job may run twice and must keep its effects to the database and to results
-// it assigns (store.h). Submit/Run are thread-safe.
+// it assigns (store.h). SubmitHere lets the submitting thread be the writer
+// while the writer thread is idle; one batch runs at a time either way.
+// Submit/SubmitHere/Run are thread-safe.
 #ifndef GDA_SERVER_STORE_STORE_WRITER_H_
 #define GDA_SERVER_STORE_STORE_WRITER_H_
 
@@ -15,6 +17,7 @@
 #include <memory>
 #include <mutex>
 #include <thread>
+#include <vector>
 
 #include "agent/util/status.h"
 #include "server/store/database.h"
@@ -29,6 +32,7 @@ class StoreWriter : public Store {
   ~StoreWriter() override;  // drains the queue, then joins
 
   void Submit(Job job, Done done) override;
+  void SubmitHere(Job job, Done done) override;
   Status Run(Job job) override;
   // Jobs committed so far (for tests and metrics).
   uint64_t committed() const;
@@ -40,6 +44,10 @@ class StoreWriter : public Store {
     Done done;
   };
   void Loop();
+  // With mu_ held and nothing writing: takes up to kMaxBatch queued jobs and marks writing_.
+  std::vector<Entry> TakeBatch();
+  // One transaction for `batch` (see above), then each callback; mu_ not held.
+  void RunBatch(std::vector<Entry>& batch);
   Status RunJob(const Job& job);  // an exception becomes an IoError
 
   std::unique_ptr<Database> db_;
@@ -47,6 +55,7 @@ class StoreWriter : public Store {
   std::condition_variable cv_;
   std::deque<Entry> queue_;
   bool stopping_ = false;
+  bool writing_ = false;  // a batch is running (on the writer thread or a submitter's)
   uint64_t committed_ = 0, transactions_ = 0;
   std::thread thread_;
 };
