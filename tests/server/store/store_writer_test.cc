@@ -4,6 +4,8 @@
 
 #include <atomic>
 #include <filesystem>
+#include <future>
+#include <thread>
 
 #include "server/store/hit_tables.h"
 #include "server/store/migrations.h"
@@ -44,6 +46,36 @@ TEST(StoreWriter, CallbacksRunAfterCommitAndFailuresStayAlone) {
   EXPECT_EQ(failed, 10);
   EXPECT_EQ(count, 90);  // the failing jobs' savepoints rolled back alone
   EXPECT_LT(w.transactions(), 102u);  // grouped
+}
+
+TEST(StoreWriter, SubmitHereCommitsOnTheCallersThreadWhenIdleAndQueuesWhenBusy) {
+  StoreWriter w(FreshDb("here"));
+  // Idle: the job commits and its callback runs before SubmitHere returns, on this thread.
+  std::thread::id ran_on;
+  bool committed_first = false;
+  w.SubmitHere([](Database& db) { return db.Exec("INSERT INTO workers(id) VALUES ('here')"); },
+               [&](const Status& s) {
+                 ran_on = std::this_thread::get_id();
+                 committed_first = s.ok() && w.committed() == 1;
+               });
+  EXPECT_EQ(ran_on, std::this_thread::get_id());
+  EXPECT_TRUE(committed_first);
+  // Busy (the writer thread holds a batch): the job waits its turn there and is not lost.
+  std::promise<void> hold, inside;
+  std::atomic<bool> second{false};
+  w.Submit([&](Database&) {
+    inside.set_value();
+    hold.get_future().wait();
+    return Status::Ok();
+  }, nullptr);
+  inside.get_future().wait();
+  w.SubmitHere([](Database& db) { return db.Exec("INSERT INTO workers(id) VALUES ('queued')"); },
+               [&](const Status& s) { second = s.ok(); });
+  EXPECT_FALSE(second);
+  hold.set_value();
+  ASSERT_TRUE(w.Run([](Database&) { return Status::Ok(); }).ok());
+  EXPECT_TRUE(second);
+  EXPECT_EQ(w.committed(), 4u);
 }
 
 TEST(HitTables, TurnStoresStateLabelsAndResumes) {
