@@ -40,6 +40,22 @@ bool ClosedClass(const std::string& w) {
 }
 
 // Better on the held-out commands: ValidationFigures::Score, then coverage.
+// Seed words none of whose seed entries is a command (category M...): nouns,
+// adjectives, determiners, prepositions. They get no command sense from
+// induction (InductionOptions::no_command_senses).
+std::set<std::string> NonCommandWords(const parser::Lexicon& lexicon) {
+  std::set<std::string> seen, command;
+  for (const parser::LexicalEntry& e : lexicon.entries()) {
+    if (e.source != parser::EntrySource::kSeed || e.tokens.size() != 1) continue;
+    seen.insert(e.tokens[0]);
+    if (lexicon.categories().ToString(e.category)[0] == 'M') command.insert(e.tokens[0]);
+  }
+  std::set<std::string> out;
+  for (const std::string& w : seen)
+    if (!command.count(w)) out.insert(w);
+  return out;
+}
+
 bool Better(const ValidationFigures& a, const ValidationFigures& b) {
   if (a.Score() != b.Score()) return a.Score() > b.Score();
   return a.parsed > b.parsed;
@@ -99,6 +115,7 @@ struct RoundRunner {
       GDA_ASSIGN_OR_RETURN(*best, model->Clone());
       *best_round = 0;
     }
+    const std::set<std::string> non_command_words = NonCommandWords(*model->lexicon);
     for (int round = 1; round <= rounds; ++round) {
       if (options->progress) options->progress("search", round - 1, rounds);
       auto similarity = Similarity(*model);
@@ -121,6 +138,7 @@ struct RoundRunner {
       t.induction.plain_function_words = true;
       t.induction.fixed_words = dialog::NameWords(world->office());
       t.induction.no_lone_people_or_rooms = true;
+      t.induction.no_command_senses = non_command_words;
       parser::PerceptronTrainer trainer(&trainer_parser, t);
       auto epoch = trainer.Train(training, &model->weights);
       if (!epoch.ok()) return epoch.status();

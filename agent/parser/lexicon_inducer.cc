@@ -71,7 +71,11 @@ void LexiconInducer::Solve(Search* s, int b, int e, CategoryId c, TermId goal, i
                                  [&](const std::string& w) { return options_.fixed_words.count(w) > 0; });
   const bool lone_atom = options_.no_lone_people_or_rooms && pool.kind(goal) == semantics::TermKind::kConstant &&
                          (pool.types().ToString(pool.type(goal)) == "p" || pool.types().ToString(pool.type(goal)) == "l");
-  if (e - b <= options_.max_entry_tokens && !fixed && !lone_atom &&
+  const bool command_sense =
+      cats.ToString(c)[0] == 'M' && std::any_of(words.begin(), words.end(), [&](const std::string& w) {
+        return options_.no_command_senses.count(w) > 0;
+      });
+  if (e - b <= options_.max_entry_tokens && !fixed && !lone_atom && !command_sense &&
       ContentConstants(pool, goal) <= (plain ? 0 : options_.max_entry_constants)) {
     std::string line = Join(words, " ") + " :- " + cats.ToString(c) + " : " +
                        semantics::WriteTerm(pool, pool.Prettify(goal));

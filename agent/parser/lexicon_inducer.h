@@ -42,6 +42,11 @@ struct InductionOptions {
   // h", "b :- NP : h" from workers' commands): the world's lexicon names every
   // person and room already, and such an entry only records one worker's slip.
   bool no_lone_people_or_rooms = false;
+  // Words that get no new command sense (a category whose result is M): seed
+  // words that head no command ("office", "to", "lab"). Retraining had learnt
+  // "office :- M\NP/NP : bring(y, x)" and "to :- M/NP : x" from a few
+  // commands, and read relocations said with them as deliveries.
+  std::set<std::string> no_command_senses;
   int max_depth = 10;         // nesting of reverse-application steps
   int max_candidates = 16;    // candidates tried per round
   int max_rounds = 4;         // rounds of propose-and-reparse (new senses per utterance)

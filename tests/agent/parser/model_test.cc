@@ -135,6 +135,32 @@ TEST(Induction, AnUnknownWordIsNoLonePersonEither) {
   }
 }
 
+// A noun is no verb: "peggy office the can" for a delivery makes "office" the
+// delivery (retraining had learnt "office :- M\NP/NP : bring(y, x)" so); with
+// the seed's non-command words listed, induction proposes no command sense for them.
+TEST(Induction, ANounGetsNoCommandSense) {
+  auto model = ParserModel::LoadSeed(kDataDir);
+  ASSERT_TRUE(model.ok());
+  CkyParser parser(model->lexicon.get(), &model->weights);
+  InductionOptions options = OnWorkersCommands();
+  const std::vector<std::string> words = {"peggy", "office", "the", "can"};
+  const std::string task = "bring(a_i(lambda x:i.(can(x))), p)";
+  auto loose = LexiconInducer(&parser, options, ParseOptions()).Induce(words, "M", task);
+  ASSERT_TRUE(loose.ok());
+  bool office_verb = false;
+  for (const LexicalEntry& e : *loose)
+    office_verb |= model->lexicon->EntryLine(e).rfind("office :- M", 0) == 0;
+  EXPECT_TRUE(office_verb) << "without the rule a noun becomes the command";
+  options.no_command_senses = {"office", "the"};
+  auto strict = LexiconInducer(&parser, options, ParseOptions()).Induce(words, "M", task);
+  ASSERT_TRUE(strict.ok());
+  for (const LexicalEntry& e : *strict) {
+    const std::string line = model->lexicon->EntryLine(e);
+    EXPECT_NE(line.rfind("office :- M", 0), 0u) << line;
+    EXPECT_NE(line.rfind("the :- M", 0), 0u) << line;
+  }
+}
+
 TEST(Training, SeedPairsAllParseToGoldAndModelReloadsToIdenticalScores) {
   auto model = ParserModel::LoadSeed(kDataDir);
   ASSERT_TRUE(model.ok());
