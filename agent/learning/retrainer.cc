@@ -39,7 +39,6 @@ bool ClosedClass(const std::string& w) {
   return w.size() < 3 || kWords.count(w) > 0;
 }
 
-// Better on the held-out commands: ValidationFigures::Score, then coverage.
 // Seed words none of whose seed entries is a command (category M...): nouns,
 // adjectives, determiners, prepositions. They get no command sense from
 // induction (InductionOptions::no_command_senses).
@@ -56,6 +55,7 @@ std::set<std::string> NonCommandWords(const parser::Lexicon& lexicon) {
   return out;
 }
 
+// Better on the held-out commands: ValidationFigures::Score, then coverage.
 bool Better(const ValidationFigures& a, const ValidationFigures& b) {
   if (a.Score() != b.Score()) return a.Score() > b.Score();
   return a.parsed > b.parsed;
