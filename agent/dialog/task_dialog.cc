@@ -197,11 +197,21 @@ void TaskDialog::ApplyUtterance(const Understanding& u, std::optional<Role> aske
   // back. The denial is dropped from the history and the belief recomputed,
   // so the value has what it had before the "no" plus this utterance (the
   // lifted denial alone would leave it below the confirmation threshold).
+  // Not for the action when the worker repeats words the agent had read so
+  // before the "no" (the same best reading): asked "What should I do?" after
+  // "You want me to go somewhere? no", a worker retypes the command, which
+  // says nothing new, and taking the "no" back asked the same question again
+  // (93 of 749 v2 dialogs with truthful workers). A slip is still undone by
+  // other words or by a pick from the task list, which offers denied actions.
   bool retracted = false;
   for (const auto& [role, value] : denied) {
     if (belief_.denied(role, value)) continue;
     const std::string v = value;
     const Role r = role;
+    if (r == Role::kAction && ReadSoBeforeDenial(r, v, u.readings)) {
+      Deny(r, v);  // replays as it happened: this utterance, then the "no" again
+      continue;
+    }
     events_.erase(std::remove_if(events_.begin(), events_.end(),
                                  [&](const BeliefEvent& ev) {
                                    return ev.kind == BeliefEvent::Kind::kDeny && ev.role == r && ev.value == v;
@@ -213,6 +223,22 @@ void TaskDialog::ApplyUtterance(const Understanding& u, std::optional<Role> aske
   // since the last Reground) so that every reading has its roles, as it has in
   // a dialog restored from its state, whose readings keep only their top groundings.
   if (retracted) Replay();
+}
+
+bool TaskDialog::ReadSoBeforeDenial(Role role, const std::string& value, const std::vector<Reading>& readings) const {
+  // The best reading (a saved state keeps it, whatever else it drops) read the same.
+  if (readings.empty()) return false;
+  auto same = [&](const std::vector<Reading>& a) {
+    return !a.empty() && a[0].form == readings[0].form && a[0].category == readings[0].category;
+  };
+  // The last denial of (role, value), then any utterance before it read the same way.
+  auto deny = std::find_if(events_.rbegin(), events_.rend(), [&](const BeliefEvent& e) {
+    return e.kind == BeliefEvent::Kind::kDeny && e.role == role && e.value == value;
+  });
+  if (deny == events_.rend()) return false;
+  return std::any_of(std::next(deny), events_.rend(), [&](const BeliefEvent& e) {
+    return e.kind == BeliefEvent::Kind::kUtterance && same(e.readings);
+  });
 }
 
 void TaskDialog::Confirm(Role role, const std::string& value) {

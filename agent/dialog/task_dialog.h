@@ -63,6 +63,8 @@ class TaskDialog : public Dialog {
   // Yes or no from buttons or from the parser; `u` receives the text's understanding.
   std::optional<bool> YesNo(const DialogInput& input, Understanding* u);
   void ApplyUtterance(const Understanding& u, std::optional<Role> asked_role, double rho);
+  // Whether an utterance before the last denial of (role, value) had this best reading.
+  bool ReadSoBeforeDenial(Role role, const std::string& value, const std::vector<Reading>& readings) const;
   void Confirm(Role role, const std::string& value);
   void Deny(Role role, const std::string& value);
   // The free-text answer to a task question: new words first, then the belief.

@@ -164,6 +164,20 @@ TEST(TaskDialog, AWronglyDeniedGoalNamedInAWholeCommandComesBack) {
   ExpectAction(t, "action:walk;goal:3422");
 }
 
+// A v2 worker with a relocation typed "go to d" and truthfully said no to the
+// walk, twice; asked "What should I do?", they typed the same words again. The
+// agent read them as before: the "no" stands, and the walk is not asked again
+// (it was, three times, until the task list).
+TEST(TaskDialog, TheSameCommandAgainDoesNotTakeBackANoToTheAction) {
+  TaskDialog d(&SeedAgent(), NoConceptQuestions());
+  std::string t = RunScript(d, {"go to d", "no", "no", "go to d", "go to d", "choice:move"});
+  ExpectGolden("same_command_after_action_no.txt", t);
+  size_t asks = 0;
+  for (size_t at = t.find("go somewhere?"); at != std::string::npos; at = t.find("go somewhere?", at + 1)) ++asks;
+  EXPECT_EQ(asks, 1u) << t;
+  EXPECT_NE(t.find("move something"), std::string::npos) << t;
+}
+
 TEST(TaskDialog, AWronglyDeniedRecipientNamedAgainComesBack) {
   TaskDialog d(&SeedAgent(), NoConceptQuestions());
   std::string t = RunScript(d, {"bring the yellow can to bob", "the yellow can", "the can", "choice:oidx_11", "no",
