@@ -4,6 +4,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <boost/asio/executor_work_guard.hpp>
 #include <boost/asio/ip/tcp.hpp>
 #include <boost/asio/signal_set.hpp>
 #include <boost/asio/steady_timer.hpp>
@@ -39,6 +40,7 @@ struct WebSocketRoute {
 };
 
 struct HttpServerImpl {
+  explicit HttpServerImpl(HttpServerOptions o) : options(std::move(o)) {}
   HttpServerOptions options;
   // Declared before ioc so that they outlive every session it destroys.
   std::unique_ptr<ConnectionLimits> limits;
@@ -49,9 +51,24 @@ struct HttpServerImpl {
   std::vector<Route> prefix_routes;
   std::vector<WebSocketRoute> websockets;
   std::vector<StaticFiles> folders;
-  asio::io_context ioc;
-  tcp::acceptor acceptor{ioc};
-  asio::steady_timer accept_timer{ioc};
+  // One io_context per I/O thread, each connection on one of them (round
+  // robin): a handler that posts to its own connection (a reply, Beast's own
+  // steps) stays on the thread's private queue instead of waking another I/O
+  // thread through the shared one. The first also runs the acceptor.
+  std::vector<std::unique_ptr<asio::io_context>> iocs = [this] {
+    std::vector<std::unique_ptr<asio::io_context>> v;
+    for (int i = 0; i < std::max(1, options.threads); ++i) v.push_back(std::make_unique<asio::io_context>(1));
+    return v;
+  }();
+  // Each keeps running while it has no connection yet (run() returns when out of work).
+  std::vector<asio::executor_work_guard<asio::io_context::executor_type>> keep_running = [this] {
+    std::vector<asio::executor_work_guard<asio::io_context::executor_type>> v;
+    for (auto& ioc : iocs) v.push_back(asio::make_work_guard(*ioc));
+    return v;
+  }();
+  size_t next_ioc = 0;
+  tcp::acceptor acceptor{*iocs[0]};
+  asio::steady_timer accept_timer{*iocs[0]};
   int accept_backoff_ms = 0;
   std::vector<std::thread> threads;
   int bound_port = 0;
@@ -294,6 +311,7 @@ HttpResponse HttpServerImpl::Dispatch(const HttpRequest& req) const {
 }
 
 void HttpServerImpl::DoAccept() {
+  asio::io_context& ioc = *iocs[next_ioc++ % iocs.size()];
   acceptor.async_accept(asio::make_strand(ioc), [this](beast::error_code ec, tcp::socket socket) {
     if (ec == asio::error::operation_aborted) return;
     if (ec) return OnAcceptError(ec);
@@ -351,8 +369,7 @@ void HttpServerImpl::Admit(tcp::socket socket) {
                  limits->max_per_address(), suppressed);
 }
 
-HttpServer::HttpServer(HttpServerOptions options) : impl_(std::make_unique<HttpServerImpl>()) {
-  impl_->options = std::move(options);
+HttpServer::HttpServer(HttpServerOptions options) : impl_(std::make_unique<HttpServerImpl>(std::move(options))) {
   impl_->message_budget = std::make_unique<MessageBudget>(impl_->options.max_pending_message_bytes);
 }
 HttpServer::~HttpServer() {
@@ -392,7 +409,7 @@ Status HttpServer::Start() {
   if (ec) return Status::IoError("cannot listen on " + impl_->options.host + ":" + std::to_string(impl_->options.port) + ": " + ec.message());
   impl_->bound_port = acc.local_endpoint().port();
   impl_->DoAccept();
-  for (int i = 0; i < std::max(1, impl_->options.threads); ++i) impl_->threads.emplace_back([this] { impl_->ioc.run(); });
+  for (auto& ioc : impl_->iocs) impl_->threads.emplace_back([ioc = ioc.get()] { ioc->run(); });
   return Status::Ok();
 }
 
@@ -400,11 +417,11 @@ int HttpServer::port() const { return impl_->bound_port; }
 size_t HttpServer::max_connections() const { return impl_->limits ? impl_->limits->max_total() : 0; }
 
 void HttpServer::Stop() {
-  asio::post(impl_->ioc, [this] {
+  asio::post(*impl_->iocs[0], [this] {
     beast::error_code ec;
     impl_->acceptor.close(ec);
   });
-  impl_->ioc.stop();
+  for (auto& ioc : impl_->iocs) ioc->stop();
 }
 
 void HttpServer::Wait() {

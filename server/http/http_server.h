@@ -1,5 +1,5 @@
-// HttpServer is gda's Boost.Beast listener: asynchronous, one io_context run
-// by a few threads. Exact-path routes are tried first, then static folders.
+// HttpServer is gda's Boost.Beast listener: asynchronous, a few threads, each
+// running its own io_context with its share of the connections. Exact-path routes are tried first, then static folders.
 // Routes and folders are registered before Start(); afterwards the server is
 // used only through Stop()/Wait(), which are thread-safe. Beast stays inside
 // http_server.cc so that the rest of the tree compiles quickly.
