@@ -33,26 +33,42 @@ void StoreWriter::SubmitHere(Job job, Done done) {
     if (writing_ || stopping_) return cv_.notify_one();  // the writer thread (or the running batch's owner) takes it
     batch = TakeBatch();
   }
-  // What came meanwhile goes to the writer thread: this caller has its own work.
-  auto release = [this] {
-    bool more;
-    {
-      std::lock_guard<std::mutex> lock(mu_);
-      writing_ = false;
-      more = !queue_.empty() || stopping_;
-    }
-    if (more) cv_.notify_one();
-  };
   try {
     RunBatch(batch);
   } catch (...) {  // a callback threw: the store must not stay marked busy
-    release();
+    Release();
     throw;
   }
-  release();
+  Release();
+}
+
+void StoreWriter::Release() {
+  bool more;
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    writing_ = false;
+    more = !queue_.empty() || stopping_;
+  }
+  // What came meanwhile goes to the writer thread: this caller has its own work.
+  if (more) cv_.notify_one();
 }
 
 Status StoreWriter::Run(Job job) {
+  {
+    std::unique_lock<std::mutex> lock(mu_);
+    if (!writing_ && !stopping_ && queue_.empty()) {
+      // Idle: the job alone, in its own transaction, on the caller's thread.
+      // No other job's callback runs here (the caller may hold a lock one takes).
+      writing_ = true;
+      lock.unlock();
+      Status result;
+      std::vector<Entry> batch;
+      batch.push_back({std::move(job), [&result](const Status& s) { result = s; }});
+      RunBatch(batch);
+      Release();
+      return result;
+    }
+  }
   std::promise<Status> promise;
   auto future = promise.get_future();
   Submit(std::move(job), [&promise](const Status& s) { promise.set_value(s); });

@@ -6,7 +6,8 @@
 // down: its batch is rolled back and run again with a savepoint per job, so a
 // job may run twice and must keep its effects to the database and to results
 // it assigns (store.h). SubmitHere lets the submitting thread be the writer
-// while the writer thread is idle; one batch runs at a time either way.
+// while the writer thread is idle, and Run runs its job on the caller's thread
+// when nothing is queued; one batch runs at a time either way.
 // Submit/SubmitHere/Run are thread-safe.
 #ifndef GDA_SERVER_STORE_STORE_WRITER_H_
 #define GDA_SERVER_STORE_STORE_WRITER_H_
@@ -48,6 +49,8 @@ class StoreWriter : public Store {
   std::vector<Entry> TakeBatch();
   // One transaction for `batch` (see above), then each callback; mu_ not held.
   void RunBatch(std::vector<Entry>& batch);
+  // Ends a batch run off the writer thread: clears writing_, wakes the writer for what came meanwhile.
+  void Release();
   Status RunJob(const Job& job);  // an exception becomes an IoError
 
   std::unique_ptr<Database> db_;
