@@ -83,11 +83,10 @@ std::string WorldLexiconText(const Office& office) {
       if (!owns) continue;
       // The person for their office: "go to dave", "go to S", "the lounge next to richard rogue".
       out << OfficeForName(name, p.id) << "\n";
-      const bool one_word = name.find(' ') == std::string::npos;
-      if (one_word && name.size() == 1) continue;
+      // "daves office", "dave office", and the picture's letter: "go to D office"
       const std::string form = possessive + p.id + ", y)))))";
       out << name << " :- NP/N : " << form << "\n";
-      out << name << "s :- NP/N : " << form << "\n";
+      if (name.size() > 1) out << name << "s :- NP/N : " << form << "\n";
     }
   }
   return out.str();

@@ -132,6 +132,8 @@ TEST(CommandGrounding, WhereARoomIsAsWorkersSayIt) {
   EXPECT_EQ(TopAction(a.Read("Robot should be in Dr. Heidi Hughes's office.")), walk("3402"));
   EXPECT_EQ(TopAction(a.Read("Go inside Dr. Sybil Smalt's office")), walk("3430"));
   EXPECT_EQ(TopAction(a.Read("goto David \"Dave\" Daniel's office")), walk("3420"));
+  EXPECT_EQ(TopAction(a.Read("Go to D office.")), walk("3420"));
+  EXPECT_EQ(TopAction(a.Read("You should be at Richard Rogue's office")), walk("3512"));
 }
 
 // A bare "move" says go or move something: both actions stay open, at one

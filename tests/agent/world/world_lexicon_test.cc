@@ -34,8 +34,10 @@ TEST(WorldLexicon, NamesAndPossessivesOfOwners) {
   EXPECT_NE(text.find("daves :- NP/N : lambda P:<l,t>.(a_l(lambda y:l.(and(P(y), possesses(d, y)))))\n"),
             std::string::npos);
   EXPECT_NE(text.find("dave daniel :- NP/N : "), std::string::npos);
-  // A picture's letter is a name, not a possessive: "b office" is no phrase.
-  EXPECT_EQ(text.find("\nb :- NP/N"), std::string::npos);
+  // A picture's letter before "office" is its owner's (v2 workers: "Go to D office.",
+  // "You need to go to W office"), but "bs" is no word.
+  EXPECT_NE(text.find("\nb :- NP/N : lambda P:<l,t>.(a_l(lambda y:l.(and(P(y), possesses(b, y)))))\n"),
+            std::string::npos);
   EXPECT_EQ(text.find("\nbs :- "), std::string::npos);
 }
 
