@@ -41,7 +41,8 @@ WorkReport CheckWork(const WorkRule& rule, const std::vector<store::DialogRow>& 
     w.task_type = d.task_type;
     w.status = d.status;
     w.action = nullptr;
-    const std::vector<store::TurnRow>& ts = i < turns.size() ? turns[i] : std::vector<store::TurnRow>{};
+    static const std::vector<store::TurnRow> kNone;
+    const std::vector<store::TurnRow>& ts = i < turns.size() ? turns[i] : kNone;  // a reference, not a copy
     for (size_t t = 1; t < ts.size(); ++t) {
       ++w.worker_turns;
       if (IsOnTask(ts[t].input, ts[t - 1].output, ts[t].record)) ++w.on_task_turns;
@@ -61,7 +62,7 @@ Result<std::vector<std::vector<store::TurnRow>>> LoadAllTurns(store::Database& d
                                                              const std::vector<store::DialogRow>& dialogs) {
   std::vector<std::vector<store::TurnRow>> out;
   for (const store::DialogRow& d : dialogs) {
-    auto t = store::LoadTurns(db, d.id);
+    auto t = store::LoadTurnsWithStoredRecords(db, d.id);  // IsOnTask reads what the stored form keeps
     if (!t.ok()) return t.status();
     out.push_back(std::move(*t));
   }

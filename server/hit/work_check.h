@@ -38,11 +38,13 @@ struct WorkReport {
   nlohmann::json ToJson(const WorkRule& rule) const;
 };
 
-// `turns[i]` are the stored turns of `dialogs[i]`, in order, records included.
+// `turns[i]` are the stored turns of `dialogs[i]`, in order, records included
+// (whole or as stored: IsOnTask reads only what the stored form keeps).
 WorkReport CheckWork(const WorkRule& rule, const std::vector<store::DialogRow>& dialogs,
                      const std::vector<std::vector<store::TurnRow>>& turns);
 
-// The stored turns (records included) of each of `dialogs`, in order.
+// The stored turns of each of `dialogs`, in order, records as stored
+// (store::LoadTurnsWithStoredRecords).
 Result<std::vector<std::vector<store::TurnRow>>> LoadAllTurns(store::Database& db,
                                                              const std::vector<store::DialogRow>& dialogs);
 

@@ -141,8 +141,10 @@ Result<std::vector<DialogRow>> LoadDialogs(Database& db, int64_t assignment) {
   return out;
 }
 
-Result<std::vector<TurnRow>> LoadTurns(Database& db, int64_t dialog) {
-  auto st = db.Prepare(
+namespace {
+
+Result<std::vector<TurnRow>> ReadTurns(Database& db, int64_t dialog, bool whole_records) {
+  auto st = db.PrepareCached(
       "SELECT turn, COALESCE(input, ''), output, received_at, replied_at, record FROM turns WHERE dialog = ? "
       "ORDER BY turn");
   if (!st.ok()) return st.status();
@@ -156,11 +158,20 @@ Result<std::vector<TurnRow>> LoadTurns(Database& db, int64_t dialog) {
     t.output = ReadStoredOutput(output);
     t.received_at = st->ColumnText(3);
     t.replied_at = st->ColumnText(4);
-    t.record = ReadStoredRecord(st->ColumnText(5), input, output);
+    t.record = whole_records ? ReadStoredRecord(st->ColumnText(5), input, output)
+                             : nlohmann::json::parse(st->ColumnText(5), nullptr, /*allow_exceptions=*/false);
     out.push_back(std::move(t));
   }
   if (!st->status().ok()) return st->status();
   return out;
+}
+
+}  // namespace
+
+Result<std::vector<TurnRow>> LoadTurns(Database& db, int64_t dialog) { return ReadTurns(db, dialog, true); }
+
+Result<std::vector<TurnRow>> LoadTurnsWithStoredRecords(Database& db, int64_t dialog) {
+  return ReadTurns(db, dialog, false);
 }
 
 Status SetDialogStatus(Database& db, int64_t dialog, const std::string& status) {

@@ -96,6 +96,10 @@ Status SetStage(Database& db, int64_t assignment, const std::string& stage, int 
 
 Result<std::vector<DialogRow>> LoadDialogs(Database& db, int64_t assignment);
 Result<std::vector<TurnRow>> LoadTurns(Database& db, int64_t dialog);
+// The same with each record as stored (turn_record.h: shortened, without input
+// and output), for readers of what the stored form keeps (the work check):
+// no second parse of the input and output, no defaults put back.
+Result<std::vector<TurnRow>> LoadTurnsWithStoredRecords(Database& db, int64_t dialog);
 Status SetDialogStatus(Database& db, int64_t dialog, const std::string& status);
 Status InsertTurn(Database& db, const TurnWrite& turn);
 // Stores `state` as the dialog's snapshot after turn `state_turn` (already stored).
