@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -58,7 +59,7 @@ TEST(Induction, ProposesAnEntryForAnUnknownName) {
 }
 
 // Induction on workers' commands as retraining runs it (agent/learning/retrainer.cc), less
-// the world's names and lone atoms, which a test adds where it checks them.
+// the world's names, lone atoms and command senses, which a test adds where it checks them.
 InductionOptions OnWorkersCommands() {
   InductionOptions options;
   options.max_entry_constants = 1;
@@ -86,27 +87,37 @@ TEST(Induction, FunctionWordsGetNoContentOfTheirOwn) {
   EXPECT_TRUE(IsFunctionWord("the") && IsFunctionWord("to") && !IsFunctionWord("can") && !IsFunctionWord("mal"));
 }
 
+// The entries induction proposes for `words` meaning `form` (a command), as lines.
+std::vector<std::string> Induced(const InductionOptions& options, const std::vector<std::string>& words,
+                                 const std::string& form) {
+  auto model = ParserModel::LoadSeed(kDataDir);
+  EXPECT_TRUE(model.ok());
+  if (!model.ok()) return {};
+  CkyParser parser(model->lexicon.get(), &model->weights);
+  auto entries = LexiconInducer(&parser, options, ParseOptions()).Induce(words, "M", form);
+  EXPECT_TRUE(entries.ok());
+  std::vector<std::string> lines;
+  if (entries.ok())
+    for (const LexicalEntry& e : *entries) lines.push_back(model->lexicon->EntryLine(e));
+  return lines;
+}
+
+bool AnyStartsWith(const std::vector<std::string>& lines, const std::string& prefix) {
+  return std::any_of(lines.begin(), lines.end(), [&](const std::string& l) { return l.rfind(prefix, 0) == 0; });
+}
+
 TEST(Induction, NamesAndLonePeopleAreTheWorldsNotAWorkersSlip) {
   // A worker who typed "mallory" for a delivery to Walter (the retrained lexicon
   // had gained "mallory :- NP : w", "can :- NP : p", "deliver :- NP : h").
-  auto model = ParserModel::LoadSeed(kDataDir);
-  ASSERT_TRUE(model.ok());
-  CkyParser parser(model->lexicon.get(), &model->weights);
   InductionOptions options = OnWorkersCommands();
   const std::vector<std::string> words = {"give", "the", "can", "to", "mallory"};
   const std::string slip = "bring(a_i(lambda x:i.(can(x))), w)";
-  LexiconInducer loose(&parser, options, ParseOptions());
-  auto before = loose.Induce(words, "M", slip);
-  ASSERT_TRUE(before.ok());
-  ASSERT_FALSE(before->empty()) << "without the constraints the slip is learnt";
-  EXPECT_EQ(model->lexicon->EntryLine((*before)[0]), "mallory :- NP : w");
+  std::vector<std::string> before = Induced(options, words, slip);
+  ASSERT_FALSE(before.empty()) << "without the constraints the slip is learnt";
+  EXPECT_EQ(before[0], "mallory :- NP : w");
   options.fixed_words = {"mallory"};
   options.no_lone_people_or_rooms = true;
-  LexiconInducer strict(&parser, options, ParseOptions());
-  auto after = strict.Induce(words, "M", slip);
-  ASSERT_TRUE(after.ok());
-  for (const LexicalEntry& e : *after) {
-    const std::string line = model->lexicon->EntryLine(e);
+  for (const std::string& line : Induced(options, words, slip)) {
     EXPECT_EQ(line.find("mallory"), std::string::npos) << line;
     EXPECT_EQ(line.find(":- NP : w"), std::string::npos) << line;
   }
@@ -116,49 +127,28 @@ TEST(Induction, NamesAndLonePeopleAreTheWorldsNotAWorkersSlip) {
 // unknown-token guesses ("hallway :- NP : r", "know :- NP : r" were learnt from
 // workers' commands) obey the same rule as the rest of induction.
 TEST(Induction, AnUnknownWordIsNoLonePersonEither) {
-  auto model = ParserModel::LoadSeed(kDataDir);
-  ASSERT_TRUE(model.ok());
-  CkyParser parser(model->lexicon.get(), &model->weights);
   InductionOptions options = OnWorkersCommands();
   const std::vector<std::string> words = {"give", "the", "can", "to", "hallway"};
   const std::string task = "bring(a_i(lambda x:i.(can(x))), r)";
-  auto loose = LexiconInducer(&parser, options, ParseOptions()).Induce(words, "M", task);
-  ASSERT_TRUE(loose.ok());
-  ASSERT_FALSE(loose->empty()) << "without the rule the guess is learnt";
-  EXPECT_EQ(model->lexicon->EntryLine((*loose)[0]), "hallway :- NP : r");
+  std::vector<std::string> loose = Induced(options, words, task);
+  ASSERT_FALSE(loose.empty()) << "without the rule the guess is learnt";
+  EXPECT_EQ(loose[0], "hallway :- NP : r");
   options.no_lone_people_or_rooms = true;
-  auto strict = LexiconInducer(&parser, options, ParseOptions()).Induce(words, "M", task);
-  ASSERT_TRUE(strict.ok());
-  for (const LexicalEntry& e : *strict) {
-    const std::string line = model->lexicon->EntryLine(e);
-    EXPECT_EQ(line.find(":- NP : r"), std::string::npos) << line;
-  }
+  for (const std::string& line : Induced(options, words, task)) EXPECT_EQ(line.find(":- NP : r"), std::string::npos) << line;
 }
 
 // A noun is no verb: "peggy office the can" for a delivery makes "office" the
 // delivery (retraining had learnt "office :- M\NP/NP : bring(y, x)" so); with
 // the seed's non-command words listed, induction proposes no command sense for them.
 TEST(Induction, ANounGetsNoCommandSense) {
-  auto model = ParserModel::LoadSeed(kDataDir);
-  ASSERT_TRUE(model.ok());
-  CkyParser parser(model->lexicon.get(), &model->weights);
   InductionOptions options = OnWorkersCommands();
   const std::vector<std::string> words = {"peggy", "office", "the", "can"};
   const std::string task = "bring(a_i(lambda x:i.(can(x))), p)";
-  auto loose = LexiconInducer(&parser, options, ParseOptions()).Induce(words, "M", task);
-  ASSERT_TRUE(loose.ok());
-  bool office_verb = false;
-  for (const LexicalEntry& e : *loose)
-    office_verb |= model->lexicon->EntryLine(e).rfind("office :- M", 0) == 0;
-  EXPECT_TRUE(office_verb) << "without the rule a noun becomes the command";
+  EXPECT_TRUE(AnyStartsWith(Induced(options, words, task), "office :- M")) << "without the rule a noun becomes the command";
   options.no_command_senses = {"office", "the"};
-  auto strict = LexiconInducer(&parser, options, ParseOptions()).Induce(words, "M", task);
-  ASSERT_TRUE(strict.ok());
-  for (const LexicalEntry& e : *strict) {
-    const std::string line = model->lexicon->EntryLine(e);
-    EXPECT_NE(line.rfind("office :- M", 0), 0u) << line;
-    EXPECT_NE(line.rfind("the :- M", 0), 0u) << line;
-  }
+  std::vector<std::string> strict = Induced(options, words, task);
+  EXPECT_FALSE(AnyStartsWith(strict, "office :- M"));
+  EXPECT_FALSE(AnyStartsWith(strict, "the :- M"));
 }
 
 TEST(Training, SeedPairsAllParseToGoldAndModelReloadsToIdenticalScores) {
