@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <chrono>
 #include <map>
 #include <set>
@@ -9,6 +10,7 @@
 #include "agent/dialog/new_words.h"
 #include "agent/learning/descriptions.h"
 #include "agent/grounding/knowledge_base.h"
+#include "agent/parser/features.h"
 #include "agent/parser/training_pairs.h"
 #include "agent/perception/label_set.h"
 #include "agent/util/crypto.h"
@@ -52,6 +54,25 @@ std::set<std::string> NonCommandWords(const parser::Lexicon& lexicon) {
   std::set<std::string> out;
   for (const std::string& w : seen)
     if (!command.count(w)) out.insert(w);
+  return out;
+}
+
+// `base` plus the entries `round` induced for words `base` lacks, with their
+// weights: what a round learnt of new words ("navigate", "proceed", "iffice"),
+// without what it changed in the words the base already read.
+Result<parser::ParserModel> WithNewWords(const parser::ParserModel& base, const parser::ParserModel& round) {
+  GDA_ASSIGN_OR_RETURN(parser::ParserModel out, base.Clone());
+  for (const parser::LexicalEntry& e : round.lexicon->entries()) {
+    if (e.source != parser::EntrySource::kInduced ||
+        std::any_of(e.tokens.begin(), e.tokens.end(), [&](const std::string& t) { return base.lexicon->HasWord(t); }))
+      continue;
+    auto entry = out.lexicon->ParseLine(round.lexicon->EntryLine(e));
+    if (!entry.ok()) return entry.status();
+    entry->source = parser::EntrySource::kInduced;
+    const uint64_t key = parser::feature::LexicalKey(entry->key);
+    out.lexicon->Add(std::move(*entry));
+    out.weights.Set(key, round.weights.Get(parser::feature::LexicalKey(e.key)));
+  }
   return out;
 }
 
@@ -107,14 +128,18 @@ struct RoundRunner {
   // `first_round`, when given, is round 1's search already done (by shards).
   Status Run(int rounds, const std::vector<GroundedPair>& pairs, const std::vector<FinishedDialog>* validation,
              parser::ParserModel* model, std::vector<RoundFigures>* figures, parser::ParserModel* best,
-             int* best_round, int* last_found, const std::vector<PartialSearch>* first_round = nullptr) const {
+             int* best_round, int* last_found, const std::vector<PartialSearch>* first_round = nullptr,
+             bool* new_words_only = nullptr) const {
     ValidationFigures best_figures;
+    parser::ParserModel base;  // round 0, for each round's new words alone
     if (validation) {
       best_figures = Score(*model, *validation);
       figures->push_back({0, 0, 0, best_figures});
       GDA_ASSIGN_OR_RETURN(*best, model->Clone());
+      GDA_ASSIGN_OR_RETURN(base, model->Clone());
       *best_round = 0;
     }
+    if (new_words_only) *new_words_only = false;
     const std::set<std::string> non_command_words = NonCommandWords(*model->lexicon);
     for (int round = 1; round <= rounds; ++round) {
       if (options->progress) options->progress("search", round - 1, rounds);
@@ -153,6 +178,18 @@ struct RoundRunner {
           best_figures = rf.validation;
           GDA_ASSIGN_OR_RETURN(*best, model->Clone());
           *best_round = round;
+          if (new_words_only) *new_words_only = false;
+        }
+        if (new_words_only && rf.validation.commands > 0) {
+          // The round's new words on the base parser: a candidate of its own.
+          GDA_ASSIGN_OR_RETURN(parser::ParserModel words, WithNewWords(base, *model));
+          rf.new_words_validation = Score(words, *validation);
+          if (Better(rf.new_words_validation, best_figures)) {
+            best_figures = rf.new_words_validation;
+            *best = std::move(words);
+            *best_round = round;
+            *new_words_only = true;
+          }
         }
       }
       figures->push_back(rf);
@@ -302,7 +339,8 @@ nlohmann::json RetrainReport::ToJson() const {
     rounds_j.push_back({{"round", r.round},
                         {"pairs_found", r.pairs_found},
                         {"induced_entries", r.induced_entries},
-                        {"validation", r.validation.ToJson()}});
+                        {"validation", r.validation.ToJson()},
+                        {"new_words_validation", r.new_words_validation.ToJson()}});
   nlohmann::json syn = nlohmann::json::array();
   for (const auto& [w, n] : synonyms) syn.push_back({w, n});
   return {{"dialogs", dialogs},
@@ -321,6 +359,7 @@ nlohmann::json RetrainReport::ToJson() const {
           {"lexical_entries", {{"before", lexical_entries_before}, {"after", lexical_entries_after}}},
           {"rounds", rounds_j},
           {"chosen_round", chosen_round},
+          {"chosen_new_words_only", chosen_new_words_only},
           {"validation", validation.ToJson()},
           {"parent_validation", parent.ToJson()},
           {"promotable", promotable},
@@ -423,7 +462,7 @@ Result<std::unique_ptr<dialog::AgentModel>> Retrain(const dialog::AgentModel& ba
   if (options.parser) {
     runner.concepts = &held_out_concepts;
     GDA_RETURN_IF_ERROR(runner.Run(options.epochs, train_pairs, &validation.dialogs, &held_out, &r.rounds, &best,
-                                   &best_round, &last_found, options.first_round));
+                                   &best_round, &last_found, options.first_round, &r.chosen_new_words_only));
     r.chosen_round = best_round;
     r.pairs_found = best_round > 0 ? r.rounds[best_round].pairs_found : 0;
   } else {
@@ -453,8 +492,12 @@ Result<std::unique_ptr<dialog::AgentModel>> Retrain(const dialog::AgentModel& ba
       std::vector<RoundFigures> refit_rounds;
       parser::ParserModel unused;
       int unused_round = 0;
+      GDA_ASSIGN_OR_RETURN(parser::ParserModel refit_base, final_model.Clone());
       GDA_RETURN_IF_ERROR(runner.Run(best_round, InducePairs(conversations.dialogs, nullptr), nullptr, &final_model,
                                      &refit_rounds, &unused, &unused_round, &last_found));
+      if (r.chosen_new_words_only) {
+        GDA_ASSIGN_OR_RETURN(final_model, WithNewWords(refit_base, final_model));
+      }
     }
     auto refit = dialog::AgentModel::FromParts(world, std::move(final_model), std::move(final_concepts),
                                                base.config(), runner.vectors != nullptr);

@@ -73,6 +73,7 @@ struct RoundFigures {
   int pairs_found = 0;
   int induced_entries = 0;  // lexicon entries added by that round's epoch
   ValidationFigures validation;
+  ValidationFigures new_words_validation;  // the base parser plus only this round's entries for new words
 };
 
 struct RetrainReport {
@@ -85,6 +86,7 @@ struct RetrainReport {
   int lexical_entries_before = 0, lexical_entries_after = 0;
   std::vector<RoundFigures> rounds;
   int chosen_round = 0;  // 0: the base parser was best (or perception only)
+  bool chosen_new_words_only = false;  // the chosen round's entries for new words on the base parser
   ValidationFigures parent, validation;  // on the held-out workers
   bool promotable = false;
   double seconds = 0;

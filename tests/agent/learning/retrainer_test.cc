@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "agent/dialog/command_eval.h"
 #include "agent/dialog/understanding.h"
 #include "tests/agent/learning/learning_fixtures.h"
@@ -70,6 +72,31 @@ TEST(Retrain, LearnsToParseRealCommandsTheInitialAgentMissed) {
       << "; the Initial agent got " << initial_right << ", the trained one " << trained_right;
   // The base agent is untouched.
   EXPECT_EQ(InitialAgent().lexicon().entries().size(), static_cast<size_t>(report.lexical_entries_before));
+}
+
+// Each round's entries for words the base lacks are also scored alone on the
+// base parser; whichever candidate is chosen, the held-out workers chose it.
+TEST(Retrain, EachRoundsNewWordsAreACandidateOfTheirOwn) {
+  Conversations c = SampleConversations();
+  AddRealVotes(&c);
+  RetrainOptions o = QuickOptions();
+  o.validation_share = 0.4;
+  RetrainReport report;
+  auto trained = Retrain(InitialAgent(), TestWorld(), c, o, &report);
+  ASSERT_TRUE(trained.ok()) << trained.status().message();
+  ASSERT_GT(report.rounds.size(), 1u);
+  ASSERT_GT(report.rounds[0].validation.commands, 0);
+  double best = report.rounds[0].validation.Score();
+  for (size_t i = 1; i < report.rounds.size(); ++i) {
+    EXPECT_GT(report.rounds[i].new_words_validation.commands, 0) << "round " << i;
+    best = std::max({best, report.rounds[i].validation.Score(), report.rounds[i].new_words_validation.Score()});
+  }
+  const RoundFigures& chosen = report.rounds.at(report.chosen_round);
+  EXPECT_DOUBLE_EQ(report.chosen_new_words_only ? chosen.new_words_validation.Score() : chosen.validation.Score(),
+                   best);
+  nlohmann::json j = report.ToJson();
+  EXPECT_TRUE(j.contains("chosen_new_words_only"));
+  EXPECT_TRUE(j["rounds"][1].contains("new_words_validation"));
 }
 
 TEST(Retrain, VotesBecomeConceptsAndCarelessSynonymsAreRefused) {
