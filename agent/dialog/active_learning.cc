@@ -7,9 +7,11 @@ namespace gda::dialog {
 
 double Uncertainty(const perception::ConceptStore& concepts, const std::string& word, const std::vector<int>& items) {
   if (items.empty()) return 0;
+  // The model looked up once, not per item (concepts.Confidence's two map walks each).
+  const perception::ConceptModel* model = concepts.Find(word);
   double sum = 0;
   for (int o : items) {
-    double c = concepts.Confidence(word, o);
+    double c = model ? model->Confidence(o) : 0.5;
     sum += std::max(c, 1 - c);
   }
   return 1 - sum / static_cast<double>(items.size());
