@@ -111,7 +111,7 @@ nlohmann::json BeliefState::ToJson() const {
     auto den = denied_.find(role);
     r["denied"] = den == denied_.end() ? std::vector<std::string>{} : std::vector<std::string>(den->second.begin(), den->second.end());
     r["named"] = named(role);
-    j[RoleName(role)] = r;
+    j[RoleName(role)] = std::move(r);
   }
   return j;
 }

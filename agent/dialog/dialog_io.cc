@@ -36,14 +36,14 @@ nlohmann::json ToJson(const DialogOutput& out) {
   nlohmann::json spans = nlohmann::json::array();
   for (const RoleSpan& s : out.spans)
     spans.push_back({{"role", s.role}, {"begin", s.begin}, {"end", s.end}, {"referent", s.referent}});
-  nlohmann::json j = {{"text", out.text},       {"spans", spans},       {"expects", ToString(out.expects)},
+  nlohmann::json j = {{"text", out.text},       {"spans", std::move(spans)},       {"expects", ToString(out.expects)},
                       {"options", out.options}, {"objects", out.objects}, {"done", out.done}};
   j["question"] = {{"kind", out.question.kind}, {"role", out.question.role}, {"value", out.question.value},
                    {"task", out.question.task}, {"word", out.question.word}};
   if (out.action) {
     nlohmann::json action = {{"action", out.action->action}};
     for (const auto& [role, value] : out.action->roles) action[role] = value;
-    j["action"] = action;
+    j["action"] = std::move(action);
   } else {
     j["action"] = nullptr;
   }

@@ -192,7 +192,7 @@ std::string Question::Key() const {
 nlohmann::json Question::ToJson() const {
   nlohmann::json k = nlohmann::json::object();
   for (const auto& [r, v] : known) k[RoleName(r)] = v;
-  return {{"kind", ToString(kind)}, {"role", RoleName(role)}, {"value", value},     {"known", k},
+  return {{"kind", ToString(kind)}, {"role", RoleName(role)}, {"value", value},     {"known", std::move(k)},
           {"options", options},    {"word", word},          {"neighbour", neighbour}, {"oidx", oidx},
           {"objects", objects},    {"variant", variant}};
 }

@@ -145,8 +145,8 @@ Result<DialogOutput> TaskDialog::Respond(const DialogInput& input) {
   for (size_t i = synonymy_before; i < synonymy_.size(); ++i)
     synonymy.push_back({{"new_word", std::get<0>(synonymy_[i])}, {"neighbor", std::get<1>(synonymy_[i])},
                         {"answer", std::get<2>(synonymy_[i])}});
-  record_["labels"] = labels;
-  record_["synonymy"] = synonymy;
+  record_["labels"] = std::move(labels);
+  record_["synonymy"] = std::move(synonymy);
   record_["belief"] = belief_.ToJson();
   record_["output"] = ToJson(out);
   return out;

@@ -70,14 +70,14 @@ nlohmann::json Understanding::ToJson() const {
   for (const Reading& r : readings) {
     nlohmann::json g = nlohmann::json::array();
     for (const auto& [d, c] : r.groundings) g.push_back({{"denotation", d}, {"confidence", c}});
-    readings_j.push_back({{"category", r.category}, {"form", r.form}, {"score", r.score}, {"weight", r.weight}, {"groundings", g}});
+    readings_j.push_back({{"category", r.category}, {"form", r.form}, {"score", r.score}, {"weight", r.weight}, {"groundings", std::move(g)}});
   }
   nlohmann::json bx_j = nlohmann::json::object();
   for (const auto& [role, dist] : bx) bx_j[RoleName(role)] = dist;
   return {{"tokens", tokens},
           {"unknown_words", unknown_words},
-          {"readings", readings_j},
-          {"bx", bx_j},
+          {"readings", std::move(readings_j)},  // moved: an initializer list copies lvalues
+          {"bx", std::move(bx_j)},
           {"yes_no", yes_no ? nlohmann::json(*yes_no) : nlohmann::json(nullptr)},
           {"perceptual_predicates", perceptual_predicates}};
 }
