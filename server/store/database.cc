@@ -143,6 +143,22 @@ Status Database::ExecCached(const std::string& sql) {
 }
 
 int64_t Database::LastInsertId() const { return sqlite3_last_insert_rowid(db_); }
+void Database::TakeOverCheckpoints() {
+  sqlite3_wal_hook(
+      db_,
+      [](void* frames, sqlite3*, const char*, int n) {
+        *static_cast<int*>(frames) = n;
+        return SQLITE_OK;
+      },
+      &wal_frames_);
+}
+
+Status Database::CheckpointPassive() {
+  if (sqlite3_wal_checkpoint_v2(db_, nullptr, SQLITE_CHECKPOINT_PASSIVE, nullptr, nullptr) != SQLITE_OK)
+    return Status::IoError(path_ + ": checkpoint: " + sqlite3_errmsg(db_));
+  return Status::Ok();
+}
+
 int64_t Database::Changes() const { return sqlite3_changes64(db_); }
 
 std::string NewestBackupBeside(const std::string& path) {

@@ -75,6 +75,13 @@ class Database {
   // Rows changed by the last INSERT, UPDATE or DELETE.
   int64_t Changes() const;
   const std::string& path() const { return path_; }
+  // Turns SQLite's automatic checkpoint off on this connection: its owner
+  // checkpoints (CheckpointPassive) when wal_frames() says the WAL has grown.
+  void TakeOverCheckpoints();
+  // Frames in the WAL after this connection's last commit (with TakeOverCheckpoints).
+  int wal_frames() const { return wal_frames_; }
+  // PRAGMA wal_checkpoint(PASSIVE): copies what no reader still needs into the database.
+  Status CheckpointPassive();
 
  private:
   Database(sqlite3* db, std::string path) : db_(db), path_(std::move(path)) {}
@@ -84,6 +91,7 @@ class Database {
   };
   sqlite3* db_;
   std::string path_;
+  int wal_frames_ = 0;
   std::unordered_map<std::string, Cached> cache_;  // by SQL text; node addresses are stable
 };
 

@@ -6,7 +6,15 @@
 
 namespace gda::store {
 
-StoreWriter::StoreWriter(std::unique_ptr<Database> db) : db_(std::move(db)) { thread_ = std::thread([this] { Loop(); }); }
+namespace {
+// SQLite's own automatic checkpoint interval (PRAGMA wal_autocheckpoint), in frames.
+constexpr int kCheckpointFrames = 1000;
+}  // namespace
+
+StoreWriter::StoreWriter(std::unique_ptr<Database> db) : db_(std::move(db)) {
+  db_->TakeOverCheckpoints();
+  thread_ = std::thread([this] { Loop(); });
+}
 
 StoreWriter::~StoreWriter() {
   {
@@ -47,7 +55,8 @@ void StoreWriter::Release() {
   {
     std::lock_guard<std::mutex> lock(mu_);
     writing_ = false;
-    more = !queue_.empty() || stopping_;
+    if (db_->wal_frames() >= kCheckpointFrames) checkpoint_due_ = true;
+    more = !queue_.empty() || stopping_ || checkpoint_due_;
   }
   // What came meanwhile goes to the writer thread: this caller has its own work.
   if (more) cv_.notify_one();
@@ -111,13 +120,23 @@ void StoreWriter::Loop() {
     std::vector<Entry> batch;
     {
       std::unique_lock<std::mutex> lock(mu_);
-      cv_.wait(lock, [this] { return (stopping_ || !queue_.empty()) && !writing_; });
+      cv_.wait(lock, [this] { return (stopping_ || checkpoint_due_ || !queue_.empty()) && !writing_; });
+      if (checkpoint_due_) {
+        checkpoint_due_ = false;
+        writing_ = true;
+        lock.unlock();
+        if (Status s = db_->CheckpointPassive(); !s.ok()) spdlog::warn("store: {}", s.message());
+        lock.lock();
+        writing_ = false;
+        continue;
+      }
       if (queue_.empty()) return;  // stopping and drained
       batch = TakeBatch();
     }
     RunBatch(batch);
     std::lock_guard<std::mutex> lock(mu_);
     writing_ = false;
+    checkpoint_due_ = db_->wal_frames() >= kCheckpointFrames;
   }
 }
 

@@ -7,7 +7,9 @@
 // job may run twice and must keep its effects to the database and to results
 // it assigns (store.h). SubmitHere lets the submitting thread be the writer
 // while the writer thread is idle, and Run runs its job on the caller's thread
-// when nothing is queued; one batch runs at a time either way.
+// when nothing is queued; one batch runs at a time either way. Checkpoints
+// (the WAL copied into the database, with an fsync) run on the writer thread
+// only, so that a submitter's thread never waits for the disk's flush.
 // Submit/SubmitHere/Run are thread-safe.
 #ifndef GDA_SERVER_STORE_STORE_WRITER_H_
 #define GDA_SERVER_STORE_STORE_WRITER_H_
@@ -59,6 +61,7 @@ class StoreWriter : public Store {
   std::deque<Entry> queue_;
   bool stopping_ = false;
   bool writing_ = false;  // a batch is running (on the writer thread or a submitter's)
+  bool checkpoint_due_ = false;  // the WAL has grown past kCheckpointFrames
   uint64_t committed_ = 0, transactions_ = 0;
   std::thread thread_;
 };
