@@ -11,6 +11,7 @@
 #include "agent/learning/descriptions.h"
 #include "agent/grounding/knowledge_base.h"
 #include "agent/parser/features.h"
+#include "agent/parser/lexicon_inducer.h"
 #include "agent/parser/training_pairs.h"
 #include "agent/perception/label_set.h"
 #include "agent/util/crypto.h"
@@ -49,7 +50,7 @@ std::set<std::string> NonCommandWords(const parser::Lexicon& lexicon) {
   for (const parser::LexicalEntry& e : lexicon.entries()) {
     if (e.source != parser::EntrySource::kSeed || e.tokens.size() != 1) continue;
     seen.insert(e.tokens[0]);
-    if (lexicon.categories().ToString(e.category)[0] == 'M') command.insert(e.tokens[0]);
+    if (parser::IsCommandCategory(lexicon.categories().ToString(e.category))) command.insert(e.tokens[0]);
   }
   std::set<std::string> out;
   for (const std::string& w : seen)
@@ -134,7 +135,7 @@ struct RoundRunner {
     parser::ParserModel base;  // round 0, for each round's new words alone
     if (validation) {
       best_figures = Score(*model, *validation);
-      figures->push_back({0, 0, 0, best_figures});
+      figures->push_back({0, 0, 0, best_figures, {}});
       GDA_ASSIGN_OR_RETURN(*best, model->Clone());
       GDA_ASSIGN_OR_RETURN(base, model->Clone());
       *best_round = 0;
@@ -167,7 +168,7 @@ struct RoundRunner {
       parser::PerceptronTrainer trainer(&trainer_parser, t);
       auto epoch = trainer.Train(training, &model->weights);
       if (!epoch.ok()) return epoch.status();
-      RoundFigures rf{round, stats.found, static_cast<int>(model->lexicon->entries().size() - entries_before), {}};
+      RoundFigures rf{round, stats.found, static_cast<int>(model->lexicon->entries().size() - entries_before), {}, {}};
       spdlog::info("round {}: {} of {} pairs found a parse, {} assembled ({:.1f} s); {} entries induced", round,
                    stats.found, stats.searched, stats.constructed, stats.seconds, rf.induced_entries);
       if (validation) {

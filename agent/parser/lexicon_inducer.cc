@@ -25,6 +25,11 @@ struct LexiconInducer::Search {
   int64_t steps = 0;
 };
 
+namespace {
+// The types of the constants no_lone_people_or_rooms keeps out of new entries.
+bool IsPersonOrRoom(const std::string& type) { return type == "p" || type == "l"; }
+}  // namespace
+
 LexiconInducer::LexiconInducer(const CkyParser* parser, InductionOptions options, ParseOptions parse_options)
     : parser_(parser), options_(options), parse_options_(parse_options) {}
 
@@ -70,9 +75,9 @@ void LexiconInducer::Solve(Search* s, int b, int e, CategoryId c, TermId goal, i
   const bool fixed = std::any_of(words.begin(), words.end(),
                                  [&](const std::string& w) { return options_.fixed_words.count(w) > 0; });
   const bool lone_atom = options_.no_lone_people_or_rooms && pool.kind(goal) == semantics::TermKind::kConstant &&
-                         (pool.types().ToString(pool.type(goal)) == "p" || pool.types().ToString(pool.type(goal)) == "l");
+                         IsPersonOrRoom(pool.types().ToString(pool.type(goal)));
   const bool command_sense =
-      cats.ToString(c)[0] == 'M' && std::any_of(words.begin(), words.end(), [&](const std::string& w) {
+      IsCommandCategory(cats.ToString(c)) && std::any_of(words.begin(), words.end(), [&](const std::string& w) {
         return options_.no_command_senses.count(w) > 0;
       });
   if (e - b <= options_.max_entry_tokens && !fixed && !lone_atom && !command_sense &&
@@ -141,8 +146,7 @@ Result<std::vector<LexicalEntry>> LexiconInducer::Induce(const std::vector<std::
   for (semantics::ConstId id : allowed) {
     const semantics::Constant& k = lex.ontology().constant(id);
     if (lex.ontology().types().IsFunction(k.type)) continue;
-    const std::string type = lex.ontology().types().ToString(k.type);
-    if (options_.no_lone_people_or_rooms && (type == "p" || type == "l")) continue;
+    if (options_.no_lone_people_or_rooms && IsPersonOrRoom(lex.ontology().types().ToString(k.type))) continue;
     entities.push_back(k.name);
   }
 

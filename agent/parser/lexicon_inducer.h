@@ -56,6 +56,8 @@ struct InductionOptions {
 // English determiners, pronouns, prepositions without a spatial sense of their
 // own, conjunctions and auxiliaries.
 bool IsFunctionWord(const std::string& word);
+// A category whose result is a command ("M", "M/PP/NP", "M\NP/NP").
+inline bool IsCommandCategory(const std::string& category) { return !category.empty() && category[0] == 'M'; }
 
 class LexiconInducer {
  public:
