@@ -33,6 +33,12 @@ cp "$src/data/parsing/parser_init_commands.txt" "$pairs"
 if err=$("$gda" world --world-dir "$tmp/data" 2>&1); then echo "an empty seed lexicon loaded"; exit 1; fi
 grep -q "lex_bare_nouns.txt: no lexical entries" <<<"$err" || { echo "unclear error: $err"; exit 1; }
 cp "$src/data/parsing/lex_bare_nouns.txt" "$tmp/data/parsing/lex_bare_nouns.txt"
+# The default Initial's own entries (data/parsing/lex_initial.txt) too.
+echo 'beside :- N/NP\N : lambda P:<l,t>.(adjacent(P' >>"$tmp/data/parsing/lex_initial.txt"
+initial_line=$(wc -l <"$tmp/data/parsing/lex_initial.txt")
+if err=$("$gda" world --world-dir "$tmp/data" 2>&1); then echo "a broken lex_initial.txt loaded"; exit 1; fi
+grep -q "lex_initial.txt:$initial_line:" <<<"$err" || { echo "no file:line for lex_initial.txt: $err"; exit 1; }
+cp "$src/data/parsing/lex_initial.txt" "$tmp/data/parsing/lex_initial.txt"
 rm "$tmp/data/ispy32/features/press-haptics.csv"
 if err=$("$gda" world --world-dir "$tmp/data" 2>&1); then echo "16 contexts were accepted"; exit 1; fi
 grep -q "press-haptics.csv: feature file missing" <<<"$err" || { echo "unclear error: $err"; exit 1; }
