@@ -136,6 +136,20 @@ TEST(CommandGrounding, WhereARoomIsAsWorkersSayIt) {
   EXPECT_EQ(TopAction(a.Read("You should be at Richard Rogue's office")), walk("3512"));
 }
 
+// One room from another: the neighbour that way ("the lab above the kitchen" is
+// the small lab over it, not every lab in the map's northern half), and a
+// relative clause that adds nothing ("the pod which is next to the lounge").
+TEST(CommandGrounding, WhereARoomIsFromAnother) {
+  const Agent& a = TheAgent();
+  auto walk = [](const std::string& room) { return TaskValues{{Role::kAction, "walk"}, {Role::kGoal, room}}; };
+  EXPECT_EQ(TopAction(a.Read("Go to the office to the right of Dr. Sybil Smalt's office.")), walk("3432"));  // v2
+  EXPECT_EQ(TopAction(a.Read("go to the lab above the kitchen")), walk("3414"));
+  EXPECT_EQ(TopAction(a.Read("go to the pod to the right of the lounge")), walk("3410"));
+  EXPECT_EQ(TopAction(a.Read("go to the office to the west of dave 's office")), walk("3418"));
+  EXPECT_EQ(TopAction(a.Read("go to the pod which is next to the lounge")), walk("3410"));
+  EXPECT_EQ(TopAction(a.Read("go to the lab in the middle of the building")), walk("3414"));
+}
+
 // A bare "move" says go or move something: both actions stay open, at one
 // score, for the dialog to ask (the verb's entries were weighted by commands
 // with their arguments).
