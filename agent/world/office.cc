@@ -55,7 +55,8 @@ const std::map<std::string, std::string>& Office::KnownPredicates() {
       {"office", "l"},    {"lab", "l"},        {"conference", "l"}, {"kitchen", "l"},  {"lounge", "l"},
       {"pod", "l"},       {"printer", "l"},    {"unoccupied", "l"}, {"middle", "l"},   {"north", "l"},
       {"east", "l"},      {"south", "l"},      {"west", "l"},       {"possesses", "pl"}, {"adjacent", "ll"},
-      {"northof", "ll"},  {"southof", "ll"},   {"eastof", "ll"},    {"westof", "ll"},    {"location", "l"}};
+      {"northof", "ll"},  {"southof", "ll"},   {"eastof", "ll"},    {"westof", "ll"},    {"location", "l"},
+      {"corner", "l"},    {"easternmost", "l"}, {"westernmost", "l"}, {"northernmost", "l"}, {"southernmost", "l"}};
   return kKnown;
 }
 

@@ -34,7 +34,7 @@ struct Room {
   std::string id;                  // e.g. "3414a"
   std::vector<std::string> types;  // office, lab, conference, kitchen, lounge, pod, printer
   std::string owner;               // person id, empty when nobody owns it
-  std::set<std::string> properties;  // unoccupied, middle, north, east, south, west
+  std::set<std::string> properties;  // unoccupied, middle, north, east, south, west, corner, easternmost, ...
   std::string map;                 // path relative to the office folder, e.g. maps/3414a.png
 };
 

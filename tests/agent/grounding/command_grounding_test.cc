@@ -150,6 +150,20 @@ TEST(CommandGrounding, WhereARoomIsFromAnother) {
   EXPECT_EQ(TopAction(a.Read("go to the lab in the middle of the building")), walk("3414"));
 }
 
+// The farthest room of its kind that way, the corner rooms, and where on the map
+// as a property of the room ("in the ... corner" keeps the noun).
+TEST(CommandGrounding, TheFarthestRoomOfItsKindAndTheCorners) {
+  const Agent& a = TheAgent();
+  auto walk = [](const std::string& room) { return TaskValues{{Role::kAction, "walk"}, {Role::kGoal, room}}; };
+  EXPECT_EQ(TopAction(a.Read("go to the lab on the far right")), walk("3436"));
+  EXPECT_EQ(TopAction(a.Read("go to the rightmost lab")), walk("3436"));
+  EXPECT_EQ(TopAction(a.Read("go to the conference room on the far left")), walk("3416"));
+  EXPECT_EQ(TopAction(a.Read("go to the lab in the top right corner")), walk("3436"));
+  EXPECT_EQ(TopAction(a.Read("go to the corner pod room")), walk("3518"));  // v2
+  EXPECT_EQ(TopAction(a.Read("go to the pod in the bottom right corner")), walk("3518"));
+  EXPECT_EQ(TopAction(a.Read("go to the lab on the east side")), (TaskValues{{Role::kAction, "walk"}}));  // three labs
+}
+
 // A bare "move" says go or move something: both actions stay open, at one
 // score, for the dialog to ask (the verb's entries were weighted by commands
 // with their arguments).
