@@ -21,8 +21,16 @@ bool Contains(const std::vector<std::string>& tokens, const std::string& t) {
   return std::find(tokens.begin(), tokens.end(), t) != tokens.end();
 }
 
+int RoomsOfType(const world::Office& office, const std::string& type) {
+  return static_cast<int>(std::count_if(office.rooms().begin(), office.rooms().end(), [&](const world::Room& r) {
+    return std::find(r.types.begin(), r.types.end(), type) != r.types.end();
+  }));
+}
+
 // Forms for a role's value that no parse offered: a person's constant; a room
-// as its owner's office, or by its type when the utterance names that type.
+// as its owner's office, or by its type when the utterance names that type and
+// the map has one room of it ("the pod" names none of five: as a gold form it
+// would teach the parser to drop what the worker said of the pod).
 // An item needs a perceptual description, which only a parse can give.
 std::vector<std::string> ConstructedForms(const std::string& value, const std::vector<std::string>& tokens,
                                           const world::Office& office) {
@@ -32,9 +40,43 @@ std::vector<std::string> ConstructedForms(const std::string& value, const std::v
     if (!room->owner.empty() && (Contains(tokens, "office") || Contains(tokens, "'s")))
       out.push_back("a_l(lambda x:l.(and(office(x), possesses(" + room->owner + ", x))))");
     for (const std::string& type : room->types)
-      if (Contains(tokens, type)) out.push_back("a_l(lambda x:l.(" + type + "(x)))");
+      if (Contains(tokens, type) && RoomsOfType(office, type) == 1) out.push_back("a_l(lambda x:l.(" + type + "(x)))");
   }
   return out;
+}
+
+// Whether two denotations differ in a room or a person. The map is exact: a
+// form that leaves two rooms equally likely has not said which one (it
+// skipped the worker's "top left"), while ties over objects are the untrained
+// concept models' and still count.
+bool DiffersOnTheMap(const grounding::Denotation& a, const grounding::Denotation& b,
+                     const semantics::Ontology& ontology) {
+  auto is_item = [&](semantics::ConstId c) { return ontology.types().ToString(ontology.constant(c).type) == "i"; };
+  if (a.kind != b.kind || a.head != b.head || a.args.size() != b.args.size())
+    return !(a.kind == grounding::Denotation::Kind::kAtom && b.kind == a.kind && is_item(a.head) && is_item(b.head));
+  for (size_t i = 0; i < a.args.size(); ++i)
+    if (a.args[i] != b.args[i] && !(is_item(a.args[i]) && is_item(b.args[i]))) return true;
+  return false;
+}
+
+// The grounding of `denotation` when it is near the top (confidence at least
+// near_top of the best's) and no other grounding near the top differs from it
+// on the map; else null. Groundings come best first.
+const grounding::Grounding* NamedNearTop(const std::vector<grounding::Grounding>& groundings,
+                                         const std::string& denotation, double near_top,
+                                         const semantics::Ontology& ontology) {
+  const double floor = near_top * groundings.front().confidence;
+  const grounding::Grounding* named = nullptr;
+  for (const grounding::Grounding& g : groundings) {
+    if (g.confidence < floor) break;
+    if (g.denotation.ToString(ontology) == denotation) named = &g;
+  }
+  if (!named) return nullptr;
+  for (const grounding::Grounding& g : groundings) {
+    if (g.confidence < floor) break;
+    if (DiffersOnTheMap(g.denotation, named->denotation, ontology)) return nullptr;
+  }
+  return named;
 }
 
 // One thread's parser and grounder over its own copy of the lexicon.
@@ -76,17 +118,13 @@ class Searcher {
       *parsed = true;
       auto groundings = grounder_->Ground(&pr.pool(), p.term);
       if (!groundings.ok() || groundings->empty()) continue;
-      const double top = groundings->front().confidence;
-      for (const grounding::Grounding& g : *groundings) {
-        if (g.confidence < o.near_top * top) break;  // best first
-        if (g.denotation.ToString(ontology) != pair.denotation) continue;
-        const double score = p.score + std::log1p(g.confidence);
+      if (const grounding::Grounding* g = NamedNearTop(*groundings, pair.denotation, o.near_top, ontology)) {
+        const double score = p.score + std::log1p(g->confidence);
         if (score > best_score) {
           best_score = score;
           best = parser::TrainingPair{pair.utterance, pair.category, pr.FormString(p), 0};
           found_by_parse_ = true;
         }
-        break;
       }
     }
     using A = LatentSearchOptions::Assemble;
@@ -116,17 +154,13 @@ class Searcher {
           if (cat != "NP" && cat != "PP") return;
           auto groundings = grounder_->Ground(&pr.pool(), it.term);
           if (!groundings.ok() || groundings->empty()) return;
-          const double top = groundings->front().confidence;
-          for (const grounding::Grounding& g : *groundings) {
-            if (g.confidence < o.near_top * top) break;
-            if (g.denotation.ToString(ontology) != value) continue;
+          if (NamedNearTop(*groundings, value, o.near_top, ontology)) {
             parser::Parse p;
             p.category = it.category;
             p.term = it.term;
             best = pr.FormString(p);
             best_score = it.score;
             if (covered) *covered = e - b;
-            break;
           }
         });
       }

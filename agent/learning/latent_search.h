@@ -1,7 +1,9 @@
 // The latent-parse search: for each utterance / denotation pair, the k best
 // parses under the current parser (unknown words borrowing from similar ones),
 // each grounded; parses of the pair's category whose groundings name the
-// pair's denotation near the top are kept, and the one with the best
+// pair's denotation near the top, with no other room or person as near it,
+// are kept (ties over objects are the concept models' and count; a form that
+// leaves two pods as likely skipped the worker's "top left"), and the one with the best
 // parse score + log(1 + grounding confidence) becomes an utterance / logical
 // form training pair; failing that, a form is assembled from the denotation
 // (see LatentSearchOptions::construct). Runs on several threads, each with its own copy of the

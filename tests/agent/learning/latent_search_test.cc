@@ -27,22 +27,26 @@ TEST(SearchLatentForms, FindsTheParseThatGroundsToTheTask) {
       {"you need to go to the lounge", "M", dialog::Role::kAction, "walk(3514)", "w"},
       {"walter 's office", "NP", dialog::Role::kGoal, "3422", "w"},
       {"kitchen", "NP", dialog::Role::kGoal, "3514", "w"},  // a wrong answer: the kitchen is not 3514
+      {"go to the top left pod", "M", dialog::Role::kAction, "walk(3408)", "w"},
   };
   LatentSearchOptions options;
   options.threads = 2;
   LatentSearchStats stats;
   auto found = SearchLatentForms(InitialSearchWorld(&concepts), pairs, options, &stats);
   ASSERT_TRUE(found.ok()) << found.status().message();
-  ASSERT_EQ(found->size(), 4u);
+  ASSERT_EQ(found->size(), 5u);
   ASSERT_TRUE((*found)[0]);
   EXPECT_EQ((*found)[0]->category, "M");
   EXPECT_EQ((*found)[0]->form, "walk(a_l(lambda x:l.(and(office(x), possesses(w, x)))))");
-  ASSERT_TRUE((*found)[1]) << "the lounge 3514 is one of two lounges: it grounds near the top";
-  EXPECT_EQ((*found)[1]->form, "walk(a_l(lambda x:l.(lounge(x))))");
+  // 3514 is one of two lounges: "the lounge" leaves the other as likely, so it
+  // is no gold form for 3514 (nor is "the pod" for 3408, skipping "top left").
+  EXPECT_FALSE((*found)[1]) << (*found)[1]->form;
   ASSERT_TRUE((*found)[2]);
   EXPECT_EQ((*found)[2]->category, "NP");
   EXPECT_FALSE((*found)[3]) << (*found)[3]->form;
-  EXPECT_EQ(stats.searched, 4);
+  ASSERT_TRUE((*found)[4]);
+  EXPECT_EQ((*found)[4]->form, "walk(a_l(lambda x:l.(and(north(x), and(west(x), pod(x))))))");
+  EXPECT_EQ(stats.searched, 5);
   EXPECT_EQ(stats.found, 3);
 }
 
