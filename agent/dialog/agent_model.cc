@@ -26,13 +26,27 @@ namespace {
 // adjective entries over new <i,t> predicates: "the red can" is red ∧ can, not
 // blue ∧ can borrowed from the nearest seed word. The predicates stay untrained
 // (confidence 0.5) until people label objects with them. Words the lexicon has
-// already and words that are not single lower-case tokens ("half-full") are left.
+// already for objects and words that are not single lower-case tokens
+// ("half-full") are left; a word known only for rooms ("top :- N : north") gets
+// the object sense too: "the container with red top" had to skip "top", and
+// training on that taught the parser to skip it in "the top left pod".
+bool HasObjectSense(const parser::Lexicon& lexicon, const std::string& w) {
+  const std::vector<size_t>* ids = lexicon.EntriesStartingWith(w);
+  if (!ids) return false;
+  for (size_t i : *ids) {
+    const parser::LexicalEntry& e = lexicon.entry(i);
+    if (e.tokens.size() != 1) continue;
+    if (lexicon.ontology().types().ToString(lexicon.pool().type(e.term)).find('i') != std::string::npos) return true;
+  }
+  return false;
+}
+
 Status AddConceptWords(const std::vector<std::string>& words, parser::Lexicon* lexicon) {
   auto type = lexicon->ontology().types().Parse("<i,t>");
   if (!type.ok()) return type.status();
   std::string text;
   for (const std::string& w : words) {
-    if (w.empty() || lexicon->HasWord(w) ||
+    if (w.empty() || HasObjectSense(*lexicon, w) ||
         !std::all_of(w.begin(), w.end(), [](char c) { return c >= 'a' && c <= 'z'; }))
       continue;
     if (!lexicon->ontology().Find(w)) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <climits>
 #include <cmath>
 #include <exception>
 #include <mutex>
@@ -79,6 +80,29 @@ const grounding::Grounding* NamedNearTop(const std::vector<grounding::Grounding>
   return named;
 }
 
+// Tokens with entries of their own that the derivation behind `p` leaves out.
+// A gold form should say what the worker said: "the container with red top"
+// read as red(x) and container(x), skipping "top", taught the parser to skip
+// "top" in "the top left pod" too (skip weights are per word, not per sense).
+int SkippedKnownWords(const parser::ParseResult& pr, const parser::Parse& p, const parser::Lexicon& lexicon) {
+  const parser::Chart& chart = pr.chart();
+  int skipped = 0;
+  std::vector<int32_t> stack = {p.item};
+  while (!stack.empty()) {
+    const int32_t id = stack.back();
+    stack.pop_back();
+    if (id < 0) continue;
+    const parser::ChartItem& it = chart.item(id);
+    if (it.rule == parser::Rule::kSkipLeft || it.rule == parser::Rule::kSkipRight) {
+      const int token = it.rule == parser::Rule::kSkipLeft ? it.begin : it.end - 1;
+      if (lexicon.HasWord(pr.tokens()[token])) ++skipped;
+    }
+    stack.push_back(it.left);
+    stack.push_back(it.right);
+  }
+  return skipped;
+}
+
 // One thread's parser and grounder over its own copy of the lexicon.
 class Searcher {
  public:
@@ -113,14 +137,18 @@ class Searcher {
     const semantics::Ontology& ontology = lexicon_->ontology();
     std::optional<parser::TrainingPair> best;
     double best_score = -INFINITY;
+    int best_skipped = INT_MAX;
     for (const parser::Parse& p : pr.parses()) {
       if (pr.CategoryString(p) != pair.category) continue;
       *parsed = true;
       auto groundings = grounder_->Ground(&pr.pool(), p.term);
       if (!groundings.ok() || groundings->empty()) continue;
       if (const grounding::Grounding* g = NamedNearTop(*groundings, pair.denotation, o.near_top, ontology)) {
+        // Fewest known words left out first, then parse score + grounding.
+        const int skipped = SkippedKnownWords(pr, p, *lexicon_);
         const double score = p.score + std::log1p(g->confidence);
-        if (score > best_score) {
+        if (skipped < best_skipped || (skipped == best_skipped && score > best_score)) {
+          best_skipped = skipped;
           best_score = score;
           best = parser::TrainingPair{pair.utterance, pair.category, pr.FormString(p), 0};
           found_by_parse_ = true;

@@ -151,8 +151,11 @@ struct RoundRunner {
                                                                  options->search, &stats);
       if (!found.ok()) return found.status();
       std::vector<parser::TrainingPair> training = *seed_pairs;
-      for (auto& f : *found)
-        if (f) training.push_back(std::move(*f));
+      for (auto& f : *found) {
+        if (!f) continue;
+        spdlog::debug("round {} pair: {} => {} : {}", round, f->utterance, f->category, f->form);
+        training.push_back(std::move(*f));
+      }
       *last_found = stats.found;
       if (options->progress) options->progress("train", round - 1, rounds);
       const size_t entries_before = model->lexicon->entries().size();

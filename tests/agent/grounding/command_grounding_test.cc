@@ -191,6 +191,11 @@ TEST(CommandGrounding, TheWorldsPerceptualWordsAreNotBorrowed) {
   EXPECT_NE(a.Read("bring the green bottle to bob").readings.at(0).form.find("green(x)"), std::string::npos);
   EXPECT_TRUE(a.model.concepts().Has("red"));
   EXPECT_FALSE(a.model.concepts().Find("red")->trained());  // nobody has labelled anything red yet
+  // A word the seed has only for rooms ("top :- N : north") gets the object sense as well.
+  EXPECT_EQ(a.Read("bring the container with the red top to bob").readings.at(0).form,
+            "bring(a_i(lambda x:i.(and(and(red(x), top(x)), container(x)))), b)");
+  EXPECT_EQ(TopAction(a.Read("go to the top left pod")),
+            (TaskValues{{Role::kAction, "walk"}, {Role::kGoal, "3408"}}));
 }
 
 // A relocation that leaves its source unsaid (held-out ICRA commands: "take the
