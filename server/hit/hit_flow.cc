@@ -84,6 +84,10 @@ Status HitService::EnsureDialog(Live& live) {
     w.agent_ms = MsBetween(t0, options_.clock());
     w.dialog_status = out.done ? "done" : "open";
     GDA_RETURN_IF_ERROR(store_.Run([&w](store::Database& db) { return store::InsertTurn(db, w); }));
+    if (std::optional<DialogTally>* tally = live.tally_of(d->id)) {
+      *tally = DialogTally{};
+      (*tally)->Add(0, nullptr, nullptr, w.output, w.record);
+    }
     d->turns = 1;
     d->status = w.dialog_status;
     d->state_text = std::move(w.state_text);
@@ -260,6 +264,7 @@ void HitService::FinishTurn(Live& live, store::TurnWrite& w, std::chrono::steady
   live.busy = false;
   store::DialogRow* cur = live.current();
   if (!s.ok() || !cur || cur->id != w.dialog) {
+    if (std::optional<DialogTally>* tally = s.ok() ? live.tally_of(w.dialog) : nullptr) tally->reset();  // stored, not tallied
     live.dialog.reset();  // the next turn restores from the last stored state
     const ClientError e = FromStatus(s.ok() ? Status::IoError("task moved on") : s, StatusSource::kStore);
     if (live.conn) Send(live.conn, e);
@@ -279,6 +284,13 @@ void HitService::FinishTurn(Live& live, store::TurnWrite& w, std::chrono::steady
   reply.append(R"(,"max_turns":)").append(std::to_string(live.phase.max_turns));
   reply.append(R"(,"task_status":")").append(cur->status).append("\"}");
   SendToLive(live, reply);
+  if (std::optional<DialogTally>* tally = live.tally_of(w.dialog); tally && *tally) {
+    const Json* previous = live.transcript.empty() ? nullptr : &live.transcript.back();
+    if (previous && previous->value("turn", -1) == w.turn - 1)
+      (*tally)->Add(w.turn, w.input, (*previous)["output"], w.output, w.record);
+    else
+      tally->reset();  // the transcript does not hold the turn before: the survey reads the turns back
+  }
   live.transcript.push_back({{"turn", w.turn}, {"input", std::move(w.input)}, {"output", std::move(w.output)}});
   metrics_.Increment("gda_turns_total");
   metrics_.Observe("gda_turn_latency_seconds", MsBetween(t0, options_.clock()) / 1000.0);
@@ -421,10 +433,19 @@ HandlerResult HitService::HandleSurvey(const ConnPtr& conn, const std::shared_pt
   const int64_t id = live->row.id;
   std::string code;
   WorkReport work;
+  // Every dialog's turns tallied as they committed: nothing to read back.
+  std::vector<DialogTally> tallies;
+  for (const std::optional<DialogTally>& t : live->tallies)
+    if (t) tallies.push_back(*t);
+  const bool tallied = tallies.size() == live->dialogs.size();
   Status s = store_.Run([&](store::Database& db) -> Status {
-    auto turns = LoadAllTurns(db, live->dialogs);
-    if (!turns.ok()) return turns.status();
-    work = CheckWork(options_.work_rule, live->dialogs, *turns);
+    if (tallied) {
+      work = CheckTalliedWork(options_.work_rule, live->dialogs, tallies);
+    } else {
+      auto turns = LoadAllTurns(db, live->dialogs);
+      if (!turns.ok()) return turns.status();
+      work = CheckWork(options_.work_rule, live->dialogs, *turns);
+    }
     if (work.earns_code)
       code = CompletionCode(options_.secret, live->row.assignment_id, live->row.worker_id, live->row.hit_id);
     return store::SaveSurvey(db, id, survey, code);

@@ -428,6 +428,17 @@ HandlerResult HitService::LoadLive(const ConnPtr& conn, Live& live, const Json& 
   live.transcript = Json::array();
   for (const store::TurnRow& t : turns)
     live.transcript.push_back({{"turn", t.turn}, {"input", t.input}, {"output", t.output}});
+  // The work check's tallies: a dialog with no turns yet, and the current one from its turns just read.
+  live.tallies.assign(live.dialogs.size(), std::nullopt);
+  for (size_t i = 0; i < live.dialogs.size(); ++i)
+    if (live.dialogs[i].turns == 0) live.tallies[i] = DialogTally{};
+  if (store::DialogRow* d = live.current(); d && static_cast<int>(turns.size()) == d->turns) {
+    DialogTally tally;
+    for (size_t t = 0; t < turns.size(); ++t)
+      tally.Add(static_cast<int>(t), turns[t].input, t > 0 ? turns[t - 1].output : Json(), turns[t].output,
+                turns[t].record);
+    live.tallies[live.row.task_index] = std::move(tally);
+  }
   live.agent = live.phase.shape == "init" ? nullptr : agents_(live.row.snapshot_id);
   live.loaded = true;
   return std::nullopt;

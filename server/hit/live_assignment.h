@@ -8,6 +8,7 @@
 #include <memory>
 #include <mutex>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <vector>
 
 #include "agent/dialog/dialog.h"
@@ -34,10 +35,20 @@ struct HitService::Live {
   std::shared_ptr<http::WebSocketConnection> conn;  // the live connection, if any
   int64_t session_id = 0;
   nlohmann::json work;  // once submitted: the WorkReport that decided the code (work_check.h)
+  // Per dialog (as `dialogs`), the work check's tally of its stored turns, kept
+  // as they commit; empty where this process has not seen every one of them
+  // (a dialog left in an earlier visit): the survey then reads the turns back.
+  std::vector<std::optional<DialogTally>> tallies;
 
   store::DialogRow* current() {
     return row.stage == "tasks" && row.task_index < static_cast<int>(dialogs.size()) ? &dialogs[row.task_index]
                                                                                      : nullptr;
+  }
+  // The tally of dialog `id`, or null.
+  std::optional<DialogTally>* tally_of(int64_t id) {
+    for (size_t i = 0; i < dialogs.size() && i < tallies.size(); ++i)
+      if (dialogs[i].id == id) return &tallies[i];
+    return nullptr;
   }
   int user_turns() {
     store::DialogRow* d = current();

@@ -30,8 +30,30 @@ bool IsOnTask(const nlohmann::json& input, const nlohmann::json& previous_output
   return perceptual != u->end() && perceptual->is_array() && !perceptual->empty();
 }
 
+void DialogTally::Add(int turn, const nlohmann::json& input, const nlohmann::json& previous_output,
+                      const nlohmann::json& output, const nlohmann::json& record) {
+  if (turn > 0) {
+    ++worker_turns;
+    if (IsOnTask(input, previous_output, record)) ++on_task_turns;
+  }
+  if (output.is_object())
+    if (auto a = output.find("action"); a != output.end() && a->is_object()) action = *a;
+}
+
 WorkReport CheckWork(const WorkRule& rule, const std::vector<store::DialogRow>& dialogs,
                      const std::vector<std::vector<store::TurnRow>>& turns) {
+  std::vector<DialogTally> tallies(dialogs.size());
+  for (size_t i = 0; i < dialogs.size() && i < turns.size(); ++i) {
+    const std::vector<store::TurnRow>& ts = turns[i];  // a reference, not a copy
+    for (size_t t = 0; t < ts.size(); ++t)
+      tallies[i].Add(static_cast<int>(t), ts[t].input, t > 0 ? ts[t - 1].output : nlohmann::json(), ts[t].output,
+                     ts[t].record);
+  }
+  return CheckTalliedWork(rule, dialogs, tallies);
+}
+
+WorkReport CheckTalliedWork(const WorkRule& rule, const std::vector<store::DialogRow>& dialogs,
+                            const std::vector<DialogTally>& tallies) {
   WorkReport report;
   report.earns_code = !dialogs.empty();
   for (size_t i = 0; i < dialogs.size(); ++i) {
@@ -41,14 +63,11 @@ WorkReport CheckWork(const WorkRule& rule, const std::vector<store::DialogRow>& 
     w.task_type = d.task_type;
     w.status = d.status;
     w.action = nullptr;
-    static const std::vector<store::TurnRow> kNone;
-    const std::vector<store::TurnRow>& ts = i < turns.size() ? turns[i] : kNone;  // a reference, not a copy
-    for (size_t t = 1; t < ts.size(); ++t) {
-      ++w.worker_turns;
-      if (IsOnTask(ts[t].input, ts[t - 1].output, ts[t].record)) ++w.on_task_turns;
+    if (i < tallies.size()) {
+      w.worker_turns = tallies[i].worker_turns;
+      w.on_task_turns = tallies[i].on_task_turns;
+      if (tallies[i].action.is_object()) w.action = tallies[i].action;
     }
-    for (const store::TurnRow& t : ts)
-      if (t.output.is_object() && t.output.contains("action") && t.output["action"].is_object()) w.action = t.output["action"];
     w.action_matches = w.action.is_object() && w.action == d.task;
     const bool reached_action = d.status == "done" && w.action.is_object();
     w.counts = reached_action || d.status == "answered" || w.on_task_turns >= rule.min_on_task_turns;

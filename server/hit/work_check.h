@@ -5,7 +5,7 @@
 // agent asked for (yes/no, an object, a choice; "none of them" never counts),
 // or text the agent understood (its turn record holds a grounded reading, a
 // yes/no or a perceptual word). Every task must count.
-// Pure functions over stored rows; thread-safe.
+// Pure functions over stored rows (or their tallies); thread-safe.
 #ifndef GDA_SERVER_HIT_WORK_CHECK_H_
 #define GDA_SERVER_HIT_WORK_CHECK_H_
 
@@ -38,10 +38,26 @@ struct WorkReport {
   nlohmann::json ToJson(const WorkRule& rule) const;
 };
 
+// What CheckWork reads of one dialog's stored turns, gathered turn by turn:
+// HitService keeps one per dialog as its turns commit, so that the survey
+// need not read the turns back.
+struct DialogTally {
+  int worker_turns = 0, on_task_turns = 0;
+  nlohmann::json action;  // the action of the last stored output that has one, or null
+  // Adds the dialog's next stored turn: `turn` (0 is the agent's opening, with
+  // no input), its input, the output before it (ignored for the opening), its
+  // output and record (whole or as stored: IsOnTask reads only what the stored form keeps).
+  void Add(int turn, const nlohmann::json& input, const nlohmann::json& previous_output, const nlohmann::json& output,
+           const nlohmann::json& record);
+};
+
 // `turns[i]` are the stored turns of `dialogs[i]`, in order, records included
 // (whole or as stored: IsOnTask reads only what the stored form keeps).
 WorkReport CheckWork(const WorkRule& rule, const std::vector<store::DialogRow>& dialogs,
                      const std::vector<std::vector<store::TurnRow>>& turns);
+// The same from each dialog's tally of its stored turns (`tallies[i]` of `dialogs[i]`).
+WorkReport CheckTalliedWork(const WorkRule& rule, const std::vector<store::DialogRow>& dialogs,
+                            const std::vector<DialogTally>& tallies);
 
 // The stored turns of each of `dialogs`, in order, records as stored
 // (store::LoadTurnsWithStoredRecords).

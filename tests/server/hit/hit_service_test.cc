@@ -18,6 +18,7 @@
 #include <filesystem>
 
 #include "server/hit/completion_code.h"
+#include "server/hit/work_check.h"
 #include "server/store/migrations.h"
 #include "server/store/phase_tables.h"
 #include "server/store/hit_tables.h"
@@ -384,6 +385,58 @@ TEST_F(HitServiceTest, ASessionACrashLeftOpenIsClosedAtRestartAndTheHitResumes) 
   for (int i = 0; i < 100 && Query("SELECT COUNT(*) FROM sessions WHERE ended_at IS NULL") != "0"; ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   EXPECT_EQ(Query("SELECT end_reason FROM sessions WHERE id = 2"), "going away");
+}
+
+// The survey's work check reads the tallies kept as turns committed, or reads
+// the turns back where a dialog was left in an earlier run: either way the
+// report is the one the stored turns give.
+TEST_F(HitServiceTest, TheSurveysWorkReportIsTheOneTheStoredTurnsGive) {
+  Start(/*max_turns=*/3, /*min_on_task_turns=*/2);
+  for (bool crash : {false, true}) {
+    const std::string assignment = crash ? "ASSIGNMENT000003" : "ASSIGNMENT000002";
+    const std::string worker = crash ? "WORKER0000000003" : "WORKER0000000002";
+    auto c = Open();
+    Hello(c, assignment, worker);
+    service_->OnMessage(c, R"({"type":"begin"})");
+    c->Next("state");
+    Say(c, 1, {{"kind", "text"}, {"text", "go to 3512"}});
+    ASSERT_EQ(Say(c, 2, {{"kind", "yes"}})["output"]["done"], true);
+    service_->OnMessage(c, R"({"type":"next"})");
+    c->Next("state");
+    Say(c, 1, {{"kind", "text"}, {"text", "asdf"}});
+    if (crash) {
+      Crash();
+      MakeService();
+      c = Open();
+      ASSERT_EQ(Hello(c, assignment, worker)["task_index"], 1);
+    }
+    Say(c, 2, {{"kind", "no"}});
+    Say(c, 3, {{"kind", "text"}, {"text", "asdf"}});
+    service_->OnMessage(c, R"({"type":"next"})");
+    c->Next("state");
+    Say(c, 1, {{"kind", "text"}, {"text", "go to 3512"}});
+    service_->OnMessage(c, R"({"type":"next"})");
+    EXPECT_EQ(c->Next("error")["code"], "out_of_order");
+    Say(c, 2, {{"kind", "no"}});
+    Say(c, 3, {{"kind", "text"}, {"text", "go to 3512"}});
+    ASSERT_EQ(Say(c, 4, {{"kind", "yes"}})["output"]["done"], true);
+    service_->OnMessage(c, R"({"type":"next"})");
+    ASSERT_EQ(c->Next("state")["stage"], "survey");
+    const json work = Survey(c)["work"];
+    json expected;
+    ASSERT_TRUE(writer_->Run([&](store::Database& db) -> Status {
+                   auto row = store::FindAssignment(db, assignment);
+                   if (!row.ok()) return row.status();
+                   auto dialogs = store::LoadDialogs(db, (*row)->id);
+                   if (!dialogs.ok()) return dialogs.status();
+                   auto turns = LoadAllTurns(db, *dialogs);
+                   if (!turns.ok()) return turns.status();
+                   expected = CheckWork(options_.work_rule, *dialogs, *turns).ToJson(options_.work_rule);
+                   return Status::Ok();
+                 }).ok());
+    EXPECT_EQ(work, expected) << (crash ? "resumed" : "in one run");
+    EXPECT_EQ(work["tasks"][1]["worker_turns"], 3);
+  }
 }
 
 }  // namespace
