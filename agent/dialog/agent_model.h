@@ -29,7 +29,10 @@ namespace gda::dialog {
 
 struct SeedOptions {
   std::string pairs = "parser_init_commands.txt";  // under data/parsing/
-  int epochs = 10;
+  // The study trained 10; with one skip weight for every known word
+  // (parser::feature::kSkipKnown) 10 and 20 leave a seed pair short of its gold
+  // form, 30 none (the paper's seed lexicon and ours; 0.3 s more).
+  int epochs = 30;
   bool word_vectors = true;  // load (or build and cache) the WordNet vectors for unknown words
   // Add the world's names (people's names, nicknames, last names, picture
   // letters, possessives without an apostrophe), its perceptual words and

@@ -188,7 +188,11 @@ struct RoundRunner {
           // The round's new words on the base parser: a candidate of its own.
           GDA_ASSIGN_OR_RETURN(parser::ParserModel words, WithNewWords(base, *model));
           rf.new_words_validation = Score(words, *validation);
-          if (Better(rf.new_words_validation, best_figures)) {
+          // Against the base parser itself a tie is enough: the words were
+          // taught by the training workers, and the held-out ones (~120
+          // commands) rarely use any of them, so "no worse" is all they can say.
+          const bool over_base = *best_round == 0 && !Better(best_figures, rf.new_words_validation);
+          if (Better(rf.new_words_validation, best_figures) || over_base) {
             best_figures = rf.new_words_validation;
             *best = std::move(words);
             *best_round = round;

@@ -340,7 +340,7 @@ class ChartBuilder {
 
   void SkipExtend(int from_b, int from_e, int b, Rule rule, int skipped, std::vector<ChartItem>* cands) {
     feats_.clear();
-    SkipFeatures(tokens_[skipped], &feats_);
+    SkipFeatures(tokens_[skipped], lex_->HasWord(tokens_[skipped]), &feats_);
     double skip_score = w_.Dot(feats_);
     chart_.ForEachItem(from_b, from_e, [&](int32_t id) {
       ChartItem it = chart_.item(id);

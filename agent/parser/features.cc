@@ -77,9 +77,9 @@ void LeafFeatures(Rule rule, uint64_t entry_key, std::string_view token, float s
   }
 }
 
-void SkipFeatures(std::string_view token, FeatureVector* out) {
+void SkipFeatures(std::string_view token, bool known, FeatureVector* out) {
   out->push_back({feature::kSkip, 1.0f});
-  out->push_back({feature::SkipWordKey(StableStringHash(token)), 1.0f});
+  out->push_back({known ? feature::kSkipKnown : feature::SkipWordKey(StableStringHash(token)), 1.0f});
   if (std::any_of(token.begin(), token.end(), [](char c) { return c >= '0' && c <= '9'; }))
     out->push_back({feature::kSkipNumber, 1.0f});
 }

@@ -48,6 +48,11 @@ inline constexpr uint64_t kBorrowRivals = 0x5c1b0004;  // value: ln(1 + rivals)
 // Skipping a token with a digit: room numbers ("office 3420") are what the
 // worker means, never noise (prior -10; see Weights::WithPriors).
 inline constexpr uint64_t kSkipNumber = 0x5c1b0005;
+// Skipping a word the lexicon has entries for: one weight for all such words.
+// A per-word weight learnt where the word was noise ("the container with red
+// top") was applied where it was not ("the top left pod"); whether a known word
+// counts is for its entries' weights to say.
+inline constexpr uint64_t kSkipKnown = 0x5c1b0006;
 
 uint64_t Combine(uint64_t a, uint64_t b);
 uint64_t RuleKey(Rule r);
@@ -66,7 +71,8 @@ void RuleFeatures(const CategoryTable& cats, Rule rule, CategoryId left, Categor
 // similarity and the number of rival meanings.
 void LeafFeatures(Rule rule, uint64_t entry_key, std::string_view token, float similarity, int rivals,
                   FeatureVector* out);
-void SkipFeatures(std::string_view token, FeatureVector* out);
+// `known`: the token has lexicon entries of its own (see feature::kSkipKnown).
+void SkipFeatures(std::string_view token, bool known, FeatureVector* out);
 // Root category and predicate-argument pairs of `canonical` (a canonical term).
 void RootFeatures(const CategoryTable& cats, CategoryId root, const semantics::TermPool& pool,
                   semantics::TermId canonical, FeatureVector* out);

@@ -34,11 +34,11 @@ void ParseResult::CollectFeatures(int32_t id, FeatureVector* out) const {
       LeafFeatures(it.rule, it.entry_key, tokens_[it.begin], it.similarity, it.rivals, out);
       return;
     case Rule::kSkipLeft:
-      SkipFeatures(tokens_[it.begin], out);
+      SkipFeatures(tokens_[it.begin], lexicon_->HasWord(tokens_[it.begin]), out);
       CollectFeatures(it.left, out);
       return;
     case Rule::kSkipRight:
-      SkipFeatures(tokens_[it.end - 1], out);
+      SkipFeatures(tokens_[it.end - 1], lexicon_->HasWord(tokens_[it.end - 1]), out);
       CollectFeatures(it.left, out);
       return;
     case Rule::kTypeRaise:

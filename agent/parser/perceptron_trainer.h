@@ -38,7 +38,7 @@ struct LatentExample {
 };
 
 struct TrainOptions {
-  int epochs = 10;
+  int epochs = 30;  // see SeedOptions::epochs
   float rate = 1.0f;
   bool induce = true;  // gold pairs only
   bool shuffle = true;

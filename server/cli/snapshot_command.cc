@@ -66,7 +66,7 @@ class SnapshotCommand : public Command {
 
  private:
   std::string action_, dir_, out_;
-  int epochs_ = 10;
+  int epochs_ = 30;
   bool paper_ = false;
   AgentFlags agent_;
 };
