@@ -46,9 +46,16 @@ bool IsClosedState(const nlohmann::json& saved_state) {
   return it != saved_state.end() && it->is_boolean() && it->get<bool>();
 }
 
-grounding::Grounder TaskDialog::MakeGrounder() const {
+grounding::Grounder TaskDialog::MakeGrounder(Reading::GroundedFrom* record) const {
   return grounding::Grounder(&model_->kb(), &model_->lexicon().ontology(), grounding::GroundingOptions{model_->config().items},
-                             [this](const std::string& pred, int oidx) { return concepts_.Confidence(pred, oidx); });
+                             [this, record](const std::string& pred, int oidx) {
+                               const double c = concepts_.Confidence(pred, oidx);
+                               if (record) {
+                                 record->asked.emplace_back(pred, oidx);
+                                 record->answers.push_back(c);
+                               }
+                               return c;
+                             });
 }
 
 DialogOutput TaskDialog::Open() {

@@ -79,14 +79,18 @@ class TaskDialog : public Dialog {
   Status AddEntries(const std::vector<std::string>& lines);
   void Reground();  // Replay(), after the concept models changed
   // Recomputes the belief from events_, grounding each reading again with the
-  // current concept models (which also gives every reading its roles).
+  // current concept models (which also gives every reading its roles); a
+  // reading whose grounder's questions get the same answers as last time keeps
+  // what it has (Reading::grounded_from).
   void Replay();
   // Picks and renders the next question (a concept question or the policy's).
   DialogOutput Next();
   // A concept question to ask before `task_question`, when one serves now.
   std::optional<Question> ConceptQuestionFor(const Question& task_question);
   DialogOutput Ask(Question q, const std::string& preface);
-  grounding::Grounder MakeGrounder() const;
+  // A grounder on this dialog's concept models; with `record`, every
+  // confidence it asks for is appended there (Replay's Reading::grounded_from).
+  grounding::Grounder MakeGrounder(Reading::GroundedFrom* record = nullptr) const;
 
   const AgentModel* model_;
   DialogContext context_;

@@ -120,8 +120,17 @@ void TaskDialog::Reground() { Replay(); }
 void TaskDialog::Replay() {
   BeliefState belief(candidates_, model_->config().belief);
   std::lock_guard<std::mutex> lock(model_->parse_mutex());
-  grounding::Grounder grounder = MakeGrounder();
+  Reading::GroundedFrom from;  // what the grounder asks while it grounds one reading
+  grounding::Grounder grounder = MakeGrounder(&from);
   const semantics::Ontology& ontology = model_->lexicon().ontology();
+  // The grounder would give the groundings the reading has: the same ontology, role and answers.
+  auto same_as_before = [&](const Reading& r, std::optional<Role> asked_role) {
+    const Reading::GroundedFrom& g = r.grounded_from;
+    if (!g.valid || g.ontology_size != ontology.size() || g.asked_role != asked_role) return false;
+    for (size_t i = 0; i < g.asked.size(); ++i)
+      if (concepts_.Confidence(g.asked[i].first, g.asked[i].second) != g.answers[i]) return false;
+    return true;
+  };
   for (BeliefEvent& e : events_) {
     if (e.kind == BeliefEvent::Kind::kConfirm) {
       belief.Confirm(e.role, e.value);
@@ -131,13 +140,21 @@ void TaskDialog::Replay() {
       belief.Deny(e.role, e.value);
       continue;
     }
-    semantics::TermPool pool(&model_->lexicon().pool());
+    std::optional<semantics::TermPool> pool;
     for (Reading& r : e.readings) {
-      auto term = semantics::ReadTerm(&pool, r.form);
+      if (same_as_before(r, e.asked_role)) continue;
+      r.grounded_from.valid = false;
+      if (!pool) pool.emplace(&model_->lexicon().pool());
+      auto term = semantics::ReadTerm(&*pool, r.form);
       if (!term.ok()) continue;  // keeps the groundings it had
-      auto groundings = grounder.Ground(&pool, *term);
+      from = Reading::GroundedFrom();
+      auto groundings = grounder.Ground(&*pool, *term);
       if (!groundings.ok()) continue;
       KeepGroundings(*groundings, ontology, e.asked_role, &r);
+      from.valid = true;
+      from.ontology_size = ontology.size();
+      from.asked_role = e.asked_role;
+      r.grounded_from = std::move(from);
     }
     belief.Update(RoleDistributionsOf(e.readings, ontology, e.asked_role), e.rho);
   }

@@ -39,7 +39,7 @@ std::vector<Reading> ReadingsFromJson(const nlohmann::json& j) {
   std::vector<Reading> out;
   for (const auto& r : j) {
     Reading reading{r.at("category").get<std::string>(), r.at("form").get<std::string>(), r.at("score").get<double>(),
-                    r.at("weight").get<double>(), {}, {}};
+                    r.at("weight").get<double>(), {}, {}, {}};
     for (const auto& g : r.at("groundings")) reading.groundings.push_back({g[0].get<std::string>(), g[1].get<double>()});
     out.push_back(std::move(reading));
   }

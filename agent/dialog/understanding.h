@@ -30,6 +30,19 @@ struct Reading {  // one parse of the utterance and what it grounds to
   // coke to the pod" moves it from some location, and the first 64 of its 1,040
   // groundings name one source. Not saved: Replay grounds the readings again.
   RoleDistributions roles;
+  // What Replay last grounded this reading from: the ontology's size, the role
+  // asked, and each concept confidence the grounder asked for with its answer.
+  // The grounder reads nothing else that changes during a dialog, so while
+  // every answer is the same the groundings would be too and Replay keeps
+  // them. Not saved (a restored dialog grounds its readings again).
+  struct GroundedFrom {
+    bool valid = false;
+    size_t ontology_size = 0;
+    std::optional<Role> asked_role;
+    std::vector<std::pair<std::string, int>> asked;  // (predicate, object), in the order asked
+    std::vector<double> answers;
+  };
+  GroundedFrom grounded_from;
 };
 
 // Fills r->groundings (the best kGroundingsKept) and r->roles (from all of them).
