@@ -56,7 +56,8 @@ const std::map<std::string, std::string>& Office::KnownPredicates() {
       {"pod", "l"},       {"printer", "l"},    {"unoccupied", "l"}, {"middle", "l"},   {"north", "l"},
       {"east", "l"},      {"south", "l"},      {"west", "l"},       {"possesses", "pl"}, {"adjacent", "ll"},
       {"northof", "ll"},  {"southof", "ll"},   {"eastof", "ll"},    {"westof", "ll"},    {"location", "l"},
-      {"corner", "l"},    {"easternmost", "l"}, {"westernmost", "l"}, {"northernmost", "l"}, {"southernmost", "l"}};
+      {"corner", "l"},    {"easternmost", "l"}, {"westernmost", "l"}, {"northernmost", "l"}, {"southernmost", "l"},
+      {"largest", "l"},   {"smallest", "l"}};
   return kKnown;
 }
 

@@ -150,8 +150,9 @@ TEST(CommandGrounding, WhereARoomIsFromAnother) {
   EXPECT_EQ(TopAction(a.Read("go to the lab in the middle of the building")), walk("3414"));
 }
 
-// The farthest room of its kind that way, the corner rooms, and where on the map
-// as a property of the room ("in the ... corner" keeps the noun).
+// The farthest room of its kind that way, the corner rooms, the largest and
+// smallest of a kind, and where on the map as a property of the room ("in the
+// ... corner" keeps the noun).
 TEST(CommandGrounding, TheFarthestRoomOfItsKindAndTheCorners) {
   const Agent& a = TheAgent();
   auto walk = [](const std::string& room) { return TaskValues{{Role::kAction, "walk"}, {Role::kGoal, room}}; };
@@ -162,6 +163,9 @@ TEST(CommandGrounding, TheFarthestRoomOfItsKindAndTheCorners) {
   EXPECT_EQ(TopAction(a.Read("go to the corner pod room")), walk("3518"));  // v2
   EXPECT_EQ(TopAction(a.Read("go to the pod in the bottom right corner")), walk("3518"));
   EXPECT_EQ(TopAction(a.Read("go to the lab on the east side")), (TaskValues{{Role::kAction, "walk"}}));  // three labs
+  EXPECT_EQ(TopAction(a.Read("Go to the large lounge.")), walk("3406"));  // v2
+  EXPECT_EQ(TopAction(a.Read("go to the small lab")), walk("3414"));
+  EXPECT_EQ(TopAction(a.Read("go to the big pod")), walk("3410"));
 }
 
 // A bare "move" says go or move something: both actions stay open, at one
