@@ -148,6 +148,11 @@ TEST(CommandGrounding, WhereARoomIsFromAnother) {
   EXPECT_EQ(TopAction(a.Read("go to the office to the west of dave 's office")), walk("3418"));
   EXPECT_EQ(TopAction(a.Read("go to the pod which is next to the lounge")), walk("3410"));
   EXPECT_EQ(TopAction(a.Read("go to the lab in the middle of the building")), walk("3414"));
+  // a room by who is in it (v2 commands)
+  EXPECT_EQ(TopAction(a.Read("You should go to the office where Bob works")), walk("3510"));
+  EXPECT_EQ(TopAction(a.Read("Go to the Office that Mallory \"Mal\" Maroon is in.")), walk("3502"));
+  EXPECT_EQ(TopAction(a.Read("go find walter ward")), walk("3422"));
+  EXPECT_EQ(TopAction(a.Read("find the can and bring it to bob")).at(Role::kAction), "bring");
 }
 
 // The farthest room of its kind that way, the corner rooms, the largest and
