@@ -152,6 +152,8 @@ TEST(CommandGrounding, WhereARoomIsFromAnother) {
   EXPECT_EQ(TopAction(a.Read("You should go to the office where Bob works")), walk("3510"));
   EXPECT_EQ(TopAction(a.Read("Go to the Office that Mallory \"Mal\" Maroon is in.")), walk("3502"));
   EXPECT_EQ(TopAction(a.Read("go find walter ward")), walk("3422"));
+  EXPECT_EQ(TopAction(a.Read("Go to the office on the right of Dr. Sybil Smalt's office")), walk("3432"));  // ICRA
+  EXPECT_EQ(TopAction(a.Read("go to the office next to the conference room with nobody in it")), walk("3418"));
   EXPECT_EQ(TopAction(a.Read("find the can and bring it to bob")).at(Role::kAction), "bring");
 }
 
