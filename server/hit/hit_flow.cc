@@ -56,7 +56,7 @@ nlohmann::json ActionJson(const std::optional<world::Task>& action) {
 
 }  // namespace
 
-Status HitService::EnsureDialog(Live& live) {
+Status HitService::EnsureDialog(Live& live, const store::Store::Job& first, std::optional<Status>* first_status) {
   store::DialogRow* d = live.current();
   if (!d || live.phase.shape == "init" || live.dialog || d->status == "done" || d->status == "exited")
     return Status::Ok();
@@ -83,7 +83,12 @@ Status HitService::EnsureDialog(Live& live) {
     w.received_at = store::NowIso();
     w.agent_ms = MsBetween(t0, options_.clock());
     w.dialog_status = out.done ? "done" : "open";
-    GDA_RETURN_IF_ERROR(store_.Run([&w](store::Database& db) { return store::InsertTurn(db, w); }));
+    Status stored = store_.Run([&](store::Database& db) {
+      if (first) GDA_RETURN_IF_ERROR(first(db));
+      return store::InsertTurn(db, w);
+    });
+    if (first_status) *first_status = stored;
+    GDA_RETURN_IF_ERROR(stored);
     if (std::optional<DialogTally>* tally = live.tally_of(d->id)) {
       *tally = DialogTally{};
       (*tally)->Add(0, nullptr, nullptr, w.output, w.record);
@@ -176,13 +181,22 @@ HandlerResult HitService::HandleBegin(const ConnPtr& conn, const std::shared_ptr
   if (live->row.stage != "instructions")
     return ClientError{C::kOutOfOrder, "begin is only valid on the instructions; the HIT is at " + live->row.stage};
   const int64_t id = live->row.id;
-  Status s = store_.Run([id](store::Database& db) { return store::SetStage(db, id, "tasks", 0); });
-  if (!s.ok()) return FromStatus(s, StatusSource::kStore);
+  auto begin = [id](store::Database& db) { return store::SetStage(db, id, "tasks", 0); };
+  // In memory first, so that the first task's opening commits with the stage; undone when the store refuses.
+  const int index_before = live->row.task_index;
   live->row.stage = "tasks";
   live->row.task_index = 0;
   live->transcript = Json::array();
-  if (Status e = EnsureDialog(*live); !e.ok() && e.code() != StatusCode::kUnsupported)
-    Send(conn, FromStatus(e, StatusSource::kAgent));
+  std::optional<Status> stored_with_opening;
+  Status e = EnsureDialog(*live, begin, &stored_with_opening);
+  Status s = stored_with_opening ? *stored_with_opening : store_.Run(begin);
+  if (!s.ok()) {
+    live->row.stage = "instructions";
+    live->row.task_index = index_before;
+    live->dialog.reset();
+    return FromStatus(s, StatusSource::kStore);
+  }
+  if (!e.ok() && e.code() != StatusCode::kUnsupported) Send(conn, FromStatus(e, StatusSource::kAgent));
   conn->Send(StateMessage(*live).dump(-1, ' ', false, Json::error_handler_t::replace));
   return std::nullopt;
 }
@@ -332,22 +346,41 @@ Status HitService::Advance(Live& live, const std::string& finished_status) {
   std::string state = closing.is_null() ? std::string() : closing.dump();
   d = live.current();
   const int state_turn = d->turns - 1;
-  GDA_RETURN_IF_ERROR(store_.Run([&](store::Database& db) {
+  const int stage_index = stage == "survey" ? live.row.task_index : next;
+  auto move_on = [&](store::Database& db) {
     if (!state.empty()) GDA_RETURN_IF_ERROR(store::SaveDialogStateText(db, dialog_id, state, state_turn));
     if (mark) GDA_RETURN_IF_ERROR(store::SetDialogStatus(db, dialog_id, finished_status));
-    return store::SetStage(db, assignment, stage, stage == "survey" ? live.row.task_index : next);
-  }));
+    return store::SetStage(db, assignment, stage, stage_index);
+  };
+  // The move is made in memory first and the next task's dialog opened from it
+  // (its context reads the closed state), so that one transaction stores both;
+  // undone when the store refuses.
+  const store::DialogRow before = *d;
+  const std::string stage_before = live.row.stage;
+  const int index_before = live.row.task_index;
+  std::unique_ptr<dialog::Dialog> dialog_before = std::move(live.dialog);
+  Json transcript_before = std::move(live.transcript);
   d->status = finished_status;
   if (!state.empty()) {
-    d->state_text = std::move(state);
+    d->state_text = state;
     d->state = nullptr;
     d->state_turn = state_turn;
   }
   live.row.stage = stage;
   if (stage == "tasks") live.row.task_index = next;
-  live.dialog.reset();
   live.transcript = Json::array();
-  Status e = EnsureDialog(live);
+  std::optional<Status> stored_with_opening;
+  Status e = EnsureDialog(live, move_on, &stored_with_opening);
+  // No opening stored (none to open, or the agent could not start it): the move alone.
+  Status s = stored_with_opening ? *stored_with_opening : store_.Run(move_on);
+  if (!s.ok()) {
+    live.dialogs[index_before] = before;
+    live.row.stage = stage_before;
+    live.row.task_index = index_before;
+    live.dialog = std::move(dialog_before);
+    live.transcript = std::move(transcript_before);
+    return s;
+  }
   return e.code() == StatusCode::kUnsupported ? Status::Ok() : e;
 }
 

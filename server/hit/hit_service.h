@@ -14,6 +14,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -115,7 +116,10 @@ class HitService : public http::WebSocketHandler {
   HandlerResult LoadLive(const ConnPtr& conn, Live& live, const Json& hello, bool* turned_away);
   // With live->mu held: makes sure the current task's dialog is live,
   // starting it (and storing its opening) or restoring it from its state.
-  Status EnsureDialog(Live& live);
+  // `first`, when given, runs in the opening's transaction, before it; then
+  // *first_status is that transaction's status (left empty when no opening was stored).
+  Status EnsureDialog(Live& live, const store::Store::Job& first = nullptr,
+                      std::optional<Status>* first_status = nullptr);
   // With live->mu held: the current dialog's SaveState() when its stored
   // snapshot is older than its last turn (restoring it first when `restore`
   // and it is not in memory), else null.

@@ -439,5 +439,30 @@ TEST_F(HitServiceTest, TheSurveysWorkReportIsTheOneTheStoredTurnsGive) {
   }
 }
 
+// next commits the move and the next task's opening in one transaction: when
+// the store refuses it, the HIT stays where it was and next can come again.
+TEST_F(HitServiceTest, ANextTheStoreCouldNotKeepLeavesTheHitWhereItWas) {
+  Start();
+  auto c = Open();
+  Hello(c);
+  service_->OnMessage(c, R"({"type":"begin"})");
+  c->Next("state");
+  Say(c, 1, {{"kind", "text"}, {"text", "go to 3512"}});
+  ASSERT_EQ(Say(c, 2, {{"kind", "yes"}})["output"]["done"], true);
+  store_->FailNext(1);
+  service_->OnMessage(c, R"({"type":"next"})");
+  EXPECT_EQ(c->Next("error")["code"], "store_failed");
+  EXPECT_EQ(Query("SELECT task_index FROM assignments"), "0");
+  EXPECT_EQ(Query("SELECT COUNT(*) FROM turns"), "3");  // the first dialog's, no opening of the second
+  service_->OnMessage(c, R"({"type":"next"})");
+  json state = c->Next("state");
+  EXPECT_EQ(state["task_index"], 1);
+  EXPECT_EQ(state["transcript"].size(), 1u);
+  EXPECT_EQ(Query("SELECT task_index FROM assignments"), "1");
+  EXPECT_EQ(Query("SELECT status FROM dialogs WHERE position = 0"), "done");
+  EXPECT_EQ(Query("SELECT turns FROM dialogs WHERE position = 1"), "1");
+  EXPECT_EQ(Say(c, 1, {{"kind", "text"}, {"text", "go to 3512"}})["turn"], 1);
+}
+
 }  // namespace
 }  // namespace gda::hit
