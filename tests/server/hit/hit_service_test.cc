@@ -89,7 +89,9 @@ class HitServiceTest : public ::testing::Test {
     world_ = std::make_unique<world::World>(std::move(*world));
     const std::string path = ::testing::TempDir() + "/hit_service_" +
                              ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".sqlite3";
-    std::filesystem::remove(path);
+    // The WAL and its index too: a run that crashed leaves them, and SQLite
+    // would replay the old WAL into the fresh database.
+    for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(path + suffix);
     auto db = store::Database::Open(path);
     ASSERT_TRUE(db.ok());
     auto migrations = store::ReadMigrations(store::DefaultMigrationsDir());
