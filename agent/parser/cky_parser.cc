@@ -69,6 +69,13 @@ class ChartBuilder {
     chart_.Reset(n_);
     leaves_.assign(static_cast<size_t>(n_) * (n_ + 1), {});
     for (int i = 0; i < n_; ++i) AddLeaves(i);
+    // What skipping each token costs: the same for every span that skips it.
+    skip_score_.assign(n_, 0.0);
+    for (int i = 0; i < n_; ++i) {
+      feats_.clear();
+      SkipFeatures(tokens_[i], lex_->HasWord(tokens_[i]), &feats_);
+      skip_score_[i] = w_.Dot(feats_);
+    }
     std::vector<ChartItem> cands;
     for (int len = 1; len <= n_; ++len) {
       for (int b = 0; b + len <= n_; ++b) {
@@ -339,9 +346,7 @@ class ChartBuilder {
   }
 
   void SkipExtend(int from_b, int from_e, int b, Rule rule, int skipped, std::vector<ChartItem>* cands) {
-    feats_.clear();
-    SkipFeatures(tokens_[skipped], lex_->HasWord(tokens_[skipped]), &feats_);
-    double skip_score = w_.Dot(feats_);
+    const double skip_score = skip_score_[skipped];
     chart_.ForEachItem(from_b, from_e, [&](int32_t id) {
       ChartItem it = chart_.item(id);
       it.score += skip_score;
@@ -440,6 +445,7 @@ class ChartBuilder {
   std::unordered_map<semantics::TypeId, TermId> choice_;
   std::unordered_map<TermId, bool> allowed_memo_;
   FeatureVector feats_;
+  std::vector<double> skip_score_;  // per token, set in Build()
   std::chrono::steady_clock::time_point start_;
   int64_t work_ = 0;
   bool exhausted_ = false;

@@ -83,7 +83,7 @@ class TrainParserCommand : public Command {
  private:
   std::string pairs_, out_, model_dir_;
   std::string data_dir_ = GDA_SOURCE_DIR "/data";
-  int epochs_ = 10;
+  int epochs_ = parser::TrainOptions().epochs;
   bool borrow_ = false;
 };
 
