@@ -139,18 +139,24 @@ class Searcher {
     double best_score = -INFINITY;
     int best_skipped = INT_MAX;
     for (const parser::Parse& p : pr.parses()) {
-      if (pr.CategoryString(p) != pair.category) continue;
-      *parsed = true;
+      const std::string category = pr.CategoryString(p);
+      // An answer read as the whole confirmed task: "go to office B" as an NP
+      // would skip "go to" and teach the parser to skip verbs (one skip weight
+      // for every known word), costing first commands their action.
+      const bool as_task = category == "M" && pair.category == "NP" && !pair.task.empty();
+      if (category != pair.category && !as_task) continue;
+      if (!as_task) *parsed = true;
       auto groundings = grounder_->Ground(&pr.pool(), p.term);
       if (!groundings.ok() || groundings->empty()) continue;
-      if (const grounding::Grounding* g = NamedNearTop(*groundings, pair.denotation, o.near_top, ontology)) {
+      const std::string& denotation = as_task ? pair.task : pair.denotation;
+      if (const grounding::Grounding* g = NamedNearTop(*groundings, denotation, o.near_top, ontology)) {
         // Fewest known words left out first, then parse score + grounding.
         const int skipped = SkippedKnownWords(pr, p, *lexicon_);
         const double score = p.score + std::log1p(g->confidence);
         if (skipped < best_skipped || (skipped == best_skipped && score > best_score)) {
           best_skipped = skipped;
           best_score = score;
-          best = parser::TrainingPair{pair.utterance, pair.category, pr.FormString(p), 0};
+          best = parser::TrainingPair{pair.utterance, category, pr.FormString(p), 0};
           found_by_parse_ = true;
         }
       }

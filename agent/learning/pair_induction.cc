@@ -47,7 +47,7 @@ std::vector<GroundedPair> InducePairs(const std::vector<FinishedDialog>& dialogs
     const std::string task = TaskDenotation(d.drawn);
     if (task.empty()) continue;
     for (const std::string& c : d.commands)
-      if (!NormalizedUtterance(c).empty()) candidates.push_back({c, "M", dialog::Role::kAction, task, d.worker});
+      if (!NormalizedUtterance(c).empty()) candidates.push_back({c, "M", dialog::Role::kAction, task, d.worker, ""});
     for (const dialog::RoleAnswer& a : d.role_answers) {
       auto v = d.drawn.find(a.role);
       const std::string key = NormalizedUtterance(a.utterance);
@@ -56,7 +56,7 @@ std::vector<GroundedPair> InducePairs(const std::vector<FinishedDialog>& dialogs
         ++s.confirmations;
         continue;
       }
-      candidates.push_back({a.utterance, "NP", a.role, v->second, d.worker});
+      candidates.push_back({a.utterance, "NP", a.role, v->second, d.worker, task});
     }
   }
   // An utterance paired with two denotations of one category says nothing reliable about either.

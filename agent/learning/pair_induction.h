@@ -1,7 +1,8 @@
 // Pair induction: from dialogs whose performed action equals the drawn task,
 // utterance / denotation pairs for the latent-parse search: the worker's
 // command and rephrasings with the confirmed task (category M), each role
-// answer with the confirmed value of that role (NP). Pairs whose utterance
+// answer with the confirmed value of that role (NP, or M when the answer is
+// itself a command for the confirmed task: see GroundedPair::task). Pairs whose utterance
 // also appears with another denotation contradict each other and are dropped.
 #ifndef GDA_AGENT_LEARNING_PAIR_INDUCTION_H_
 #define GDA_AGENT_LEARNING_PAIR_INDUCTION_H_
@@ -19,6 +20,9 @@ struct GroundedPair {
   dialog::Role role = dialog::Role::kAction;  // kAction for commands
   std::string denotation;  // "bring(oidx_11, p)" for commands, the role's constant ("3422") for answers
   std::string worker;
+  // Answers only: the confirmed task. An answer may be a whole command ("go to
+  // office B" for where to go); read as that task it needs no words left out.
+  std::string task;
 };
 
 struct PairInductionStats {

@@ -305,7 +305,7 @@ std::string RunFingerprint(const dialog::AgentModel& base, const Prepared& p, co
   for (const std::string& phase : o.labels_already_learnt) add(phase);
   add(std::to_string(p.train.labels.size()) + "/" + std::to_string(p.train.synonymy.size()));
   add(std::to_string(p.held_out.lexicon->entries().size()));
-  for (const GroundedPair& g : p.train_pairs) add(g.utterance + "\t" + g.category + "\t" + g.denotation + "\t" + g.worker);
+  for (const GroundedPair& g : p.train_pairs) add(g.utterance + "\t" + g.category + "\t" + g.denotation + "\t" + g.worker + "\t" + g.task);
   return ToHex(h.Finish());
 }
 

@@ -1,5 +1,7 @@
 #include "agent/learning/validation.h"
 
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
 #include <map>
 
@@ -84,7 +86,13 @@ void ScoreCommands(const parser::Lexicon& lexicon, const parser::Weights& weight
     dialog::UnderstandingOptions options;
     options.command = true;
     dialog::Understanding u = dialog::Understand(parser, grounder, *kb, d.commands.front(), options);
-    eval.AddCommand(d.drawn, dialog::TopAction(u), dialog::BeliefArgmax(u), !u.readings.empty());
+    const dialog::TaskValues top = dialog::TopAction(u);
+    eval.AddCommand(d.drawn, top, dialog::BeliefArgmax(u), !u.readings.empty());
+    if (spdlog::should_log(spdlog::level::trace)) {  // what a round changed, command by command
+      std::string got;
+      for (const auto& [role, value] : top) got += std::string(got.empty() ? "" : " ") + dialog::RoleName(role) + "=" + value;
+      spdlog::trace("validation: {} => {}", d.commands.front(), got);
+    }
   }
   const dialog::Tally& all = eval.Commands("all");
   out->commands = all.n;

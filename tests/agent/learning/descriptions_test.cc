@@ -19,11 +19,11 @@ std::map<std::string, std::map<int, int>> Collect(const std::vector<GroundedPair
 TEST(Descriptions, TheWordsOfADoneDeliveryDescribeItsObjectOncePerWorker) {
   // Real commands of the 2017-18 workers whose deliveries were then done.
   std::vector<GroundedPair> pairs = {
-      {"Take the blue Pringles can to David Daniel", "M", dialog::Role::kAction, "bring(oidx_13, d)", "w1"},
-      {"bring the blue pringles to sybil", "M", dialog::Role::kAction, "bring(oidx_13, s)", "w1"},
-      {"deliver the blue pringles to mal", "M", dialog::Role::kAction, "bring(oidx_13, m)", "w2"},
-      {"the yellow can", "NP", dialog::Role::kPatient, "oidx_25", "w3"},
-      {"go to the lab", "M", dialog::Role::kAction, "walk(3414a)", "w4"},  // no object: nothing
+      {"Take the blue Pringles can to David Daniel", "M", dialog::Role::kAction, "bring(oidx_13, d)", "w1", ""},
+      {"bring the blue pringles to sybil", "M", dialog::Role::kAction, "bring(oidx_13, s)", "w1", ""},
+      {"deliver the blue pringles to mal", "M", dialog::Role::kAction, "bring(oidx_13, m)", "w2", ""},
+      {"the yellow can", "NP", dialog::Role::kPatient, "oidx_25", "w3", ""},
+      {"go to the lab", "M", dialog::Role::kAction, "walk(3414a)", "w4", ""},  // no object: nothing
   };
   DescriptionStats stats;
   auto d = Collect(pairs, &stats);

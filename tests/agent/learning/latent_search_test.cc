@@ -23,11 +23,11 @@ SearchWorld InitialSearchWorld(const perception::ConceptStore* concepts) {
 TEST(SearchLatentForms, FindsTheParseThatGroundsToTheTask) {
   const perception::ConceptStore& concepts = InitialAgent().concepts();
   std::vector<GroundedPair> pairs = {
-      {"go to walter 's office", "M", dialog::Role::kAction, "walk(3422)", "w"},
-      {"you need to go to the lounge", "M", dialog::Role::kAction, "walk(3514)", "w"},
-      {"walter 's office", "NP", dialog::Role::kGoal, "3422", "w"},
-      {"kitchen", "NP", dialog::Role::kGoal, "3514", "w"},  // a wrong answer: the kitchen is not 3514
-      {"go to the top left pod", "M", dialog::Role::kAction, "walk(3408)", "w"},
+      {"go to walter 's office", "M", dialog::Role::kAction, "walk(3422)", "w", ""},
+      {"you need to go to the lounge", "M", dialog::Role::kAction, "walk(3514)", "w", ""},
+      {"walter 's office", "NP", dialog::Role::kGoal, "3422", "w", ""},
+      {"kitchen", "NP", dialog::Role::kGoal, "3514", "w", ""},  // a wrong answer: the kitchen is not 3514
+      {"go to the top left pod", "M", dialog::Role::kAction, "walk(3408)", "w", ""},
   };
   LatentSearchOptions options;
   options.threads = 2;
@@ -48,6 +48,25 @@ TEST(SearchLatentForms, FindsTheParseThatGroundsToTheTask) {
   EXPECT_EQ((*found)[4]->form, "walk(a_l(lambda x:l.(and(north(x), and(west(x), pod(x))))))");
   EXPECT_EQ(stats.searched, 5);
   EXPECT_EQ(stats.found, 3);
+}
+
+// A worker asked where to go answered with a whole command. As the goal's NP
+// it would skip "go to", and one skip weight for every known word would teach
+// the parser to drop the verbs of first commands too.
+TEST(SearchLatentForms, AnAnswerThatIsACommandBecomesTheConfirmedTask) {
+  const perception::ConceptStore& concepts = InitialAgent().concepts();
+  std::vector<GroundedPair> pairs = {
+      {"Go to Walter Ward's office.", "NP", dialog::Role::kGoal, "3422", "w", "walk(3422)"},
+      {"walter 's office", "NP", dialog::Role::kGoal, "3422", "w", "walk(3422)"},
+  };
+  LatentSearchOptions options;
+  auto found = SearchLatentForms(InitialSearchWorld(&concepts), pairs, options, nullptr);
+  ASSERT_TRUE(found.ok()) << found.status().message();
+  ASSERT_TRUE((*found)[0] && (*found)[1]);
+  EXPECT_EQ((*found)[0]->category, "M");
+  EXPECT_EQ((*found)[0]->form, "walk(a_l(lambda x:l.(and(office(x), possesses(w, x)))))");
+  EXPECT_EQ((*found)[1]->category, "NP");  // a bare answer stays the role's value
+  EXPECT_EQ((*found)[1]->form, "a_l(lambda x:l.(and(office(x), possesses(w, x))))");
 }
 
 // The same answers on one thread and on three.
