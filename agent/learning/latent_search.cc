@@ -80,11 +80,23 @@ const grounding::Grounding* NamedNearTop(const std::vector<grounding::Grounding>
   return named;
 }
 
+// Whether `token` has a one-word entry that is a command (M...): a verb.
+bool IsCommandWord(const parser::Lexicon& lexicon, const std::string& token) {
+  const std::vector<size_t>* ids = lexicon.EntriesStartingWith(token);
+  if (!ids) return false;
+  for (size_t i : *ids) {
+    const parser::LexicalEntry& e = lexicon.entry(i);
+    if (e.tokens.size() == 1 && parser::IsCommandCategory(lexicon.categories().ToString(e.category))) return true;
+  }
+  return false;
+}
+
 // Tokens with entries of their own that the derivation behind `p` leaves out.
 // A gold form should say what the worker said: "the container with red top"
 // read as red(x) and container(x), skipping "top", taught the parser to skip
 // "top" in "the top left pod" too (skip weights are per word, not per sense).
-int SkippedKnownWords(const parser::ParseResult& pr, const parser::Parse& p, const parser::Lexicon& lexicon) {
+int SkippedKnownWords(const parser::ParseResult& pr, const parser::Parse& p, const parser::Lexicon& lexicon,
+                      bool* skipped_verb = nullptr) {
   const parser::Chart& chart = pr.chart();
   int skipped = 0;
   std::vector<int32_t> stack = {p.item};
@@ -96,6 +108,7 @@ int SkippedKnownWords(const parser::ParseResult& pr, const parser::Parse& p, con
     if (it.rule == parser::Rule::kSkipLeft || it.rule == parser::Rule::kSkipRight) {
       const int token = it.rule == parser::Rule::kSkipLeft ? it.begin : it.end - 1;
       if (lexicon.HasWord(pr.tokens()[token])) ++skipped;
+      if (skipped_verb && IsCommandWord(lexicon, pr.tokens()[token])) *skipped_verb = true;
     }
     stack.push_back(it.left);
     stack.push_back(it.right);
@@ -150,8 +163,12 @@ class Searcher {
       if (!groundings.ok() || groundings->empty()) continue;
       const std::string& denotation = as_task ? pair.task : pair.denotation;
       if (const grounding::Grounding* g = NamedNearTop(*groundings, denotation, o.near_top, ontology)) {
-        // Fewest known words left out first, then parse score + grounding.
-        const int skipped = SkippedKnownWords(pr, p, *lexicon_);
+        // Fewest known words left out first, then parse score + grounding. An
+        // answer read as a role's value never leaves out a verb: "deliver the
+        // can" for what to deliver would teach the parser to drop verbs.
+        bool skipped_verb = false;
+        const int skipped = SkippedKnownWords(pr, p, *lexicon_, &skipped_verb);
+        if (skipped_verb && category == "NP") continue;
         const double score = p.score + std::log1p(g->confidence);
         if (skipped < best_skipped || (skipped == best_skipped && score > best_score)) {
           best_skipped = skipped;
@@ -216,6 +233,8 @@ class Searcher {
       return made.empty() ? "" : made.front();
     };
     if (pair.category == "NP") {
+      // "Go into the office next to the lounge" is a command, not a value (see Search).
+      if (!tokens.empty() && IsCommandWord(*lexicon_, tokens.front())) return std::nullopt;
       std::string f = form_for(pair.denotation, /*whole=*/true);
       if (f.empty()) return std::nullopt;
       return parser::TrainingPair{pair.utterance, "NP", f, 0};

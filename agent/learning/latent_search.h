@@ -6,7 +6,9 @@
 // leaves two pods as likely skipped the worker's "top left"), and the one with the best
 // parse score + log(1 + grounding confidence) becomes an utterance / logical
 // form training pair; failing that, a form is assembled from the denotation
-// (see LatentSearchOptions::construct). Runs on several threads, each with its own copy of the
+// (see LatentSearchOptions::construct). A role answer that is a command ("go
+// to office B") counts when it parses to the confirmed task, and never as the
+// role's value with its verb left out. Runs on several threads, each with its own copy of the
 // lexicon (a parse interns categories) and knowledge base.
 #ifndef GDA_AGENT_LEARNING_LATENT_SEARCH_H_
 #define GDA_AGENT_LEARNING_LATENT_SEARCH_H_

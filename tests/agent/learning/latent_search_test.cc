@@ -50,14 +50,18 @@ TEST(SearchLatentForms, FindsTheParseThatGroundsToTheTask) {
   EXPECT_EQ(stats.found, 3);
 }
 
-// A worker asked where to go answered with a whole command. As the goal's NP
-// it would skip "go to", and one skip weight for every known word would teach
-// the parser to drop the verbs of first commands too.
-TEST(SearchLatentForms, AnAnswerThatIsACommandBecomesTheConfirmedTask) {
+// Workers answer role questions with whole commands. Read as the role's NP
+// they would skip "go to" or "deliver", and one skip weight for every known
+// word would teach the parser to drop the verbs of first commands too.
+TEST(SearchLatentForms, AnAnswerThatIsACommandIsReadAsTheTaskOrNotAtAll) {
   const perception::ConceptStore& concepts = InitialAgent().concepts();
   std::vector<GroundedPair> pairs = {
       {"Go to Walter Ward's office.", "NP", dialog::Role::kGoal, "3422", "w", "walk(3422)"},
       {"walter 's office", "NP", dialog::Role::kGoal, "3422", "w", "walk(3422)"},
+      // What should I deliver? Not the whole task, and as the patient's NP it
+      // would leave out the verb: no pair. Without it, the NP.
+      {"deliver the can", "NP", dialog::Role::kPatient, "oidx_26", "w", "bring(oidx_26, p)"},
+      {"the can", "NP", dialog::Role::kPatient, "oidx_26", "w", "bring(oidx_26, p)"},
   };
   LatentSearchOptions options;
   auto found = SearchLatentForms(InitialSearchWorld(&concepts), pairs, options, nullptr);
@@ -67,6 +71,9 @@ TEST(SearchLatentForms, AnAnswerThatIsACommandBecomesTheConfirmedTask) {
   EXPECT_EQ((*found)[0]->form, "walk(a_l(lambda x:l.(and(office(x), possesses(w, x)))))");
   EXPECT_EQ((*found)[1]->category, "NP");  // a bare answer stays the role's value
   EXPECT_EQ((*found)[1]->form, "a_l(lambda x:l.(and(office(x), possesses(w, x))))");
+  EXPECT_FALSE((*found)[2]) << (*found)[2]->form;
+  ASSERT_TRUE((*found)[3]);
+  EXPECT_EQ((*found)[3]->form, "a_i(lambda x:i.(can(x)))");
 }
 
 // The same answers on one thread and on three.
