@@ -24,13 +24,14 @@ int DescribedObject(const GroundedPair& pair) {
   }
 }
 
-std::map<std::string, std::map<int, int>> CollectDescriptions(
-    const parser::Lexicon& lexicon, const parser::Weights& weights, const parser::SimilarityIndex* similarity,
-    const world::Office& office, const std::vector<int>& items, const perception::ConceptStore& concepts,
-    const std::vector<GroundedPair>& pairs, DescriptionStats* stats) {
+Descriptions CollectDescriptions(const parser::Lexicon& lexicon, const parser::Weights& weights,
+                                 const parser::SimilarityIndex* similarity, const world::Office& office,
+                                 const std::vector<int>& items, const perception::ConceptStore& concepts,
+                                 const std::vector<GroundedPair>& pairs, DescriptionStats* stats) {
   DescriptionStats local;
   DescriptionStats& s = stats ? *stats : local;
   std::map<std::string, std::map<int, std::set<std::string>>> workers;
+  std::map<int, std::set<std::string>> describers;
   // The parser interns categories; the lexicon is logically const here.
   parser::CkyParser parser(&const_cast<parser::Lexicon&>(lexicon), &weights, similarity);
   auto kb = grounding::KnowledgeBase::Build(office, lexicon.ontology());
@@ -51,24 +52,28 @@ std::map<std::string, std::map<int, int>> CollectDescriptions(
       workers[concepts.Canonical(p)][oidx].insert(pair.worker);
       any = true;
     }
+    if (any) describers[oidx].insert(pair.worker);
     s.described += any;
   }
-  std::map<std::string, std::map<int, int>> out;
+  Descriptions out;
   for (const auto& [p, objects] : workers)
-    for (const auto& [oidx, who] : objects) out[p][oidx] = static_cast<int>(who.size());
+    for (const auto& [oidx, who] : objects) out.words[p][oidx] = static_cast<int>(who.size());
+  for (const auto& [oidx, who] : describers) out.describers[oidx] = static_cast<int>(who.size());
   s.pairs = 0;
-  for (const auto& [p, objects] : out) s.pairs += static_cast<int>(objects.size());
+  for (const auto& [p, objects] : out.words) s.pairs += static_cast<int>(objects.size());
   return out;
 }
 
-Status AddDescriptions(const std::map<std::string, std::map<int, int>>& added, perception::ConceptStore* concepts) {
+Status AddDescriptions(const Descriptions& added, perception::ConceptStore* concepts) {
   std::map<std::string, std::map<int, int>> all;
   for (const std::string& p : concepts->Predicates())
     if (const perception::ConceptModel* m = concepts->Find(p); m && !m->descriptions().empty())
       all[p] = m->descriptions();
-  for (const auto& [p, objects] : added)
+  for (const auto& [p, objects] : added.words)
     for (const auto& [oidx, n] : objects) all[p][oidx] += n;
-  return concepts->SetDescriptions(all);
+  std::map<int, int> describers = concepts->describers();
+  for (const auto& [oidx, n] : added.describers) describers[oidx] += n;
+  return concepts->SetDescriptions(all, describers);
 }
 
 }  // namespace gda::learning

@@ -6,7 +6,9 @@
 // command's best grounded reading (rooms and people are not perceptual, so
 // "from the lab" adds nothing), and of answers to "What should I deliver?".
 // They become descriptions in the concept store (ConceptModel::SetDescriptions):
-// counted once per worker, raising confidence, never training a classifier.
+// counted once per worker, with the number of workers who described each
+// object at all (a word nobody used for a much-described object is evidence
+// too), moving confidence, never training a classifier.
 #ifndef GDA_AGENT_LEARNING_DESCRIPTIONS_H_
 #define GDA_AGENT_LEARNING_DESCRIPTIONS_H_
 
@@ -33,16 +35,21 @@ struct DescriptionStats {
 // command or a patient answer ("oidx_13"); -1 when there is none.
 int DescribedObject(const GroundedPair& pair);
 
-// predicate -> oidx -> number of distinct workers, for `pairs` (InducePairs of
-// successful dialogs), parsed with the given parser; `items` are the objects
-// groundings may pick. Predicates are canonical (a synonym counts for its own).
-std::map<std::string, std::map<int, int>> CollectDescriptions(
-    const parser::Lexicon& lexicon, const parser::Weights& weights, const parser::SimilarityIndex* similarity,
-    const world::Office& office, const std::vector<int>& items, const perception::ConceptStore& concepts,
-    const std::vector<GroundedPair>& pairs, DescriptionStats* stats);
+struct Descriptions {
+  std::map<std::string, std::map<int, int>> words;  // predicate -> oidx -> distinct workers who used it
+  std::map<int, int> describers;                    // oidx -> distinct workers who used any of `words`' predicates
+};
 
-// `concepts`' descriptions become its own plus `added`.
-Status AddDescriptions(const std::map<std::string, std::map<int, int>>& added, perception::ConceptStore* concepts);
+// The descriptions in `pairs` (InducePairs of successful dialogs), parsed with
+// the given parser; `items` are the objects groundings may pick. Predicates
+// are canonical (a synonym counts for its own).
+Descriptions CollectDescriptions(const parser::Lexicon& lexicon, const parser::Weights& weights,
+                                 const parser::SimilarityIndex* similarity, const world::Office& office,
+                                 const std::vector<int>& items, const perception::ConceptStore& concepts,
+                                 const std::vector<GroundedPair>& pairs, DescriptionStats* stats);
+
+// `concepts`' descriptions and describers become its own plus `added`'s.
+Status AddDescriptions(const Descriptions& added, perception::ConceptStore* concepts);
 
 }  // namespace gda::learning
 

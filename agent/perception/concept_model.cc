@@ -196,12 +196,71 @@ void ConceptModel::Train(const ContextCache& cache, const ConceptModelOptions& o
   trained_ = true;
 }
 
+namespace {
+
+constexpr int kPriorGrid = 32;  // c in steps of 1/32: the described rate is interpolated between them
+
+// The posterior mean of r, the share of workers who would say yes if asked
+// whether the word fits the object, from a Beta(2c, 2(1-c)) prior (the
+// classifier's or the labels' c, as strong as the labels' own Laplace prior)
+// and d of n describers using the word, each with probability r q (a word
+// that fits is not always said: q is how often it is said of the object it
+// fits best).
+double DescribedRate(double c, int d, int n, double q) {
+  constexpr int kGrid = 64;
+  c = std::clamp(c, 0.02, 0.98);
+  const double a = 2 * c, b = 2 * (1 - c);
+  double log_w[kGrid], top = -INFINITY;
+  for (int i = 0; i < kGrid; ++i) {
+    const double r = (i + 0.5) / kGrid;
+    log_w[i] = (a - 1) * std::log(r) + (b - 1) * std::log1p(-r) + d * std::log(r * q) + (n - d) * std::log1p(-r * q);
+    top = std::max(top, log_w[i]);
+  }
+  double num = 0, den = 0;
+  for (int i = 0; i < kGrid; ++i) {
+    const double w = std::exp(log_w[i] - top);
+    num += w * (i + 0.5) / kGrid;
+    den += w;
+  }
+  return num / den;
+}
+
+}  // namespace
+
+void ConceptModel::SetDescriptions(std::map<int, int> described) {
+  described_ = std::move(described);
+  SetDescribers(std::move(describers_));
+}
+
+void ConceptModel::SetDescribers(std::map<int, int> describers) {
+  describers_ = std::move(describers);
+  described_rate_.clear();
+  double q = 0;
+  for (const auto& [oidx, d] : described_) {
+    auto n = describers_.find(oidx);
+    if (n != describers_.end() && n->second >= d) q = std::max(q, (d + 1.0) / (n->second + 2.0));
+  }
+  if (q <= 0) return;  // the word described nothing that has a count of describers
+  for (const auto& [oidx, n] : describers_) {
+    auto it = described_.find(oidx);
+    const int d = it == described_.end() ? 0 : it->second;
+    if (d > n) continue;
+    std::vector<double>& table = described_rate_[oidx];
+    for (int j = 0; j <= kPriorGrid; ++j) table.push_back(DescribedRate(static_cast<double>(j) / kPriorGrid, d, n, q));
+  }
+}
+
 double ConceptModel::Confidence(int oidx) const {
   auto it = labels_.find(oidx);
   const double c = it != labels_.end() && it->second.total() > 0
                        ? (1.0 + it->second.positive) / (it->second.total() + 2.0)
                        : ClassifierConfidence(oidx);
-  auto d = described_.find(oidx);
+  if (auto t = described_rate_.find(oidx); t != described_rate_.end()) {
+    const double x = std::clamp(c, 0.0, 1.0) * kPriorGrid;
+    const int j = std::min(static_cast<int>(x), kPriorGrid - 1);
+    return t->second[j] + (x - j) * (t->second[j + 1] - t->second[j]);
+  }
+  auto d = described_.find(oidx);  // no count of describers (older files): each halves the doubt
   return d == described_.end() ? c : 1.0 - (1.0 - c) * std::ldexp(1.0, -std::min(d->second, 30));
 }
 

@@ -108,11 +108,13 @@ class ConceptModel {
   void SetVotes(int oidx, LabelVotes votes);
   const std::map<int, LabelVotes>& labels() const { return labels_; }
   // Descriptions: how many workers named this object with the word in a task
-  // they then saw done ("bring the blue pringles can" and oidx_13 delivered).
-  // Only positive evidence, about objects never shown in a concept question;
-  // they raise Confidence() but never train the classifiers, so the ensemble
-  // still meets those objects unseen.
-  void SetDescriptions(std::map<int, int> described) { described_ = std::move(described); }
+  // they then saw done ("bring the blue pringles can" and oidx_13 delivered),
+  // and how many described the object at all (`describers`, the same for every
+  // word). About objects never shown in a concept question; they move
+  // Confidence() but never train the classifiers, so the ensemble still meets
+  // those objects unseen.
+  void SetDescriptions(std::map<int, int> described);
+  void SetDescribers(std::map<int, int> describers);
   const std::map<int, int>& descriptions() const { return described_; }
 
   // Retrains from the labels on the objects of `cache`. The model stays
@@ -123,8 +125,16 @@ class ConceptModel {
   bool trained() const { return trained_; }
   // Confidence in [0, 1] that the word applies to `oidx`: Laplace-smoothed
   // votes (1 + pos) / (n + 2) when the object has labels, else the ensemble's
-  // confidence, else 0.5 (untrained or unknown object); then each of d
-  // descriptions halves the doubt: 1 - (1 - c) / 2^d.
+  // confidence, else 0.5 (untrained or unknown object). For an object that
+  // workers described, once the word has described something: the share r of
+  // workers who would say yes if asked (what the labels estimate), from a
+  // Beta(2c, 2(1-c)) prior and d of the object's n describers using the word,
+  // each with probability r q, where q = max over objects of (d + 1) / (n + 2)
+  // (a fitting word is not always said). "bottle" said of oidx_6 by 11
+  // workers, of oidx_22 by 2 and never of the much-described coke can: 6 far
+  // above 22, the can last (when each description halved the doubt, 6 and 22
+  // were near-equal). Without a count of describers (older files) each
+  // description halves the doubt: 1 - (1 - c) / 2^d.
   double Confidence(int oidx) const;
   // The ensemble's confidence alone, ignoring direct labels (what evaluation on
   // unseen objects scores); 0.5 when untrained.
@@ -147,7 +157,9 @@ class ConceptModel {
 
  private:
   std::map<int, LabelVotes> labels_;
-  std::map<int, int> described_;  // oidx -> workers who described it so
+  std::map<int, int> described_;   // oidx -> workers who described it so
+  std::map<int, int> describers_;  // oidx -> workers who described it with any word
+  std::map<int, std::vector<double>> described_rate_;  // oidx -> the described rate for c = 0, 1/32, ..., 1
   bool trained_ = false;
   std::vector<std::string> context_names_;
   std::vector<double> context_weights_;

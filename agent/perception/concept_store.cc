@@ -168,7 +168,13 @@ Status ConceptStore::SetVotes(const LabelSet& votes, int threads) {
   return Status::Ok();
 }
 
-Status ConceptStore::SetDescriptions(const std::map<std::string, std::map<int, int>>& described) {
+Status ConceptStore::SetDescriptions(const std::map<std::string, std::map<int, int>>& described,
+                                     std::optional<std::map<int, int>> describers) {
+  if (describers)
+    for (const auto& [oidx, n] : *describers) {
+      if (cache_->Index(oidx) < 0) return Status::InvalidArgument("unknown object " + std::to_string(oidx));
+      if (n < 1) return Status::InvalidArgument("a describer count is at least one worker");
+    }
   std::map<std::string, std::map<int, int>> merged;  // canonical predicate -> oidx -> workers
   for (const auto& [word, objects] : described) {
     if (!Has(word)) return Status::NotFound("no predicate '" + word + "' to describe objects with");
@@ -178,9 +184,11 @@ Status ConceptStore::SetDescriptions(const std::map<std::string, std::map<int, i
       merged[Canonical(word)][oidx] += n;
     }
   }
+  if (describers) describers_ = std::move(*describers);
   for (auto& [word, model] : models_) {
     auto it = merged.find(word);
     model.SetDescriptions(it == merged.end() ? std::map<int, int>{} : it->second);
+    model.SetDescribers(describers_);
   }
   return Status::Ok();
 }

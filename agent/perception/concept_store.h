@@ -8,6 +8,7 @@
 #define GDA_AGENT_PERCEPTION_CONCEPT_STORE_H_
 
 #include <map>
+#include <optional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -23,7 +24,7 @@ class ConceptStore {
  public:
   // File format written by Save(); Load() rejects files of a newer version.
   static constexpr const char* kMagic = "gda-concepts";
-  static constexpr int kVersion = 4;  // 2: pair_boost weighting; 3: ridges, vote_target, average_ranks; 4: descriptions
+  static constexpr int kVersion = 5;  // 2: pair_boost weighting; 3: ridges, vote_target, average_ranks; 4: descriptions; 5: describers
 
   explicit ConceptStore(std::shared_ptr<const ContextCache> cache, ConceptModelOptions options = {});
 
@@ -66,7 +67,10 @@ class ConceptStore {
   // Replaces every predicate's descriptions (see ConceptModel::SetDescriptions)
   // by `described`: word (a synonym counts for its predicate) -> oidx -> workers.
   // All-or-nothing: an unknown word or object changes nothing.
-  Status SetDescriptions(const std::map<std::string, std::map<int, int>>& described);
+  // `describers`: oidx -> workers who described it with any word (kept unless given).
+  Status SetDescriptions(const std::map<std::string, std::map<int, int>>& described,
+                         std::optional<std::map<int, int>> describers = std::nullopt);
+  const std::map<int, int>& describers() const { return describers_; }
   // Retrains one predicate / all predicates from their labels (all on
   // `threads` threads, 0 = one per core).
   Status Train(const std::string& word);
@@ -102,6 +106,7 @@ class ConceptStore {
   ConceptModelOptions options_;
   std::map<std::string, ConceptModel> models_;       // predicate -> model
   std::map<std::string, std::string> synonyms_;      // word -> predicate
+  std::map<int, int> describers_;                    // oidx -> workers who described it (descriptions)
 };
 
 // The options as JSON and back (for model files and --help); unknown enum names

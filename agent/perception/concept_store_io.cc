@@ -3,7 +3,8 @@
 // boost_threshold; version 3 the combination "average_ranks", the classifier
 // "trial_ridge", the kernel "mixed" and the options ridges, vote_target and
 // prior_threshold; version 4 the descriptions per predicate ("described":
-// [[oidx, workers], ...], absent when none). Older files read the
+// [[oidx, workers], ...], absent when none); version 5 the workers who described
+// each object with any word ("describers": [[oidx, workers], ...]). Older files read the
 // same: an absent option takes the value the older version always used, not
 // today's default.
 // {"magic": "gda-concepts", "version": 3, "options": {...}, "contexts": [...],
@@ -146,6 +147,11 @@ Status ConceptStore::Save(const std::string& path) const {
   }
   json doc = {{"magic", kMagic},        {"version", kVersion},     {"options", OptionsToJson(options_)},
               {"contexts", contexts},   {"predicates", predicates}, {"synonyms", synonyms_}};
+  if (!describers_.empty()) {
+    json describers = json::array();
+    for (const auto& [oidx, n] : describers_) describers.push_back({oidx, n});
+    doc["describers"] = describers;
+  }
   // Written beside the target and renamed, so a crash never leaves half a model.
   std::string tmp = path + ".tmp";
   {
@@ -209,6 +215,16 @@ Result<ConceptStore> ConceptStore::Load(const std::string& path, std::shared_ptr
         model.Train(*store.cache_, store.options_);  // features changed: relearn from the labels
       }
       store.models_[word] = std::move(model);
+    }
+    if (doc.contains("describers")) {
+      for (const json& d : doc.at("describers")) {
+        const int oidx = d.at(0).get<int>(), workers = d.at(1).get<int>();
+        if (store.cache_->Index(oidx) < 0 || workers < 1)
+          return Status::Corruption(path + ": describers [" + std::to_string(oidx) + ", " + std::to_string(workers) +
+                                    "]: an unknown object or fewer than 1 worker");
+        store.describers_[oidx] = workers;
+      }
+      for (auto& [word, model] : store.models_) model.SetDescribers(store.describers_);
     }
     const json synonyms = doc.value("synonyms", json::object());
     for (const auto& [word, of] : synonyms.items()) {

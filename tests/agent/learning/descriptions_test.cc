@@ -9,7 +9,7 @@
 namespace gda::learning {
 namespace {
 
-std::map<std::string, std::map<int, int>> Collect(const std::vector<GroundedPair>& pairs, DescriptionStats* stats) {
+Descriptions Collect(const std::vector<GroundedPair>& pairs, DescriptionStats* stats) {
   const dialog::AgentModel& agent = InitialAgent();
   std::lock_guard<std::mutex> lock(agent.parse_mutex());
   return CollectDescriptions(agent.lexicon(), agent.weights(), agent.similarity(), agent.world().office(),
@@ -26,8 +26,10 @@ TEST(Descriptions, TheWordsOfADoneDeliveryDescribeItsObjectOncePerWorker) {
       {"go to the lab", "M", dialog::Role::kAction, "walk(3414a)", "w4", ""},  // no object: nothing
   };
   DescriptionStats stats;
-  auto d = Collect(pairs, &stats);
+  Descriptions all = Collect(pairs, &stats);
+  auto& d = all.words;
   EXPECT_EQ(stats.utterances, 4);
+  EXPECT_EQ(all.describers, (std::map<int, int>{{13, 2}, {25, 1}}));  // workers, not utterances
   EXPECT_EQ(d["blue"][13], 2);      // w1 twice counts once
   EXPECT_EQ(d["pringles"][13], 2);
   EXPECT_EQ(d["yellow"][25], 1);    // a patient answer describes too
@@ -39,29 +41,51 @@ TEST(Descriptions, TheWordsOfADoneDeliveryDescribeItsObjectOncePerWorker) {
 TEST(Descriptions, RaiseTheDescribedObjectAboveTheOthersWithoutTrainingTheClassifier) {
   perception::ConceptStore concepts = InitialAgent().concepts();
   const double before13 = concepts.Confidence("pringles", 13), before6 = concepts.Confidence("pringles", 6);
-  ASSERT_TRUE(AddDescriptions({{"pringles", {{13, 2}}}}, &concepts).ok());
-  EXPECT_GT(concepts.Confidence("pringles", 13), before13);
-  EXPECT_NEAR(concepts.Confidence("pringles", 13), 1 - (1 - before13) / 4, 1e-12);
-  EXPECT_DOUBLE_EQ(concepts.Confidence("pringles", 6), before6);
+  ASSERT_TRUE(AddDescriptions({{{"pringles", {{13, 2}}}}, {{13, 2}}}, &concepts).ok());
+  EXPECT_GT(concepts.Confidence("pringles", 13), before13 + 0.1);
+  EXPECT_DOUBLE_EQ(concepts.Confidence("pringles", 6), before6);  // nobody described 6
   // What evaluation on unseen objects scores is untouched.
   EXPECT_DOUBLE_EQ(concepts.Find("pringles")->ClassifierConfidence(13),
                    InitialAgent().concepts().Find("pringles")->ClassifierConfidence(13));
   // Added, not replaced; a word the store lacks changes nothing.
-  ASSERT_TRUE(AddDescriptions({{"pringles", {{13, 1}}}}, &concepts).ok());
+  ASSERT_TRUE(AddDescriptions({{{"pringles", {{13, 1}}}}, {{13, 1}}}, &concepts).ok());
   EXPECT_EQ(concepts.Find("pringles")->descriptions().at(13), 3);
-  EXPECT_FALSE(AddDescriptions({{"zzzword", {{13, 1}}}}, &concepts).ok());
+  EXPECT_EQ(concepts.describers().at(13), 3);
+  EXPECT_FALSE(AddDescriptions({{{"zzzword", {{13, 1}}}}, {{13, 1}}}, &concepts).ok());
   EXPECT_EQ(concepts.Find("pringles")->descriptions().at(13), 3);
+  EXPECT_EQ(concepts.describers().at(13), 3);
+}
+
+// The ICRA training folds' counts (replay-study's trained-perception): of the
+// workers who described each object, how many said "bottle".
+TEST(Descriptions, RankObjectsByHowManyOfTheirDescribersUsedTheWord) {
+  perception::ConceptStore concepts = InitialAgent().concepts();
+  ASSERT_TRUE(AddDescriptions({{{"bottle", {{6, 11}, {22, 2}, {25, 1}}}}, {{6, 16}, {22, 12}, {25, 6}, {26, 17}}},
+                              &concepts)
+                  .ok());
+  auto c = [&](int oidx) { return concepts.Confidence("bottle", oidx); };
+  EXPECT_GT(c(6), 0.8);
+  EXPECT_GT(c(6), 2 * c(22));
+  EXPECT_GT(c(25), c(22));  // 1 of 6 describers against 2 of 12 with more saying something else
+  EXPECT_LT(c(26), 0.1);    // 17 described the coke can and none said bottle
+  EXPECT_DOUBLE_EQ(c(13), 0.5);  // never described: the untrained model's 0.5
+  // Without a count of describers (a version-4 file) each description halves the doubt.
+  perception::ConceptStore old = InitialAgent().concepts();
+  ASSERT_TRUE(old.SetDescriptions({{"bottle", {{6, 11}, {22, 2}}}}).ok());
+  EXPECT_NEAR(old.Confidence("bottle", 22), 1 - 0.5 / 4, 1e-12);
 }
 
 TEST(Descriptions, SurviveSaveAndLoad) {
   perception::ConceptStore concepts = InitialAgent().concepts();
-  ASSERT_TRUE(AddDescriptions({{"blue", {{13, 2}, {6, 1}}}}, &concepts).ok());
+  ASSERT_TRUE(AddDescriptions({{{"blue", {{13, 2}, {6, 1}}}}, {{6, 2}, {13, 3}}}, &concepts).ok());
   const std::string path = ::testing::TempDir() + "/descriptions_concepts.json";
   ASSERT_TRUE(concepts.Save(path).ok());
   auto loaded = perception::ConceptStore::Load(path, concepts.shared_cache());
   ASSERT_TRUE(loaded.ok()) << loaded.status().message();
   EXPECT_EQ(loaded->Find("blue")->descriptions(), (std::map<int, int>{{6, 1}, {13, 2}}));
+  EXPECT_EQ(loaded->describers(), (std::map<int, int>{{6, 2}, {13, 3}}));
   EXPECT_DOUBLE_EQ(loaded->Confidence("blue", 13), concepts.Confidence("blue", 13));
+  EXPECT_DOUBLE_EQ(loaded->Confidence("blue", 6), concepts.Confidence("blue", 6));
   // A hand-edited file with a count below one is refused by name, not read as a confidence above 1.
   std::ifstream in(path);
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

@@ -147,7 +147,7 @@ TEST(ConceptStore, LoadsVersionTwoFilesWithTheOptionsTheyWereTrainedWith) {
 }
 
 // Version 3 writes every option; they read back as written.
-TEST(ConceptStore, VersionFourRoundTripsEveryOption) {
+TEST(ConceptStore, VersionFiveRoundTripsEveryOption) {
   ConceptModelOptions o;
   o.kernel = Kernel::kRbf;
   o.combination = Combination::kAverageRanks;
@@ -170,7 +170,7 @@ TEST(ConceptStore, VersionFourRoundTripsEveryOption) {
   EXPECT_FALSE(l.prior_threshold);
   std::ifstream in(path);
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  EXPECT_NE(text.find("\"version\":4"), std::string::npos);
+  EXPECT_NE(text.find("\"version\":5"), std::string::npos);
   std::remove(path.c_str());
 }
 
