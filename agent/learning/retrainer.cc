@@ -83,6 +83,15 @@ bool Better(const ValidationFigures& a, const ValidationFigures& b) {
   return a.parsed > b.parsed;
 }
 
+// Better by at least one held-out command's worth (one more full task or
+// action right: 1 / (3 n) of the score). What a retrained parser must show to
+// replace the one it was trained from: among ten rounds, one that wins by a
+// role's F1 wins by chance, and it reads the commands nobody validated (on
+// the ICRA folds round 1 won by 0.0003 and asked v2's walkers more questions).
+bool ClearlyBetter(const ValidationFigures& a, const ValidationFigures& b) {
+  return a.commands > 0 && a.Score() >= b.Score() + 1.0 / (3.0 * a.commands) - 1e-12;
+}
+
 std::set<std::string> Workers(const Conversations& c) {
   std::set<std::string> w;
   for (const FinishedDialog& d : c.dialogs) w.insert(d.worker);
@@ -178,7 +187,7 @@ struct RoundRunner {
         if (options->progress) options->progress("validate", round - 1, rounds);
         rf.validation = Score(*model, *validation);
         // With nobody held out there is nothing to choose by: the last round is kept.
-        if (Better(rf.validation, best_figures) || rf.validation.commands == 0) {
+        if (ClearlyBetter(rf.validation, best_figures) || rf.validation.commands == 0) {
           best_figures = rf.validation;
           GDA_ASSIGN_OR_RETURN(*best, model->Clone());
           *best_round = round;

@@ -86,14 +86,18 @@ TEST(Retrain, EachRoundsNewWordsAreACandidateOfTheirOwn) {
   ASSERT_TRUE(trained.ok()) << trained.status().message();
   ASSERT_GT(report.rounds.size(), 1u);
   ASSERT_GT(report.rounds[0].validation.commands, 0);
-  double best = report.rounds[0].validation.Score();
+  const RoundFigures& chosen = report.rounds.at(report.chosen_round);
+  const double score =
+      report.chosen_new_words_only ? chosen.new_words_validation.Score() : chosen.validation.Score();
+  // A round's new words win by any margin; a whole retrained parser must win
+  // by one held-out command's worth (1 / (3 n) of the score).
+  const double margin = 1.0 / (3.0 * report.rounds[0].validation.commands);
   for (size_t i = 1; i < report.rounds.size(); ++i) {
     EXPECT_GT(report.rounds[i].new_words_validation.commands, 0) << "round " << i;
-    best = std::max({best, report.rounds[i].validation.Score(), report.rounds[i].new_words_validation.Score()});
+    EXPECT_LE(report.rounds[i].new_words_validation.Score(), score + 1e-12) << "round " << i;
+    EXPECT_LT(report.rounds[i].validation.Score(), score + margin) << "round " << i;
   }
-  const RoundFigures& chosen = report.rounds.at(report.chosen_round);
-  EXPECT_DOUBLE_EQ(report.chosen_new_words_only ? chosen.new_words_validation.Score() : chosen.validation.Score(),
-                   best);
+  EXPECT_GE(score, report.rounds[0].validation.Score());
   nlohmann::json j = report.ToJson();
   EXPECT_TRUE(j.contains("chosen_new_words_only"));
   EXPECT_TRUE(j["rounds"][1].contains("new_words_validation"));
