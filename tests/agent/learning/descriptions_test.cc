@@ -97,6 +97,15 @@ TEST(Descriptions, SurviveSaveAndLoad) {
   ASSERT_FALSE(broken.ok());
   EXPECT_NE(broken.status().message().find("predicate 'blue' describes object 6 by -3 workers"), std::string::npos)
       << broken.status().message();
+  text.replace(text.find("\"described\":[[6,-3],[13,2]]"), 27, good);
+  const std::string describers = "\"describers\":[[6,2],[13,3]]";
+  ASSERT_NE(text.find(describers), std::string::npos);
+  text.replace(text.find(describers), describers.size(), "\"describers\":[[6,2],[99,3]]");
+  std::ofstream(path) << text;
+  broken = perception::ConceptStore::Load(path, concepts.shared_cache());
+  ASSERT_FALSE(broken.ok());
+  EXPECT_NE(broken.status().message().find("describers [99, 3]: an unknown object"), std::string::npos)
+      << broken.status().message();
 }
 
 }  // namespace
