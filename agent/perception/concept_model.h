@@ -68,7 +68,11 @@ enum class VoteTarget {
 struct ConceptModelOptions {
   Combination combination = Combination::kAverageScores;
   Classifier classifier = Classifier::kKernelRidge;
-  Kernel kernel = Kernel::kMixed;
+  // Linear, chosen by leaving out one of the study's object groups (how its
+  // test objects were held out): better than mixed and RBF in each of the
+  // three groups (0.738 / 0.721 / 0.689), though random folds, whose training
+  // objects share a group with the test ones, favour the RBF part (0.738 / 0.744).
+  Kernel kernel = Kernel::kLinear;
   ContextWeighting weighting = ContextWeighting::kPairBoost;
   double weight_power = 1.0;  // weights are raised to this power before normalising
   double ridge = 1.0;         // kernel ridge penalty, in units of the (unit-diagonal) kernel

@@ -208,8 +208,9 @@ EvaluationReport CrossValidate(const ContextCache& cache, const LabelSet& labels
 EvaluationReport CrossValidate(const ContextCache& cache, const LabelSet& train_labels, const LabelSet& test_labels,
                                const ConceptModelOptions& options, const CrossValidationOptions& cv) {
   const std::vector<int> objects = test_labels.Objects();
-  const bool loo = cv.folds <= 0 && cv.test_objects <= 0;
-  const int repeats = loo ? 1 : std::max(1, cv.repeats);
+  const bool by_group = !cv.groups.empty();
+  const bool loo = !by_group && cv.folds <= 0 && cv.test_objects <= 0;
+  const int repeats = loo || by_group ? 1 : std::max(1, cv.repeats);
   // Every outer fold's test objects, repeat by repeat.
   std::vector<std::set<int>> tests;
   std::vector<int> repeat_of;
@@ -219,7 +220,14 @@ EvaluationReport CrossValidate(const ContextCache& cache, const LabelSet& train_
       std::mt19937_64 rng(cv.seed + static_cast<uint64_t>(r));
       std::shuffle(order.begin(), order.end(), rng);
     }
-    if (loo) {
+    if (by_group) {
+      for (const std::set<int>& g : cv.groups) {
+        std::set<int> t;
+        for (int o : objects)
+          if (g.count(o)) t.insert(o);
+        if (!t.empty()) tests.push_back(std::move(t)), repeat_of.push_back(r);
+      }
+    } else if (loo) {
       for (int o : order) tests.push_back({o}), repeat_of.push_back(r);
     } else if (cv.test_objects > 0) {
       const int k = std::min<int>(cv.test_objects, static_cast<int>(order.size()) - 1);

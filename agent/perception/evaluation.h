@@ -12,6 +12,7 @@
 #define GDA_AGENT_PERCEPTION_EVALUATION_H_
 
 #include <cstdint>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -79,6 +80,11 @@ struct CrossValidationOptions {
   // > 0: each repeat is one random split that holds out this many objects
   // (train on the rest; the real test trains on 24 and scores 8); folds unused.
   int test_objects = 0;
+  // Non-empty: leave one group out (one repeat, a fold per group; folds,
+  // test_objects and repeats unused). The study's own groups (objects.csv's
+  // train1 / train2 / train3) are how its 8 test objects were held out: a
+  // group is one draw of the real test, random folds are not.
+  std::vector<std::set<int>> groups;
   int min_train_per_class = 3;
   // Nested selection: when non-empty, each outer fold trains with the candidate
   // whose mean AUC is highest by an inner `inner_folds`-fold x `inner_repeats`

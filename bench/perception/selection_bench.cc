@@ -134,9 +134,15 @@ int main(int argc, char** argv) {
     if (proto == "kfold") cv.folds = 3, cv.repeats = repeats;
     else if (proto == "split") cv.test_objects = 8, cv.repeats = splits;
     else if (proto == "loo") cv.folds = 0;
+    else if (proto == "groups")
+      for (const char* g : {"train1", "train2", "train3"}) {
+        std::vector<int> in = world->objects().InSplit(g);
+        cv.groups.emplace_back(in.begin(), in.end());
+      }
     else { std::fprintf(stderr, "unknown protocol %s\n", proto.c_str()); return 2; }
     std::string label = proto == "kfold" ? "3-fold x " + std::to_string(repeats)
-                        : proto == "split" ? "16/8 splits x " + std::to_string(splits) : "leave-one-object-out pooled";
+                        : proto == "split" ? "16/8 splits x " + std::to_string(splits)
+                        : proto == "groups" ? "leave one object group out (train1/2/3)" : "leave-one-object-out pooled";
     std::printf("\n== %s ==\n", label.c_str());
     auto t0 = std::chrono::steady_clock::now();
     if (paper) {
@@ -148,8 +154,15 @@ int main(int argc, char** argv) {
     if (candidates_table) {
       for (const Candidate& c : grid) {
         EvaluationReport r = CrossValidate(*cache, train, gold, c.options, cv);
-        std::printf("%-44s auc %.4f sd %.4f f1 %.3f kappa %.3f n=%d\n", c.name.c_str(), r.mean_auc, r.repeat_auc_sd,
+        std::printf("%-44s auc %.4f sd %.4f f1 %.3f kappa %.3f n=%d", c.name.c_str(), r.mean_auc, r.repeat_auc_sd,
                     r.mean_f1, r.mean_kappa, r.counted);
+        // By group: each group's own figure (trained on the other two).
+        for (const std::set<int>& g : cv.groups) {
+          CrossValidationOptions one = cv;
+          one.groups = {g};
+          std::printf(" %.3f", CrossValidate(*cache, train, gold, c.options, one).mean_auc);
+        }
+        std::printf("\n");
         if (table) {
           for (const PredicateScore& s : r.predicates)
             if (s.counted) std::printf("  %s=%.2f", s.predicate.c_str(), s.auc);

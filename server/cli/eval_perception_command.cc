@@ -24,7 +24,7 @@ class EvalPerceptionCommand : public Command {
  public:
   std::string Name() const override { return "eval-perception"; }
   std::string Synopsis() const override {
-    return "gda eval-perception (--train-labels FILE (--test-labels FILE | --cv-folds K|loo | --cv-test-objects N) "
+    return "gda eval-perception (--train-labels FILE (--test-labels FILE | --cv-folds K|loo|groups | --cv-test-objects N) "
            "| --model DIR --test-labels FILE) [--score-labels FILE] [--nested] [--method ours|paper] "
            "[--contexts LIST] [--min-train N]";
   }
@@ -39,7 +39,9 @@ class EvalPerceptionCommand : public Command {
     flags.Add("contexts", &contexts_, "comma-separated contexts to use, e.g. look-fc7,lift-haptics (default all)");
     flags.Add("method", &method_, "ours (the defaults, Method::Ours) or paper (linear SVM per context)");
     flags.Add("cv-folds", &cv_folds_, "instead of --test-labels: K-fold over the objects of --train-labels (of --score-labels when given), "
-                                      "or loo (leave-one-object-out, AUC over pooled held-out confidences)");
+                                      "or loo (leave-one-object-out, AUC over pooled held-out confidences), "
+                                      "or groups (leave out one of the study's object groups train1/2/3, as its "
+                                      "test objects were held out)");
     flags.Add("cv-test-objects", &cv_test_objects_, "instead of --cv-folds: each repeat is one random split "
                                                     "holding out N objects (8: train 16, test 8)");
     flags.Add("cv-repeats", &cv_repeats_, "random partitions for --cv-folds K / splits for --cv-test-objects");
@@ -87,6 +89,11 @@ class EvalPerceptionCommand : public Command {
       cv.test_objects = cv_test_objects_;
       if (cv_folds_ == "loo") {
         cv.folds = 0;
+      } else if (cv_folds_ == "groups") {
+        for (const char* g : {"train1", "train2", "train3"}) {
+          std::vector<int> in = world->objects().InSplit(g);
+          cv.groups.emplace_back(in.begin(), in.end());
+        }
       } else if (!cv_folds_.empty()) {
         auto k = ParseInt(cv_folds_);
         if (!k || *k < 2) return Fail(Status::InvalidArgument("--cv-folds must be an integer >= 2 or 'loo'"));
@@ -99,7 +106,8 @@ class EvalPerceptionCommand : public Command {
         scored = std::move(*s);
       }
       std::string protocol =
-          cv.test_objects > 0 ? "random splits holding out " + std::to_string(cv.test_objects) + " objects x " +
+          !cv.groups.empty() ? std::string("leave one object group out (train1, train2, train3)")
+          : cv.test_objects > 0 ? "random splits holding out " + std::to_string(cv.test_objects) + " objects x " +
                                     std::to_string(cv.repeats)
           : cv.folds == 0     ? std::string("leave-one-object-out, pooled")
                               : std::to_string(cv.folds) + "-fold over objects x " + std::to_string(cv.repeats);
