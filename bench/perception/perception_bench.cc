@@ -30,11 +30,11 @@ int main(int argc, char** argv) {
   ConceptModelOptions opt;
   CrossValidationOptions cv;
   ContextCacheOptions cache_opt;
-  bool table = false, latency_only = false;
+  bool table = false, latency_only = false, by_group = false;  // --folds groups: leave one object group out
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
     auto next = [&]() -> std::string { return i + 1 < argc ? argv[++i] : ""; };
-    if (a == "--folds") { std::string v = next(); cv.folds = v == "loo" ? 0 : std::atoi(v.c_str()); }
+    if (a == "--folds") { std::string v = next(); by_group = v == "groups"; cv.folds = v == "loo" ? 0 : std::atoi(v.c_str()); }
     else if (a == "--repeats") cv.repeats = std::atoi(next().c_str());
     else if (a == "--classifier") { std::string v = next(); opt.classifier = v == "svm" ? Classifier::kLinearSvm : v == "trial" ? Classifier::kTrialRidge : Classifier::kKernelRidge; }
     else if (a == "--kernel") { std::string v = next(); opt.kernel = v == "linear" ? Kernel::kLinear : v == "rbf" ? Kernel::kRbf : Kernel::kMixed; }
@@ -57,6 +57,11 @@ int main(int argc, char** argv) {
   }
   auto world = world::World::Load(world::WorldPaths::Default());
   if (!world.ok()) { std::fprintf(stderr, "%s\n", world.status().message().c_str()); return 1; }
+  if (by_group)
+    for (const char* g : {"train1", "train2", "train3"}) {
+      std::vector<int> in = world->objects().InSplit(g);
+      cv.groups.emplace_back(in.begin(), in.end());
+    }
   auto t0 = std::chrono::steady_clock::now();
   auto cache = ContextCache::Build(world->objects(), cache_opt);
   if (!cache.ok()) { std::fprintf(stderr, "%s\n", cache.status().message().c_str()); return 1; }
@@ -69,7 +74,7 @@ int main(int argc, char** argv) {
     EvaluationReport report = CrossValidate(*cache, labels, opt, cv);
     auto c1 = std::chrono::steady_clock::now();
     if (table) std::printf("%s", report.Table().c_str());
-    std::printf("cv=%s %s (%.1f s)\n", cv.folds == 0 ? "loo-pooled" : (std::to_string(cv.folds) + "fold-x" + std::to_string(cv.repeats)).c_str(),
+    std::printf("cv=%s %s (%.1f s)\n", by_group ? "by-group" : cv.folds == 0 ? "loo-pooled" : (std::to_string(cv.folds) + "fold-x" + std::to_string(cv.repeats)).c_str(),
                 report.SummaryLine().c_str(), std::chrono::duration<double>(c1 - c0).count());
   }
   // Online learning: a store trained on all 81 predicates of the 24 annotated
