@@ -3,25 +3,27 @@
 namespace gda::dialog {
 
 nlohmann::json AgentConfig::ToJson() const {
-  return {{"unknown_prior", belief.unknown_prior},
-          {"action_unknown_prior", belief.action_unknown_prior},
-          {"rho", belief.rho},
-          {"rho_first", belief.rho_first},
-          {"denial_keep", belief.denial_keep},
-          {"name_share", belief.name_share},
-          {"confirm_threshold", policy.confirm_threshold},
-          {"open_asks_before_choice", policy.open_asks_before_choice},
-          {"max_choice_options", policy.max_choice_options},
-          {"short_list_size", policy.short_list_size},
-          {"short_list_ratio", policy.short_list_ratio},
-          {"implicit_action", policy.implicit_action},
-          {"parse_k", parse_k},
-          {"max_concept_questions", max_concept_questions},
-          {"off_topic_questions", off_topic_questions},
-          {"max_new_word_neighbours", max_new_word_neighbours},
-          {"new_word_min_similarity", new_word_min_similarity},
-          {"max_new_words", max_new_words},
-          {"items", items}};
+  nlohmann::json j = {{"unknown_prior", belief.unknown_prior},
+                       {"action_unknown_prior", belief.action_unknown_prior},
+                       {"rho", belief.rho},
+                       {"rho_first", belief.rho_first},
+                       {"denial_keep", belief.denial_keep},
+                       {"name_share", belief.name_share},
+                       {"confirm_threshold", policy.confirm_threshold},
+                       {"open_asks_before_choice", policy.open_asks_before_choice},
+                       {"max_choice_options", policy.max_choice_options},
+                       {"short_list_size", policy.short_list_size},
+                       {"short_list_ratio", policy.short_list_ratio},
+                       {"implicit_action", policy.implicit_action},
+                       {"parse_k", parse_k},
+                       {"max_concept_questions", max_concept_questions},
+                       {"off_topic_questions", off_topic_questions},
+                       {"max_new_word_neighbours", max_new_word_neighbours},
+                       {"new_word_min_similarity", new_word_min_similarity},
+                       {"max_new_words", max_new_words},
+                       {"items", items}};
+  if (!not_property_words.empty()) j["not_property_words"] = not_property_words;  // older snapshots' files unchanged
+  return j;
 }
 
 Result<AgentConfig> AgentConfig::FromJson(const nlohmann::json& j) {
@@ -47,6 +49,7 @@ Result<AgentConfig> AgentConfig::FromJson(const nlohmann::json& j) {
     c.new_word_min_similarity = j.value("new_word_min_similarity", c.new_word_min_similarity);
     c.max_new_words = j.value("max_new_words", c.max_new_words);
     c.items = j.value("items", c.items);
+    c.not_property_words = j.value("not_property_words", c.not_property_words);
   } catch (const nlohmann::json::exception& e) {
     return Status::InvalidArgument(std::string("agent config: ") + e.what());
   }

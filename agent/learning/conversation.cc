@@ -1,5 +1,9 @@
 #include "agent/learning/conversation.h"
 
+#include <cctype>
+#include <optional>
+#include <set>
+
 namespace gda::learning {
 
 Result<dialog::TaskValues> TaskFromJson(const nlohmann::json& j) {
@@ -16,11 +20,35 @@ Result<dialog::TaskValues> TaskFromJson(const nlohmann::json& j) {
   return task;
 }
 
+namespace {
+
+// A button's yes / no, or a typed one; nullopt for anything else ("it is a material").
+std::optional<bool> YesOrNo(const nlohmann::json& input) {
+  const std::string kind = input.value("kind", "");
+  if (kind == "yes" || kind == "no") return kind == "yes";
+  if (kind != "text" || !input.contains("text") || !input["text"].is_string()) return std::nullopt;
+  std::string t;
+  for (char c : input["text"].get<std::string>())
+    if (std::isalpha(static_cast<unsigned char>(c))) t += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  static const std::set<std::string> kYes = {"yes", "y", "yeah", "yep", "yup", "sure", "correct"};
+  static const std::set<std::string> kNo = {"no", "n", "nope", "nah", "not"};
+  if (kYes.count(t)) return true;
+  if (kNo.count(t)) return false;
+  return std::nullopt;
+}
+
+}  // namespace
+
 void AddTurn(const nlohmann::json& record, FinishedDialog* d) {
   if (!record.is_object()) return;
   auto q = record.find("question");
   auto in = record.find("input");
   if (q == record.end() || !q->is_object() || in == record.end() || !in->is_object()) return;
+  if (q->value("kind", "") == "new_word_is_perceptual") {
+    const std::string word = q->value("word", "");
+    if (std::optional<bool> yes = YesOrNo(*in); yes && !word.empty()) d->word_kinds.push_back({word, *yes});
+    return;
+  }
   if (in->value("kind", "") != "text") return;
   auto text_it = in->find("text");
   if (text_it == in->end() || !text_it->is_string()) return;

@@ -24,6 +24,9 @@ struct FinishedDialog {
   std::optional<dialog::TaskValues> performed;   // the action the agent performed, if it acted
   std::vector<std::string> commands;             // answers to "What should I do?" and rephrasings, in order
   std::vector<dialog::RoleAnswer> role_answers;  // text answers to open questions about one role
+  // "Can 'X' describe an object?" (the study's "Does it refer to properties of
+  // things?") answered yes or no: word -> yes.
+  std::vector<std::pair<std::string, bool>> word_kinds;
   // The agent did what the worker was asked to get done.
   bool Succeeded() const { return performed && *performed == drawn; }
 };
@@ -56,7 +59,8 @@ Result<dialog::TaskValues> TaskFromJson(const nlohmann::json& j);
 
 // Adds what one stored turn says to `d`: a text answer to an open_task or
 // rephrase_task question becomes a command, to an open_role question a role
-// answer. Other turns (confirmations, concept questions) add nothing. Records
+// answer; a yes or no to a new-word question a word kind. Other turns
+// (confirmations, concept questions) add nothing. Records
 // without a question (the opening turn) are ignored.
 void AddTurn(const nlohmann::json& record, FinishedDialog* d);
 

@@ -9,6 +9,7 @@
 
 #include "agent/dialog/new_words.h"
 #include "agent/learning/descriptions.h"
+#include "agent/learning/word_kinds.h"
 #include "agent/grounding/knowledge_base.h"
 #include "agent/parser/features.h"
 #include "agent/parser/lexicon_inducer.h"
@@ -373,6 +374,7 @@ nlohmann::json RetrainReport::ToJson() const {
           {"predicates", predicates},
           {"new_words", new_words},
           {"synonyms", syn},
+          {"not_property_words", not_property_words},
           {"lexical_entries", {{"before", lexical_entries_before}, {"after", lexical_entries_after}}},
           {"rounds", rounds_j},
           {"chosen_round", chosen_round},
@@ -485,8 +487,21 @@ Result<std::unique_ptr<dialog::AgentModel>> Retrain(const dialog::AgentModel& ba
   } else {
     best = std::move(held_out);
   }
-  auto agent = dialog::AgentModel::FromParts(world, std::move(best), held_out_concepts, base.config(),
-                                             runner.vectors != nullptr);
+  // The words workers said describe no object are not asked about again (not
+  // for Trained*, which learns concepts only); concepts the round learnt
+  // ("soda", though some said no) stay words to learn.
+  auto config_with = [&](const perception::ConceptStore& concepts) {
+    dialog::AgentConfig config = base.config();
+    if (!options.parser) return config;
+    std::set<std::string> words(config.not_property_words.begin(), config.not_property_words.end());
+    std::lock_guard<std::mutex> lock(base.parse_mutex());  // the lexicon is read
+    for (const std::string& w : NotPropertyWords(conversations, base.lexicon(), concepts)) words.insert(w);
+    config.not_property_words.assign(words.begin(), words.end());
+    r.not_property_words = config.not_property_words;
+    return config;
+  };
+  auto agent = dialog::AgentModel::FromParts(world, std::move(best), held_out_concepts,
+                                             config_with(held_out_concepts), runner.vectors != nullptr);
   if (!agent.ok()) return agent.status();
   r.validation = Validate(**agent, validation);
   r.promotable = r.validation.NoWorseThan(r.parent);
@@ -516,8 +531,9 @@ Result<std::unique_ptr<dialog::AgentModel>> Retrain(const dialog::AgentModel& ba
         GDA_ASSIGN_OR_RETURN(final_model, WithNewWords(refit_base, final_model));
       }
     }
-    auto refit = dialog::AgentModel::FromParts(world, std::move(final_model), std::move(final_concepts),
-                                               base.config(), runner.vectors != nullptr);
+    dialog::AgentConfig config = config_with(final_concepts);
+    auto refit = dialog::AgentModel::FromParts(world, std::move(final_model), std::move(final_concepts), config,
+                                               runner.vectors != nullptr);
     if (!refit.ok()) return refit.status();
     agent = std::move(refit);
     r.label_votes = all.label_votes;

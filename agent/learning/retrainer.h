@@ -83,6 +83,7 @@ struct RetrainReport {
   int descriptions_read = 0, described_objects = 0;  // patients' words in successful dialogs (descriptions.h)
   std::vector<std::string> new_words;                          // new concept predicates
   std::vector<std::pair<std::string, std::string>> synonyms;   // new word -> neighbour
+  std::vector<std::string> not_property_words;  // the new agent's (AgentConfig::not_property_words)
   int lexical_entries_before = 0, lexical_entries_after = 0;
   std::vector<RoundFigures> rounds;
   int chosen_round = 0;  // 0: the base parser was best (or perception only)

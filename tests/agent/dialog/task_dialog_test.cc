@@ -141,6 +141,22 @@ TEST(TaskDialog, ThePropertyQuestionIsInPlainWords) {
                       "'heavy' do?");
 }
 
+// A word earlier workers said describes no object is not asked about again:
+// the command goes on to its question at once.
+TEST(TaskDialog, AWordWorkersSaidIsNoPropertyIsNotAskedAbout) {
+  AgentModel& agent = SeedAgent();
+  const AgentConfig before = agent.config();
+  AgentConfig config = before;
+  config.not_property_words = {"jar"};
+  agent.set_config(config);
+  TaskDialog d(&agent, NoConceptQuestions());
+  d.Open();
+  DialogOutput out = *d.Respond(Input("bring the jar to bob"));
+  agent.set_config(before);
+  EXPECT_NE(out.question.kind, "new_word_is_perceptual") << out.text;
+  EXPECT_EQ(out.text.find("jar"), std::string::npos) << out.text;
+}
+
 // One wrong "no" is never a dead end: for each role, the worker denies the
 // right value once (a slip), then names it again or picks it, and the dialog
 // ends with the right task. Regression: a denied value was zero for the rest

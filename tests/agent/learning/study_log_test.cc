@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <fstream>
 
+#include "agent/learning/conversation.h"
 #include "agent/learning/python_literal.h"
 
 namespace gda::learning {
@@ -333,6 +334,25 @@ TEST(StudySession, OpenTaskAndRoleAnswersMatchCommandsTrain) {
     ++checked;
   }
   EXPECT_EQ(checked, 5);
+}
+
+}  // namespace
+}  // namespace gda::learning
+
+namespace gda::learning {
+namespace {
+
+// A real ICRA session: asked whether 'you' and 'need' are properties of
+// things, the worker said no (and first typed a command, which is no answer).
+TEST(WordKinds, ARealWorkersNoToTheNewWordQuestionIsKept) {
+  StudySession s = Read("icra2019/fold0/train", "5a34773b68b48");
+  FinishedDialog d;
+  for (const StudyDialog& sd : s.dialogs)
+    for (size_t i = 0; i < sd.turns.size(); ++i) AddTurn(TurnRecord(sd.turns[i], static_cast<int>(i) + 1), &d);
+  ASSERT_GE(d.word_kinds.size(), 2u);
+  EXPECT_EQ(d.word_kinds[0], (std::pair<std::string, bool>{"you", false}));
+  EXPECT_EQ(d.word_kinds[1], (std::pair<std::string, bool>{"need", false}));
+  for (const auto& [word, yes] : d.word_kinds) EXPECT_NE(word, "") << "every answer names its word";
 }
 
 }  // namespace
