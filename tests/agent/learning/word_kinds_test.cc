@@ -27,5 +27,21 @@ TEST(WordKinds, WordsTwoWorkersSaidDescribeNoObject) {
   EXPECT_EQ(NotPropertyWords(c, agent.lexicon(), agent.concepts()), std::vector<std::string>{"map"});
 }
 
+// What the service stores: the button, or a typed answer; anything else is no answer.
+TEST(WordKinds, AButtonOrATypedYesOrNoIsAnAnswer) {
+  auto turn = [](const nlohmann::json& input) {
+    return nlohmann::json{{"question", {{"kind", "new_word_is_perceptual"}, {"word", "map"}}}, {"input", input}};
+  };
+  FinishedDialog d;
+  AddTurn(turn({{"kind", "no"}}), &d);
+  AddTurn(turn({{"kind", "text"}, {"text", "Nope."}}), &d);
+  AddTurn(turn({{"kind", "yes"}}), &d);
+  AddTurn(turn({{"kind", "text"}, {"text", "it is a material"}}), &d);
+  AddTurn(turn({{"kind", "object"}, {"oidx", 3}}), &d);
+  EXPECT_EQ(d.word_kinds, (std::vector<std::pair<std::string, bool>>{{"map", false}, {"map", false}, {"map", true}}));
+  EXPECT_TRUE(d.commands.empty());
+  EXPECT_TRUE(d.role_answers.empty());
+}
+
 }  // namespace
 }  // namespace gda::learning
