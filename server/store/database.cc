@@ -4,6 +4,8 @@
 
 #include <filesystem>
 
+#include "server/store/wal_write_buffer.h"
+
 namespace gda::store {
 
 Statement::Statement(Statement&& o) noexcept
@@ -85,7 +87,9 @@ std::string Statement::ColumnName(int c) const {
 
 Result<std::unique_ptr<Database>> Database::Open(const std::string& path) {
   sqlite3* db = nullptr;
-  int rc = sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_NOMUTEX, nullptr);
+  // The WAL's writes gathered, one system call a commit (wal_write_buffer.h).
+  int rc = sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_NOMUTEX,
+                           WalWriteBufferVfs());
   if (rc != SQLITE_OK) {
     std::string msg = db ? sqlite3_errmsg(db) : "out of memory";
     sqlite3_close(db);
