@@ -5,6 +5,7 @@
 #define GDA_AGENT_DIALOG_AGENT_CONFIG_H_
 
 #include <nlohmann/json.hpp>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -24,8 +25,8 @@ struct AgentConfig {
   double new_word_min_similarity = 0.6;  // a neighbour must be at least this similar
   int max_new_words = 1;             // new-word sub-dialogs per dialog (each costs up to four questions)
   // Words earlier phases' workers said describe no object ("map", "pill"): no
-  // new-word question about them (learnt by gda retrain; sorted).
-  std::vector<std::string> not_property_words;
+  // new-word question about them (learnt by gda retrain).
+  std::set<std::string> not_property_words;
   std::vector<int> items = {6, 11, 12, 13, 22, 25, 26, 28};  // objects a task may involve
 
   nlohmann::json ToJson() const;

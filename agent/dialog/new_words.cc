@@ -46,12 +46,13 @@ bool IsConceptWord(const std::string& word, const parser::Lexicon& lexicon, cons
 std::optional<NewWord> FindNewWord(const std::vector<std::string>& unknown, const std::set<std::string>& seen,
                                    const parser::Lexicon& lexicon, const parser::SimilarityIndex* similarity,
                                    const grounding::KnowledgeBase& kb, int max_neighbours, double min_similarity,
-                                   const std::set<std::string>& names, const WordRelations* relations) {
+                                   const std::set<std::string>& names, const WordRelations* relations,
+                                   const std::set<std::string>* not_properties) {
   if (!similarity) return std::nullopt;
   for (const std::string& w : unknown) {
     const bool plural_of_function_word = w.back() == 's' && kFunctionWords.count(w.substr(0, w.size() - 1));
     if (seen.count(w) || kFunctionWords.count(w) || plural_of_function_word || !LooksLikeAWord(w) ||
-        !similarity->HasVector(w) || names.count(w))
+        !similarity->HasVector(w) || names.count(w) || (not_properties && not_properties->count(w)))
       continue;
     // Ask only when the word's nearest known words are concept words: "grab" is
     // nearest to "take", so it is a verb to borrow, not a property to ask about.

@@ -23,16 +23,18 @@ struct NewWord {
   std::vector<std::string> neighbours;  // known concept words, most similar first
 };
 
-// The first of `unknown` worth a new-word sub-dialog, skipping `seen` and
+// The first of `unknown` worth a new-word sub-dialog, skipping `seen`,
 // `names` (words of people's names such as "ward" or "maroon": they name
-// people, they are not properties of things). Its neighbours leave out words
+// people, they are not properties of things) and `not_properties` (words
+// earlier workers said describe no object; may be null). Its neighbours leave out words
 // `relations` (may be null) calls contrasting: 'red' is near 'yellow' and
 // 'blue' but means neither, so a colour word may come with no neighbour to
 // ask about and be learnt as a new concept.
 std::optional<NewWord> FindNewWord(const std::vector<std::string>& unknown, const std::set<std::string>& seen,
                                    const parser::Lexicon& lexicon, const parser::SimilarityIndex* similarity,
                                    const grounding::KnowledgeBase& kb, int max_neighbours, double min_similarity,
-                                   const std::set<std::string>& names, const WordRelations* relations = nullptr);
+                                   const std::set<std::string>& names, const WordRelations* relations = nullptr,
+                                   const std::set<std::string>* not_properties = nullptr);
 
 // The lower-case words of the people's display names ("robert", "bob", "brown", ...).
 std::set<std::string> NameWords(const world::Office& office);

@@ -290,14 +290,11 @@ void TaskDialog::HandleTaskText(const std::string& text) {
   const AgentConfig& config = model_->config();
   if (new_words_asked_ < config.max_new_words) {
     std::optional<NewWord> nw;
-    // Words earlier workers said describe no object are not asked about again.
-    std::set<std::string> skip = words_seen_;
-    skip.insert(config.not_property_words.begin(), config.not_property_words.end());
     {
       std::lock_guard<std::mutex> lock(model_->parse_mutex());
-      nw = FindNewWord(u.unknown_words, skip, model_->lexicon(), model_->similarity(), model_->kb(),
+      nw = FindNewWord(u.unknown_words, words_seen_, model_->lexicon(), model_->similarity(), model_->kb(),
                        config.max_new_word_neighbours, config.new_word_min_similarity, model_->name_words(),
-                       WordRelations::Default());
+                       WordRelations::Default(), &config.not_property_words);
     }
     if (nw) {
       words_seen_.insert(nw->word);

@@ -1,7 +1,6 @@
 #include "agent/learning/conversation.h"
 
 #include <cctype>
-#include <optional>
 #include <set>
 
 namespace gda::learning {
@@ -20,6 +19,14 @@ Result<dialog::TaskValues> TaskFromJson(const nlohmann::json& j) {
   return task;
 }
 
+std::optional<bool> YesOrNoWord(const std::string& word) {
+  static const std::set<std::string> kYes = {"yes", "y", "yeah", "yep", "yup", "ok", "okay", "correct", "right", "sure"};
+  static const std::set<std::string> kNo = {"no", "n", "nope", "nah", "not", "wrong"};
+  if (kYes.count(word)) return true;
+  if (kNo.count(word)) return false;
+  return std::nullopt;
+}
+
 namespace {
 
 // A button's yes / no, or a typed one; nullopt for anything else ("it is a material").
@@ -30,11 +37,7 @@ std::optional<bool> YesOrNo(const nlohmann::json& input) {
   std::string t;
   for (char c : input["text"].get<std::string>())
     if (std::isalpha(static_cast<unsigned char>(c))) t += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  static const std::set<std::string> kYes = {"yes", "y", "yeah", "yep", "yup", "sure", "correct"};
-  static const std::set<std::string> kNo = {"no", "n", "nope", "nah", "not"};
-  if (kYes.count(t)) return true;
-  if (kNo.count(t)) return false;
-  return std::nullopt;
+  return YesOrNoWord(t);
 }
 
 }  // namespace

@@ -57,6 +57,9 @@ struct Conversations {
 // null roles are left out. Errors name the bad key.
 Result<dialog::TaskValues> TaskFromJson(const nlohmann::json& j);
 
+// A yes or no said in one word ("yeah", "nope", "wrong"); nullopt for any other word.
+std::optional<bool> YesOrNoWord(const std::string& word);
+
 // Adds what one stored turn says to `d`: a text answer to an open_task or
 // rephrase_task question becomes a command, to an open_role question a role
 // answer; a yes or no to a new-word question a word kind. Other turns

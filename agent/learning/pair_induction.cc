@@ -6,15 +6,6 @@
 #include "agent/parser/tokenizer.h"
 
 namespace gda::learning {
-namespace {
-
-bool IsConfirmation(const std::string& normalized) {
-  static const std::set<std::string> kWords = {"yes", "no", "y", "n", "yeah", "yep", "nope", "ok", "okay",
-                                               "correct", "right", "sure", "wrong"};
-  return kWords.count(normalized) > 0;
-}
-
-}  // namespace
 
 std::string TaskDenotation(const dialog::TaskValues& task) {
   auto action = task.find(dialog::Role::kAction);
@@ -52,7 +43,7 @@ std::vector<GroundedPair> InducePairs(const std::vector<FinishedDialog>& dialogs
       auto v = d.drawn.find(a.role);
       const std::string key = NormalizedUtterance(a.utterance);
       if (v == d.drawn.end() || key.empty()) continue;
-      if (IsConfirmation(key)) {
+      if (YesOrNoWord(key)) {
         ++s.confirmations;
         continue;
       }

@@ -493,11 +493,10 @@ Result<std::unique_ptr<dialog::AgentModel>> Retrain(const dialog::AgentModel& ba
   auto config_with = [&](const perception::ConceptStore& concepts) {
     dialog::AgentConfig config = base.config();
     if (!options.parser) return config;
-    std::set<std::string> words(config.not_property_words.begin(), config.not_property_words.end());
     std::lock_guard<std::mutex> lock(base.parse_mutex());  // the lexicon is read
-    for (const std::string& w : NotPropertyWords(conversations, base.lexicon(), concepts)) words.insert(w);
-    config.not_property_words.assign(words.begin(), words.end());
-    r.not_property_words = config.not_property_words;
+    for (const std::string& w : NotPropertyWords(conversations, base.lexicon(), concepts))
+      config.not_property_words.insert(w);
+    r.not_property_words.assign(config.not_property_words.begin(), config.not_property_words.end());
     return config;
   };
   auto agent = dialog::AgentModel::FromParts(world, std::move(best), held_out_concepts,

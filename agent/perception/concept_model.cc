@@ -227,27 +227,24 @@ double DescribedRate(double c, int d, int n, double q) {
 
 }  // namespace
 
-void ConceptModel::SetDescriptions(std::map<int, int> described) {
+void ConceptModel::SetDescriptions(std::map<int, int> described, const std::map<int, int>& describers) {
   described_ = std::move(described);
-  SetDescribers(std::move(describers_));
-}
-
-void ConceptModel::SetDescribers(std::map<int, int> describers) {
-  describers_ = std::move(describers);
-  described_rate_.clear();
+  described_rate_.reset();
   double q = 0;
   for (const auto& [oidx, d] : described_) {
-    auto n = describers_.find(oidx);
-    if (n != describers_.end() && n->second >= d) q = std::max(q, (d + 1.0) / (n->second + 2.0));
+    auto n = describers.find(oidx);
+    if (n != describers.end() && n->second >= d) q = std::max(q, (d + 1.0) / (n->second + 2.0));
   }
   if (q <= 0) return;  // the word described nothing that has a count of describers
-  for (const auto& [oidx, n] : describers_) {
+  auto rates = std::make_shared<std::map<int, std::vector<double>>>();
+  for (const auto& [oidx, n] : describers) {
     auto it = described_.find(oidx);
     const int d = it == described_.end() ? 0 : it->second;
     if (d > n) continue;
-    std::vector<double>& table = described_rate_[oidx];
+    std::vector<double>& table = (*rates)[oidx];
     for (int j = 0; j <= kPriorGrid; ++j) table.push_back(DescribedRate(static_cast<double>(j) / kPriorGrid, d, n, q));
   }
+  described_rate_ = std::move(rates);
 }
 
 double ConceptModel::Confidence(int oidx) const {
@@ -255,10 +252,12 @@ double ConceptModel::Confidence(int oidx) const {
   const double c = it != labels_.end() && it->second.total() > 0
                        ? (1.0 + it->second.positive) / (it->second.total() + 2.0)
                        : ClassifierConfidence(oidx);
-  if (auto t = described_rate_.find(oidx); t != described_rate_.end()) {
-    const double x = std::clamp(c, 0.0, 1.0) * kPriorGrid;
-    const int j = std::min(static_cast<int>(x), kPriorGrid - 1);
-    return t->second[j] + (x - j) * (t->second[j + 1] - t->second[j]);
+  if (described_rate_) {
+    if (auto t = described_rate_->find(oidx); t != described_rate_->end()) {
+      const double x = std::clamp(c, 0.0, 1.0) * kPriorGrid;
+      const int j = std::min(static_cast<int>(x), kPriorGrid - 1);
+      return t->second[j] + (x - j) * (t->second[j + 1] - t->second[j]);
+    }
   }
   auto d = described_.find(oidx);  // no count of describers (older files): each halves the doubt
   return d == described_.end() ? c : 1.0 - (1.0 - c) * std::ldexp(1.0, -std::min(d->second, 30));

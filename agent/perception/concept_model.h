@@ -9,6 +9,7 @@
 #define GDA_AGENT_PERCEPTION_CONCEPT_MODEL_H_
 
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -113,12 +114,11 @@ class ConceptModel {
   const std::map<int, LabelVotes>& labels() const { return labels_; }
   // Descriptions: how many workers named this object with the word in a task
   // they then saw done ("bring the blue pringles can" and oidx_13 delivered),
-  // and how many described the object at all (`describers`, the same for every
-  // word). About objects never shown in a concept question; they move
-  // Confidence() but never train the classifiers, so the ensemble still meets
-  // those objects unseen.
-  void SetDescriptions(std::map<int, int> described);
-  void SetDescribers(std::map<int, int> describers);
+  // and how many described the object at all (`describers`, the store's, the
+  // same for every word; empty in files before version 5). About objects never
+  // shown in a concept question; they move Confidence() but never train the
+  // classifiers, so the ensemble still meets those objects unseen.
+  void SetDescriptions(std::map<int, int> described, const std::map<int, int>& describers);
   const std::map<int, int>& descriptions() const { return described_; }
 
   // Retrains from the labels on the objects of `cache`. The model stays
@@ -161,9 +161,10 @@ class ConceptModel {
 
  private:
   std::map<int, LabelVotes> labels_;
-  std::map<int, int> described_;   // oidx -> workers who described it so
-  std::map<int, int> describers_;  // oidx -> workers who described it with any word
-  std::map<int, std::vector<double>> described_rate_;  // oidx -> the described rate for c = 0, 1/32, ..., 1
+  std::map<int, int> described_;  // oidx -> workers who described it so
+  // oidx -> the described rate for c = 0, 1/32, ..., 1; null when there is none.
+  // Shared by copies: every dialog copies the store, and the tables never change.
+  std::shared_ptr<const std::map<int, std::vector<double>>> described_rate_;
   bool trained_ = false;
   std::vector<std::string> context_names_;
   std::vector<double> context_weights_;

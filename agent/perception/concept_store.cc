@@ -187,8 +187,7 @@ Status ConceptStore::SetDescriptions(const std::map<std::string, std::map<int, i
   if (describers) describers_ = std::move(*describers);
   for (auto& [word, model] : models_) {
     auto it = merged.find(word);
-    model.SetDescriptions(it == merged.end() ? std::map<int, int>{} : it->second);
-    model.SetDescribers(describers_);
+    model.SetDescriptions(it == merged.end() ? std::map<int, int>{} : it->second, describers_);
   }
   return Status::Ok();
 }

@@ -184,6 +184,15 @@ Result<ConceptStore> ConceptStore::Load(const std::string& path, std::shared_ptr
     std::vector<std::string> ours;
     for (const ContextFeatures& c : store.cache_->contexts()) ours.push_back(c.name);
     const bool same_contexts = contexts == ours;
+    if (doc.contains("describers")) {  // before the predicates: their tables need it
+      for (const json& d : doc.at("describers")) {
+        const int oidx = d.at(0).get<int>(), workers = d.at(1).get<int>();
+        if (store.cache_->Index(oidx) < 0 || workers < 1)
+          return Status::Corruption(path + ": describers [" + std::to_string(oidx) + ", " + std::to_string(workers) +
+                                    "]: an unknown object or fewer than 1 worker");
+        store.describers_[oidx] = workers;
+      }
+    }
     for (const auto& [word, p] : doc.at("predicates").items()) {
       ConceptModel model;
       for (const json& l : p.at("labels")) {
@@ -204,7 +213,7 @@ Result<ConceptStore> ConceptStore::Load(const std::string& path, std::shared_ptr
                                       " by " + std::to_string(workers) + " workers (at least 1)");
           described[oidx] = workers;
         }
-        model.SetDescriptions(std::move(described));
+        model.SetDescriptions(std::move(described), store.describers_);
       }
       if (same_contexts) {
         std::map<int, double> confidence;
@@ -215,16 +224,6 @@ Result<ConceptStore> ConceptStore::Load(const std::string& path, std::shared_ptr
         model.Train(*store.cache_, store.options_);  // features changed: relearn from the labels
       }
       store.models_[word] = std::move(model);
-    }
-    if (doc.contains("describers")) {
-      for (const json& d : doc.at("describers")) {
-        const int oidx = d.at(0).get<int>(), workers = d.at(1).get<int>();
-        if (store.cache_->Index(oidx) < 0 || workers < 1)
-          return Status::Corruption(path + ": describers [" + std::to_string(oidx) + ", " + std::to_string(workers) +
-                                    "]: an unknown object or fewer than 1 worker");
-        store.describers_[oidx] = workers;
-      }
-      for (auto& [word, model] : store.models_) model.SetDescribers(store.describers_);
     }
     const json synonyms = doc.value("synonyms", json::object());
     for (const auto& [word, of] : synonyms.items()) {
