@@ -59,7 +59,8 @@ class WalWriteBufferTest : public ::testing::Test {
   std::unique_ptr<Database> db_;
 };
 
-TEST_F(WalWriteBufferTest, TheStoreOpensThroughIt) { ASSERT_NE(WalWriteBufferVfs(), nullptr); }
+// Registered once (Database::Open names it; the tests below run through it).
+TEST_F(WalWriteBufferTest, TheVfsIsRegistered) { EXPECT_STREQ(WalWriteBufferVfs(), "gda-wal"); }
 
 TEST_F(WalWriteBufferTest, EachCommitIsInTheLogWhenItReturns) {
   for (int i = 1; i <= 20; ++i) {
