@@ -48,8 +48,9 @@ void AddTurn(const nlohmann::json& record, FinishedDialog* d) {
   auto in = record.find("input");
   if (q == record.end() || !q->is_object() || in == record.end() || !in->is_object()) return;
   if (q->value("kind", "") == "new_word_is_perceptual") {
-    const std::string word = q->value("word", "");
-    if (std::optional<bool> yes = YesOrNo(*in); yes && !word.empty()) d->word_kinds.push_back({word, *yes});
+    auto word = q->find("word");
+    if (word == q->end() || !word->is_string() || word->get<std::string>().empty()) return;
+    if (std::optional<bool> yes = YesOrNo(*in)) d->word_kinds.push_back({word->get<std::string>(), *yes});
     return;
   }
   if (in->value("kind", "") != "text") return;

@@ -38,6 +38,8 @@ TEST(WordKinds, AButtonOrATypedYesOrNoIsAnAnswer) {
   AddTurn(turn({{"kind", "yes"}}), &d);
   AddTurn(turn({{"kind", "text"}, {"text", "it is a material"}}), &d);
   AddTurn(turn({{"kind", "object"}, {"oidx", 3}}), &d);
+  // A damaged record (the word not a string) is no answer, not an exception.
+  AddTurn({{"question", {{"kind", "new_word_is_perceptual"}, {"word", 5}}}, {"input", {{"kind", "no"}}}}, &d);
   EXPECT_EQ(d.word_kinds, (std::vector<std::pair<std::string, bool>>{{"map", false}, {"map", false}, {"map", true}}));
   EXPECT_TRUE(d.commands.empty());
   EXPECT_TRUE(d.role_answers.empty());
