@@ -24,7 +24,8 @@ Result<KnowledgeBase> KnowledgeBase::Build(const world::Office& office, const se
     // snapshot's ontology lacks them and has no use for their facts. Any other
     // missing predicate is a broken ontology and named.
     static const std::set<std::string> kAddedSince = {"location",     "corner",       "easternmost", "westernmost",
-                                                      "northernmost", "southernmost", "largest",     "smallest"};
+                                                      "northernmost", "southernmost", "largest",     "smallest",
+                                                      "tallest"};
     if (!pred && kAddedSince.count(fact.predicate)) continue;
     if (!pred) return Status::AtLine(path, fact.line, "predicate '" + fact.predicate + "' is not in the ontology");
     const semantics::TypeTable& types = ontology.types();

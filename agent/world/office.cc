@@ -57,7 +57,7 @@ const std::map<std::string, std::string>& Office::KnownPredicates() {
       {"east", "l"},      {"south", "l"},      {"west", "l"},       {"possesses", "pl"}, {"adjacent", "ll"},
       {"northof", "ll"},  {"southof", "ll"},   {"eastof", "ll"},    {"westof", "ll"},    {"location", "l"},
       {"corner", "l"},    {"easternmost", "l"}, {"westernmost", "l"}, {"northernmost", "l"}, {"southernmost", "l"},
-      {"largest", "l"},   {"smallest", "l"}};
+      {"largest", "l"},   {"smallest", "l"},   {"tallest", "l"}};
   return kKnown;
 }
 

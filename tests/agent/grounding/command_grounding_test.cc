@@ -158,7 +158,7 @@ TEST(CommandGrounding, WhereARoomIsFromAnother) {
 }
 
 // The farthest room of its kind that way, the corner rooms, the largest and
-// smallest of a kind, and where on the map as a property of the room ("in the
+// smallest and the tallest of a kind, and where on the map as a property of the room ("in the
 // ... corner" keeps the noun).
 TEST(CommandGrounding, TheFarthestRoomOfItsKindAndTheCorners) {
   const Agent& a = TheAgent();
@@ -178,6 +178,15 @@ TEST(CommandGrounding, TheFarthestRoomOfItsKindAndTheCorners) {
   EXPECT_EQ(TopAction(a.Read("Go to the large lounge.")), walk("3406"));  // v2
   EXPECT_EQ(TopAction(a.Read("go to the small lab")), walk("3414"));
   EXPECT_EQ(TopAction(a.Read("go to the big pod")), walk("3410"));
+  // The tallest of its kind: the lab down the right edge, not the other large one (3414b).
+  EXPECT_EQ(TopAction(a.Read("go to the tall lab")), walk("3436"));
+  EXPECT_EQ(TopAction(a.Read("go to the vertical lab")), walk("3436"));
+  EXPECT_EQ(TopAction(a.Read("go to the lab furthest to the right")), walk("3436"));
+  EXPECT_EQ(TopAction(a.Read("go to the pod farthest to the left")), (TaskValues{{Role::kAction, "walk"}}));  // 3 at the left edge
+  // The object sense of "tall" is kept.
+  const Understanding tall_can = a.Read("bring the tall can to bob");
+  ASSERT_FALSE(tall_can.readings.empty());
+  EXPECT_NE(tall_can.readings.front().form.find("tall("), std::string::npos);
 }
 
 // A bare "move" says go or move something: both actions stay open, at one

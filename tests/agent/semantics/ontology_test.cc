@@ -43,9 +43,9 @@ TEST(Ontology, LoadsSeedOntology) {
   EXPECT_EQ(ont->constant(*a_i).name, "a_i");
   EXPECT_EQ(ont->constant(*ont->ChoiceFor(ont->types().Atomic("l"))).name, "a_l");
   EXPECT_FALSE(ont->ChoiceFor(ont->types().Atomic("p")).has_value());
-  // 9 people, 26 rooms, 3 actions, 2 choices, 6 relations, 21 KB (location, the room types and
-  // properties, corner, the four farthest-of-its-kind, largest, smallest), 32 objects, 20 perceptual, 2 yes/no.
-  EXPECT_EQ(ont->size(), 2u + 9 + 26 + 3 + 2 + 6 + 21 + 32 + 20);
+  // 9 people, 26 rooms, 3 actions, 2 choices, 6 relations, 22 KB (location, the room types and
+  // properties, corner, the four farthest-of-its-kind, largest, smallest, tallest), 32 objects, 20 perceptual, 2 yes/no.
+  EXPECT_EQ(ont->size(), 2u + 9 + 26 + 3 + 2 + 6 + 22 + 32 + 20);
 }
 
 TEST(Ontology, ErrorsNameFileAndLine) {
