@@ -210,7 +210,10 @@ Result<std::unique_ptr<AgentModel>> AgentModel::Load(const std::string& dir, std
   m->parser_model_ = std::move(*parser_model);
   auto config_text = ReadFile(dir + "/config.json");
   if (!config_text.ok()) return config_text.status();
-  auto config = AgentConfig::FromJson(nlohmann::json::parse(*config_text, nullptr, false));
+  nlohmann::json config_json = nlohmann::json::parse(*config_text, nullptr, false);
+  if (config_json.is_discarded())  // a cut-off or hand-edited file: say so, not "not an object"
+    return Status::Corruption(dir + "/config.json: not valid JSON (cut off or edited?)");
+  auto config = AgentConfig::FromJson(config_json);
   if (!config.ok()) return Status::Corruption(dir + "/config.json: " + config.status().message());
   m->config_ = *config;
   auto cache = perception::ContextCache::Build(m->world_->objects());

@@ -55,6 +55,11 @@ TEST(AgentModel, SnapshotRoundTripKeepsIdAndBehaviour) {
   auto tampered = AgentModel::Load(dir, std::make_shared<const world::World>(m.world()), false);
   ASSERT_FALSE(tampered.ok());
   EXPECT_NE(tampered.status().message().find("content id"), std::string::npos);
+  // A cut-off config (a full disk, a copy stopped half way) is named as such.
+  std::ofstream(dir + "/config.json", std::ios::trunc) << "{\"rho\": 0.";
+  auto cut = AgentModel::Load(dir, std::make_shared<const world::World>(m.world()), false);
+  ASSERT_FALSE(cut.ok());
+  EXPECT_NE(cut.status().message().find("config.json: not valid JSON"), std::string::npos) << cut.status().message();
   std::filesystem::remove_all(dir);
 }
 
