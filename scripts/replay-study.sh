@@ -57,7 +57,7 @@ for p in "${v2[@]}"; do all="$all,$p"; done
 retrain --from "$all" --base "$out/initial" --out "$out/trained-all"
 
 echo "== validation slice: first commands of the ICRA workers held out (share 0.2, seed 1)" >&2
-printf '%-20s %9s %8s %8s %8s %8s %8s %11s %9s\n' snapshot commands full walk bring move action "no parse" promotable
+printf '%-20s %9s %8s %8s %8s %8s %8s %11s %8s %9s\n' snapshot commands full walk bring move action "no parse" answers promotable
 # row SNAPSHOT EVAL_JSON: one line of the table
 row() {
   python3 - "$1" "$2" <<'PY'
@@ -68,9 +68,11 @@ m = json.load(open(os.path.join(snap, "manifest.json")))
 pct = lambda t, k: 100.0 * t[k]
 a = e["all"]
 promotable = m.get("promotable", "-")
-print("%-20s %9d %7.1f%% %7.1f%% %7.1f%% %7.1f%% %7.1f%% %10.1f%% %9s" % (
+# answers: the role answers of the same dialogs ("Where should I go?" "bob 's office") read right
+answers = json.load(open(sys.argv[2])).get("answers", {}).get("all", {"exact": 0})
+print("%-20s %9d %7.1f%% %7.1f%% %7.1f%% %7.1f%% %7.1f%% %10.1f%% %7.1f%% %9s" % (
     os.path.basename(snap), a["n"], pct(a, "exact"), pct(e["walk"], "exact"), pct(e["bring"], "exact"),
-    pct(e["move"], "exact"), pct(a, "action"), 100 - pct(a, "coverage"), promotable))
+    pct(e["move"], "exact"), pct(a, "action"), 100 - pct(a, "coverage"), pct(answers, "exact"), promotable))
 PY
 }
 for s in initial after-fold0 after-fold1 trained trained-perception trained-all; do
@@ -82,7 +84,7 @@ if [ ${#v2[@]} -gt 0 ]; then
   # Another study's workers and HITs, which none of the ICRA snapshots learnt
   # from: the nearest thing here to the studies' test conditions.
   echo "== every first command of the v2 study (no snapshot below learnt from it)" >&2
-  printf '%-20s %9s %8s %8s %8s %8s %8s %11s %9s\n' snapshot commands full walk bring move action "no parse" promotable
+  printf '%-20s %9s %8s %8s %8s %8s %8s %11s %8s %9s\n' snapshot commands full walk bring move action "no parse" answers promotable
   v2_phases=$(IFS=,; echo "${v2[*]}")
   for s in initial after-fold0 after-fold1 trained trained-perception; do
     "$gda" eval-parser "${store[@]}" --from "$v2_phases" --model "$out/$s" --json 2>/dev/null >"$out/$s.eval-v2.json"

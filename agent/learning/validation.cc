@@ -40,7 +40,8 @@ nlohmann::json ValidationFigures::ToJson() const {
   return {{"commands", commands},         {"full_task", full_task},   {"action", action},
           {"parsed", parsed},             {"role_f1", role_f1},       {"score", Score()},
           {"concept_auc", concept_auc},   {"concept_predicates", concept_predicates},
-          {"full_task_by_action", full_task_by_action}};
+          {"full_task_by_action", full_task_by_action}, {"answers", answers},
+          {"answer_accuracy", answer_accuracy}};
 }
 
 bool ValidationFigures::NoWorseThan(const ValidationFigures& other) const {
@@ -93,6 +94,14 @@ void ScoreCommands(const parser::Lexicon& lexicon, const parser::Weights& weight
       for (const auto& [role, value] : top) got += std::string(got.empty() ? "" : " ") + dialog::RoleName(role) + "=" + value;
       spdlog::trace("validation: {} => {}", d.commands.front(), got);
     }
+    for (const dialog::RoleAnswer& a : d.role_answers) {
+      auto truth = d.drawn.find(a.role);
+      if (truth == d.drawn.end()) continue;  // asked about a role the task does not have
+      options.command = false;
+      options.asked_role = a.role;
+      dialog::Understanding ua = dialog::Understand(parser, grounder, *kb, a.utterance, options);
+      eval.AddAnswer(a.role, truth->second, dialog::TopAnswer(ua, a.role, lexicon.ontology()), !ua.readings.empty());
+    }
   }
   const dialog::Tally& all = eval.Commands("all");
   out->commands = all.n;
@@ -101,6 +110,9 @@ void ScoreCommands(const parser::Lexicon& lexicon, const parser::Weights& weight
   out->action = rate(all.action_right);
   out->parsed = rate(all.parsed);
   out->role_f1 = all.roles.F1();
+  const dialog::Tally& answers = eval.Answers("all");
+  out->answers = answers.n;
+  out->answer_accuracy = answers.n ? static_cast<double>(answers.exact) / answers.n : 0.0;
   for (const char* action : {"walk", "bring", "move"}) {
     const dialog::Tally& t = eval.Commands(action);
     out->full_task_by_action[action] = t.n ? static_cast<double>(t.exact) / t.n : 0.0;

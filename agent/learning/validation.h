@@ -27,13 +27,22 @@ struct ValidationFigures {
   double parsed = 0;     // ... with any grounded reading
   double role_f1 = 0;    // F1 of the roles (patient, recipient, source, goal) the top actions name
   std::map<std::string, double> full_task_by_action;  // walk, bring, move
+  // The held-out workers' answers to open role questions ("Where should I
+  // go?" "bob 's office"): the share whose top answer is the task's value.
+  // Half the pairs the rounds learn from are such answers, and each one
+  // misread is a question asked again; first commands alone never see them.
+  int answers = 0;
+  double answer_accuracy = 0;
   int concept_predicates = 0;  // predicates scored (both classes among the held-out labels)
   double concept_auc = 0.5;    // mean ROC-AUC over them; 0.5 when none
-  // What the rounds are chosen by: the mean of full task, action and role F1.
-  // Full task alone moves by one or two commands of ~120 between rounds (and
-  // is mostly walk: patients need the concept models), so it picks by noise;
-  // every right slot of the first turn is a question the dialog need not ask.
-  double Score() const { return (full_task + action + role_f1) / 3; }
+  // What the rounds are chosen by: the mean of full task, action and role F1
+  // and, where there are answers, answer accuracy. Full task alone moves by one
+  // or two commands of ~120 between rounds (and is mostly walk: patients need
+  // the concept models), so it picks by noise; every right slot of the first
+  // turn, and every answer read right, is a question the dialog need not ask.
+  double Score() const {
+    return answers > 0 ? (full_task + action + role_f1 + answer_accuracy) / 4 : (full_task + action + role_f1) / 3;
+  }
   nlohmann::json ToJson() const;
   // True when `other` is better or equal on every figure measured in both.
   bool NoWorseThan(const ValidationFigures& other) const;

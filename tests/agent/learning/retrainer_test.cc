@@ -156,6 +156,26 @@ TEST(ValidationFigures, WorseOnAnyFigureIsNotPromotable) {
   EXPECT_TRUE(unmeasured.NoWorseThan(parent));
 }
 
+// The held-out workers' answers to open role questions are scored too (each
+// misread one is a question asked again): "bob 's office" answers where to go,
+// "the lounge" names two rooms and picks neither, and an answer about a role
+// the task lacks is left out.
+TEST(ValidationFigures, RoleAnswersAreScoredAgainstTheTask) {
+  Conversations c;
+  FinishedDialog d;
+  d.worker = "w1";
+  d.drawn = {{Role::kAction, "walk"}, {Role::kGoal, "3510"}};
+  d.performed = d.drawn;
+  d.commands = {"go to the lab"};
+  d.role_answers = {{Role::kGoal, "bob 's office"}, {Role::kGoal, "the lounge"}, {Role::kPatient, "the can"}};
+  c.dialogs.push_back(d);
+  const ValidationFigures f = Validate(InitialAgent(), c);
+  EXPECT_EQ(f.commands, 1);
+  EXPECT_EQ(f.answers, 2);
+  EXPECT_DOUBLE_EQ(f.answer_accuracy, 0.5);
+  EXPECT_DOUBLE_EQ(f.Score(), (f.full_task + f.action + f.role_f1 + 0.5) / 4);
+}
+
 TEST(SplitByWorker, AWorkersDialogsAndVotesStayTogether) {
   Conversations c = SampleConversations();
   AddRealVotes(&c);
