@@ -9,10 +9,16 @@ nlohmann::json PolicyMemory::ToJson() const {
   for (const auto& [r, n] : failed_open) roles[RoleName(r)] = n;
   nlohmann::json asked = nlohmann::json::object();
   for (const auto& [r, n] : open_asked) asked[RoleName(r)] = n;
-  return {{"failed_open_task", failed_open_task},
-          {"failed_open", roles},
-          {"task_denied", task_denied},
-          {"open_asked", asked}};
+  nlohmann::json j = {{"failed_open_task", failed_open_task},
+                      {"failed_open", roles},
+                      {"task_denied", task_denied},
+                      {"open_asked", asked}};
+  if (!ambiguous_open.empty()) {  // states saved without any stay as they were
+    nlohmann::json a = nlohmann::json::array();
+    for (Role r : ambiguous_open) a.push_back(RoleName(r));
+    j["ambiguous_open"] = std::move(a);
+  }
+  return j;
 }
 
 PolicyMemory PolicyMemory::FromJson(const nlohmann::json& j) {
@@ -25,6 +31,10 @@ PolicyMemory PolicyMemory::FromJson(const nlohmann::json& j) {
   if (j.contains("open_asked"))  // absent in states saved before it existed
     for (const auto& [r, n] : j["open_asked"].items())
       if (auto role = RoleFromName(r)) m.open_asked[*role] = n.get<int>();
+  if (auto a = j.find("ambiguous_open"); a != j.end() && a->is_array())
+    for (const auto& r : *a)
+      if (r.is_string())
+        if (auto role = RoleFromName(r.get<std::string>())) m.ambiguous_open.insert(*role);
   return m;
 }
 
@@ -88,6 +98,7 @@ Question OpenOrChoose(Role role, const BeliefState& belief, const PolicyConfig& 
   }
   Question q = Ask(QuestionKind::kOpenRole, role, known);
   q.variant = failed;
+  q.ambiguous = failed > 0 && memory.ambiguous_open.count(role) > 0;
   return q;
 }
 

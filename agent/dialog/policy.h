@@ -10,6 +10,7 @@
 #define GDA_AGENT_DIALOG_POLICY_H_
 
 #include <map>
+#include <set>
 #include <nlohmann/json.hpp>
 
 #include "agent/dialog/belief_state.h"
@@ -41,6 +42,10 @@ struct PolicyMemory {
   // through several questions without any one of them failing; the count
   // still leads to a choice list, where a pick confirms the role.
   std::map<Role, int> open_asked;
+  // Roles whose last open answer spoke of the role but settled it on no one
+  // value ("the pod": five pods): asked again, the question says it is unsure
+  // which one is meant, not that it did not understand.
+  std::set<Role> ambiguous_open;
 
   nlohmann::json ToJson() const;
   static PolicyMemory FromJson(const nlohmann::json& j);

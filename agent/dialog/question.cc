@@ -57,7 +57,7 @@ void OpenRole(Text& t, const Question& q) {
   const std::string action = Get(q.known, Role::kAction);
   bool p = !Get(q.known, Role::kPatient).empty(), r = !Get(q.known, Role::kRecipient).empty();
   bool s = !Get(q.known, Role::kSource).empty(), g = !Get(q.known, Role::kGoal).empty();
-  if (q.variant > 0) t << "Sorry, I didn't understand that. ";
+  if (q.variant > 0) t << (q.ambiguous ? "I'm not sure which one you mean. " : "Sorry, I didn't understand that. ");
   switch (q.role) {
     case Role::kAction:
       t << "What kind of task is it: should I go somewhere, deliver something to someone, or move something "
@@ -192,9 +192,11 @@ std::string Question::Key() const {
 nlohmann::json Question::ToJson() const {
   nlohmann::json k = nlohmann::json::object();
   for (const auto& [r, v] : known) k[RoleName(r)] = v;
-  return {{"kind", ToString(kind)}, {"role", RoleName(role)}, {"value", value},     {"known", std::move(k)},
-          {"options", options},    {"word", word},          {"neighbour", neighbour}, {"oidx", oidx},
-          {"objects", objects},    {"variant", variant}};
+  nlohmann::json j = {{"kind", ToString(kind)}, {"role", RoleName(role)}, {"value", value},     {"known", std::move(k)},
+                      {"options", options},    {"word", word},          {"neighbour", neighbour}, {"oidx", oidx},
+                      {"objects", objects},    {"variant", variant}};
+  if (ambiguous) j["ambiguous"] = true;  // absent otherwise: earlier states read the same
+  return j;
 }
 
 Result<Question> Question::FromJson(const nlohmann::json& j) {
@@ -218,6 +220,7 @@ Result<Question> Question::FromJson(const nlohmann::json& j) {
     q.oidx = j.at("oidx").get<int>();
     q.objects = j.at("objects").get<std::vector<int>>();
     q.variant = j.at("variant").get<int>();
+    q.ambiguous = j.value("ambiguous", false);
   } catch (const nlohmann::json::exception& e) {
     return Status::InvalidArgument(std::string("question: ") + e.what());
   }

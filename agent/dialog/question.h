@@ -43,6 +43,7 @@ struct Question {
   int oidx = -1;                         // kConceptYesNo
   std::vector<int> objects;              // objects shown (nearby objects for concept questions)
   int variant = 0;                       // a re-asked question is phrased differently
+  bool ambiguous = false;                // kOpenRole re-asked: the last answer fit several values, not none
 
   // What makes two questions "the same question" (never asked twice in a row,
   // concept questions never twice in a session).

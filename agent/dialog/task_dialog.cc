@@ -112,6 +112,7 @@ Result<DialogOutput> TaskDialog::Respond(const DialogInput& input) {
       HandleConfirmation(input);
       break;
     case QuestionKind::kChooseRole:
+      memory_.ambiguous_open.erase(pending_.role);  // the list answered what the open answer left open
       if (input.kind == InputKind::kChoice && !input.choice.empty()) {
         Confirm(pending_.role, input.choice);  // (the action stays to be confirmed: a pick says less than a yes)
       } else if (pending_.variant == 1) {
@@ -320,6 +321,14 @@ void TaskDialog::FinishTaskText(const Understanding& u, const Question& answered
   const auto known = ConfidentRoles(belief_, config.policy);
   if (answered.kind == QuestionKind::kOpenRole) {
     if (!known.count(answered.role)) ++memory_.failed_open[answered.role];
+    // Understood but not settled: most of the answer's B_x names values of the role.
+    auto bx = u.bx.find(answered.role);
+    double named = 0;
+    if (bx != u.bx.end())
+      for (const auto& [value, mass] : bx->second)
+        if (value != kUnknownValue) named += mass;
+    if (!known.count(answered.role) && named > 0.5) memory_.ambiguous_open.insert(answered.role);
+    else memory_.ambiguous_open.erase(answered.role);
   } else if (!known.count(Role::kAction)) {
     ++memory_.failed_open_task;
   }

@@ -50,6 +50,23 @@ TEST(TaskDialog, ChoiceListAfterTwoFailedOpenQuestions) {
   EXPECT_NE(t.find("[choice"), std::string::npos) << t;
 }
 
+// An answer that fits several values is understood: asked again, the agent
+// says it is unsure which one is meant; an answer it cannot read at all gets
+// "Sorry, I didn't understand that."
+TEST(TaskDialog, AReaskSaysWhetherTheAnswerFitSeveralOrNothing) {
+  TaskDialog several(&SeedAgent(), NoConceptQuestions());
+  std::string t = RunScript(several, {"go to an office", "an office"});
+  EXPECT_NE(t.find("I'm not sure which one you mean. Which room should I go to?"), std::string::npos) << t;
+  TaskDialog nothing(&SeedAgent(), NoConceptQuestions());
+  t = RunScript(nothing, {"go to an office", "zqxw vvk"});
+  EXPECT_NE(t.find("Sorry, I didn't understand that. Which room should I go to?"), std::string::npos) << t;
+  // The memory survives a save and restore (a resumed dialog phrases it the same).
+  PolicyMemory m;
+  m.ambiguous_open = {Role::kGoal};
+  EXPECT_EQ(PolicyMemory::FromJson(m.ToJson()).ambiguous_open, m.ambiguous_open);
+  EXPECT_FALSE(PolicyMemory().ToJson().contains("ambiguous_open"));
+}
+
 TEST(TaskDialog, ShortListWhenTheBeliefSitsOnAFewValues) {
   TaskDialog d(&SeedAgent(), NoConceptQuestions());
   std::string t = RunScript(d, {"go to the lounge", "choice:3514", "yes"});
