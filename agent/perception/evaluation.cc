@@ -183,7 +183,7 @@ EvaluationReport EvaluateSplit(const ContextCache& cache, const LabelSet& train,
   return Finish(acc);
 }
 
-EvaluationReport EvaluateStore(const ConceptStore& store, const LabelSet& test) {
+EvaluationReport EvaluateStore(const ConceptStore& store, const LabelSet& test, bool with_descriptions) {
   std::map<std::string, Accumulator> acc;
   for (const auto& [p, te_votes] : test.votes) {
     Accumulator& a = acc[p];
@@ -193,8 +193,17 @@ EvaluationReport EvaluateStore(const ConceptStore& store, const LabelSet& test) 
     if (!model) continue;
     a.score.train_pos = Count(model->labels(), 1);
     a.score.train_neg = Count(model->labels(), -1);
-    if (!model->trained() || a.score.test_pos == 0 || a.score.test_neg == 0) continue;
-    ScoreModel(*model, te_votes).Metrics(&a.auc, &a.f1, &a.kappa);
+    const bool described = with_descriptions && !model->descriptions().empty();
+    if ((!model->trained() && !described) || a.score.test_pos == 0 || a.score.test_neg == 0) continue;
+    if (with_descriptions) {
+      Scored s;
+      for (const auto& [oidx, v] : te_votes)
+        if (v.Majority() != 0)
+          s.Add(model->labels().count(oidx) ? model->ClassifierConfidence(oidx) : model->Confidence(oidx), v.Majority() > 0);
+      s.Metrics(&a.auc, &a.f1, &a.kappa);
+    } else {
+      ScoreModel(*model, te_votes).Metrics(&a.auc, &a.f1, &a.kappa);
+    }
     a.score.folds = 1;
   }
   return Finish(acc);

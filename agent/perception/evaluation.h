@@ -71,7 +71,11 @@ EvaluationReport EvaluateSplit(const ContextCache& cache, const LabelSet& train,
 // Scores a store's own models, as they are (no retraining), on the objects of
 // `test`: every predicate with a trained model and both classes in `test`
 // counts. Train counts in the report are the model's majority classes.
-EvaluationReport EvaluateStore(const ConceptStore& store, const LabelSet& test);
+// `with_descriptions`: score what the agent grounds with (Confidence(): the
+// classifier moved by the workers' descriptions of the object) on the test
+// objects the model holds no votes for, and count models trained on
+// descriptions alone; otherwise the classifier alone.
+EvaluationReport EvaluateStore(const ConceptStore& store, const LabelSet& test, bool with_descriptions = false);
 
 struct CrossValidationOptions {
   int folds = 3;         // k of k-fold over objects; 0 = leave-one-object-out, pooled

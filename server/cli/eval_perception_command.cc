@@ -56,6 +56,9 @@ class EvalPerceptionCommand : public Command {
     flags.Add("vote-target", &vote_target_, "how an object's votes become its target: soft (default), "
                                             "soft_or_relative, relative, relative_soft, margin or majority");
     flags.Add("all", &all_, "also list predicates that do not meet the class-count rule");
+    flags.Add("with-descriptions", &with_descriptions_, "with --model: score the confidence the agent grounds with "
+                                                        "(the classifier moved by workers' descriptions of the "
+                                                        "object) where the model holds no votes for it");
   }
   int Run() override {
     auto method = perception::Method::Named(method_);
@@ -169,7 +172,7 @@ class EvalPerceptionCommand : public Command {
               << test_objects.size() << " objects";
     if (!seen.empty()) std::cout << " (" << seen.size() << " of them labelled in the model: not held out)";
     std::cout << "\n";
-    perception::EvaluationReport report = perception::EvaluateStore(*store, *test);
+    perception::EvaluationReport report = perception::EvaluateStore(*store, *test, with_descriptions_);
     std::cout << report.Table(all_) << report.SummaryLine() << "\n";
     return 0;
   }
@@ -183,7 +186,7 @@ class EvalPerceptionCommand : public Command {
   std::string train_path_, test_path_, model_dir_, score_path_, contexts_, method_ = "ours", cv_folds_;
   std::string vote_target_;
   int cv_repeats_ = 10, seed_ = 2019, cv_test_objects_ = 0, min_train_ = 3, threads_ = 2;
-  bool all_ = false, nested_ = false;
+  bool all_ = false, nested_ = false, with_descriptions_ = false;
 };
 
 GDA_DEFINE_COMMAND_FACTORY(EvalPerceptionCommand)

@@ -172,6 +172,23 @@ TEST(Evaluation, StoreFromASnapshotScoresLikeTheSplit) {
   std::filesystem::remove_all(dir);
 }
 
+// With descriptions, what the agent grounds with is scored on the objects the
+// model holds no votes for, and a word only described (never asked about)
+// counts; without, only trained classifiers do.
+TEST(Evaluation, StoreWithDescriptionsScoresWhatTheAgentGroundsWith) {
+  ConceptStore store(Cache());
+  ASSERT_TRUE(store.AddPredicate("pringles").ok());
+  // 13 described by 9 of its 10 describers, 26 by none of its 12.
+  ASSERT_TRUE(store.SetDescriptions({{"pringles", {{13, 9}}}}, std::map<int, int>{{13, 10}, {26, 12}}).ok());
+  LabelSet test;
+  test.Set("pringles", 13, 1, 0);
+  test.Set("pringles", 26, 0, 1);
+  EXPECT_EQ(EvaluateStore(store, test).counted, 0);  // untrained: the classifier says 0.5 everywhere
+  EvaluationReport described = EvaluateStore(store, test, /*with_descriptions=*/true);
+  EXPECT_EQ(described.counted, 1);
+  EXPECT_DOUBLE_EQ(described.mean_auc, 1.0);
+}
+
 TEST(Evaluation, UnknownContextIsAnError) {
   ContextCacheOptions options;
   options.contexts = {"look-fc7", "sniff-smell"};
