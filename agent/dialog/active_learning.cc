@@ -9,9 +9,15 @@ double Uncertainty(const perception::ConceptStore& concepts, const std::string& 
   if (items.empty()) return 0;
   // The model looked up once, not per item (concepts.Confidence's two map walks each).
   const perception::ConceptModel* model = concepts.Find(word);
+  if (!model) return 1 - 0.5;  // every item at 0.5, as Confidence() of an unknown word
+  return Uncertainty(*model, items);
+}
+
+double Uncertainty(const perception::ConceptModel& model, const std::vector<int>& items) {
+  if (items.empty()) return 0;
   double sum = 0;
   for (int o : items) {
-    double c = model ? model->Confidence(o) : 0.5;
+    double c = model.Confidence(o);
     sum += std::max(c, 1 - c);
   }
   return 1 - sum / static_cast<double>(items.size());
@@ -41,8 +47,10 @@ std::optional<Question> QuestionFor(const ConceptQuestionContext& ctx, const std
   show.objects = ctx.nearby;
   if (!some_positive && !unlabelled.empty() && !ctx.asked->count(show.Key())) return show;
   // Yes/no about the unlabelled nearby object the model is least sure of.
+  // concepts->Confidence(word, o), with the model found once above.
+  auto confidence = [model](int o) { return model ? model->Confidence(o) : 0.5; };
   std::stable_sort(unlabelled.begin(), unlabelled.end(), [&](int a, int b) {
-    return std::abs(ctx.concepts->Confidence(word, a) - 0.5) < std::abs(ctx.concepts->Confidence(word, b) - 0.5);
+    return std::abs(confidence(a) - 0.5) < std::abs(confidence(b) - 0.5);
   });
   for (int o : unlabelled) {
     Question q;
@@ -66,9 +74,10 @@ std::optional<Question> NextConceptQuestion(const ConceptQuestionContext& ctx, s
   if (!ctx.off_topic) return std::nullopt;
   std::vector<std::string> words;
   std::vector<double> weights;
-  for (const std::string& word : ctx.concepts->Predicates()) {
+  // Every predicate with its own model, as Predicates() lists them; each model is at hand (no Find per word).
+  for (const auto& [word, model] : ctx.concepts->models()) {
     if (std::find(ctx.on_topic.begin(), ctx.on_topic.end(), word) != ctx.on_topic.end()) continue;
-    double u = Uncertainty(*ctx.concepts, word, ctx.items);
+    double u = Uncertainty(model, ctx.items);
     if (u <= 0) continue;
     words.push_back(word);
     weights.push_back(u);

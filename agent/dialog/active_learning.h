@@ -32,6 +32,8 @@ std::optional<Question> NextConceptQuestion(const ConceptQuestionContext& ctx, s
 
 // How unsure the models are about `word` over `items`: 1 - mean max(c, 1 - c), in [0, 0.5].
 double Uncertainty(const perception::ConceptStore& concepts, const std::string& word, const std::vector<int>& items);
+// The same for a model at hand.
+double Uncertainty(const perception::ConceptModel& model, const std::vector<int>& items);
 
 }  // namespace gda::dialog
 

@@ -24,6 +24,7 @@ void BeliefState::Update(const RoleDistributions& bx, double rho) {
     auto silent = dist.find(kUnknownValue);
     const double spoken = 1.0 - (silent == dist.end() ? 0.0 : silent->second);
     if (spoken <= 1e-12) continue;
+    Changed(role);
     RoleDistribution& d = roles_[role];
     for (auto& [value, mass] : d) mass *= (1.0 - rho * spoken);
     for (const auto& [value, mass] : dist) {
@@ -40,6 +41,7 @@ void BeliefState::Update(const RoleDistributions& bx, double rho) {
 }
 
 void BeliefState::Confirm(Role role, const std::string& value) {
+  Changed(role);
   RoleDistribution& d = roles_[role];
   for (auto& [v, mass] : d) mass = 0;
   d[value] = 1.0;
@@ -48,6 +50,7 @@ void BeliefState::Confirm(Role role, const std::string& value) {
 }
 
 void BeliefState::Deny(Role role, const std::string& value) {
+  Changed(role);
   denied_[role].insert(value);
   confirmed_.erase(role);
   RoleDistribution& d = roles_[role];
@@ -78,10 +81,18 @@ void BeliefState::Renormalise(Role role) {
 }
 
 std::pair<std::string, double> BeliefState::Top(Role role) const {
-  std::pair<std::string, double> best{kUnknownValue, 0.0};
-  for (const auto& [v, mass] : roles_.at(role))
-    if (v != kUnknownValue && mass > best.second && !denied(role, v)) best = {v, mass};
-  return best;
+  std::optional<std::pair<std::string, double>>& cached = top_[static_cast<size_t>(role)];
+  if (cached) return *cached;
+  const RoleDistribution& d = roles_.at(role);
+  auto den = denied_.find(role);
+  const std::set<std::string>* denied_values = den == denied_.end() || den->second.empty() ? nullptr : &den->second;
+  const std::pair<const std::string, double>* best = nullptr;
+  double best_mass = 0.0;
+  for (const auto& entry : d)
+    if (entry.second > best_mass && entry.first != kUnknownValue && !(denied_values && denied_values->count(entry.first)))
+      best = &entry, best_mass = entry.second;
+  cached = best ? std::make_pair(best->first, best_mass) : std::make_pair(std::string(kUnknownValue), 0.0);
+  return *cached;
 }
 
 double BeliefState::Mass(Role role, const std::string& value) const {

@@ -6,10 +6,15 @@
 // keeps it out of Top() and confirmations, but does not bury it: an utterance
 // that names it again, or a pick of it, lifts the denial, and choice lists
 // still offer it (last). Plain value; saves to and restores from JSON exactly.
+// Top() is kept per role until the role's mass or denials change (the policy
+// asks for it several times a turn; the walk over a cold map was ~3 % of a
+// served turn), so even const calls write that cache: not for concurrent use.
 #ifndef GDA_AGENT_DIALOG_BELIEF_STATE_H_
 #define GDA_AGENT_DIALOG_BELIEF_STATE_H_
 
+#include <array>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 #include <string>
 #include <utility>
@@ -65,12 +70,15 @@ class BeliefState {
 
  private:
   void Renormalise(Role role);
+  // Forgets the cached Top() of `role` (every mutation of its mass or denials calls it).
+  void Changed(Role role) { top_[static_cast<size_t>(role)].reset(); }
 
   BeliefConfig config_;
   std::map<Role, RoleDistribution> roles_;
   std::set<Role> confirmed_;
   std::map<Role, std::set<std::string>> denied_;
   std::map<Role, std::vector<std::string>> named_;
+  mutable std::array<std::optional<std::pair<std::string, double>>, kAllRoles.size()> top_;
 };
 
 }  // namespace gda::dialog

@@ -73,13 +73,20 @@ std::vector<std::string> ConceptStore::Predicates() const {
   return out;
 }
 
+// Find and MutableFind look a predicate up once (the dialog's per-turn case);
+// Canonical() would copy the word and look it up twice. A synonym, or an unknown
+// word (""), is then looked up as Canonical() gives it.
 ConceptModel* ConceptStore::MutableFind(const std::string& word) {
-  auto it = models_.find(Canonical(word));
+  if (auto own = models_.find(word); own != models_.end()) return &own->second;
+  auto syn = synonyms_.find(word);
+  auto it = models_.find(syn == synonyms_.end() ? std::string() : syn->second);
   return it == models_.end() ? nullptr : &it->second;
 }
 
 const ConceptModel* ConceptStore::Find(const std::string& word) const {
-  auto it = models_.find(Canonical(word));
+  if (auto own = models_.find(word); own != models_.end()) return &own->second;
+  auto syn = synonyms_.find(word);
+  auto it = models_.find(syn == synonyms_.end() ? std::string() : syn->second);
   return it == models_.end() ? nullptr : &it->second;
 }
 

@@ -46,6 +46,8 @@ class ConceptStore {
   Status AddSynonym(const std::string& word, const std::string& of);
   // Predicates with their own model (synonyms excluded), sorted.
   std::vector<std::string> Predicates() const;
+  // The same predicates with their models, without copying the words (the dialog walks them per question).
+  const std::map<std::string, ConceptModel>& models() const { return models_; }
   const std::map<std::string, std::string>& synonyms() const { return synonyms_; }
 
   // --- labels and training ---

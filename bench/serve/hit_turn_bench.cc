@@ -5,6 +5,11 @@
 // turn 2; the worker answers as one who is never satisfied (the command in
 // words it knows, "no" to every confirmation, "none" to lists), so the dialog
 // runs on and every timed turn is of the same few kinds.
+// BM_WillingDialog runs whole dialogs of a worker as scripts/loadtest's
+// simulated one is: the command in words the agent knows, "yes" to its
+// confirmations, the first entry of a list, "none" to concept questions (each
+// such answer labels the eight nearby objects and re-grounds the dialog), and
+// times every turn of the dialog: the loadtest's mix, without the network.
 // Counter: process CPU per turn (every thread: pool, store writer); database
 // bytes per turn come from scripts/loadtest, which measures the file after a
 // clean shutdown.
@@ -128,6 +133,20 @@ struct Service {
     if (expects == "object" || expects == "choice") return {{"kind", "none"}};
     return {{"kind", "text"}, {"text", kCommands[turn % 3]}};
   }
+  // The willing worker's reply to `output` (nothing once the dialog is done).
+  static json WillingReply(const json& output) {
+    const std::string expects = output.value("expects", "text");
+    const std::string kind = output["question"].value("kind", "");
+    if (expects == "yes_no") return {{"kind", kind.rfind("confirm", 0) == 0 ? "yes" : "no"}};
+    if (expects == "object") return {{"kind", "none"}};
+    if (expects == "choice") {
+      const json& options = output["options"];
+      if (options.is_array() && !options.empty() && options[0].is_string())
+        return {{"kind", "choice"}, {"choice", options[0]}};
+      return {{"kind", "none"}};
+    }
+    return {{"kind", "text"}, {"text", "go to the kitchen"}};
+  }
   json Say(const std::shared_ptr<BenchConnection>& conn, int turn, const json& input) {
     const uint64_t seen = conn->sent();
     service->OnMessage(conn, json({{"type", "say"}, {"turn", turn}, {"input", input}}).dump());
@@ -180,6 +199,31 @@ void BM_TurnAt(benchmark::State& state) {
   state.counters["cpu_ms_per_turn"] = turns ? cpu * 1000 / static_cast<double>(turns) : 0;
 }
 BENCHMARK(BM_TurnAt)->Arg(2)->Arg(10)->Arg(25)->UseRealTime()->Unit(benchmark::kMillisecond)->Iterations(60);
+
+void BM_WillingDialog(benchmark::State& state) {
+  Service& s = TheService();
+  double cpu = 0;
+  int64_t turns = 0, concept_answers = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    std::shared_ptr<BenchConnection> conn;
+    json out = s.StartHit(&conn);
+    state.ResumeTiming();
+    const double c0 = ProcessCpuSeconds();
+    for (int t = 1; t < 30 && !out.value("done", false); ++t, ++turns) {
+      if (out["question"].value("kind", "") == "concept_show") ++concept_answers;
+      out = s.Say(conn, t, Service::WillingReply(out));
+    }
+    cpu += ProcessCpuSeconds() - c0;
+    state.PauseTiming();
+    s.service->OnClose(conn, "bench");
+    state.ResumeTiming();
+  }
+  state.counters["cpu_ms_per_turn"] = turns ? cpu * 1000 / static_cast<double>(turns) : 0;
+  state.counters["turns_per_dialog"] = static_cast<double>(turns) / static_cast<double>(state.iterations());
+  state.counters["concept_answers"] = static_cast<double>(concept_answers) / static_cast<double>(state.iterations());
+}
+BENCHMARK(BM_WillingDialog)->UseRealTime()->Unit(benchmark::kMillisecond)->Iterations(100);
 
 }  // namespace
 

@@ -47,6 +47,17 @@ nlohmann::json SavedState(const store::DialogRow& d) {
   return d.state_text.empty() ? d.state : nlohmann::json::parse(d.state_text, nullptr, /*allow_exceptions=*/false);
 }
 
+// (*record)[key] moved out of the record, or make() when the record lacks it.
+template <typename Make>
+nlohmann::json TakeMember(nlohmann::json* record, const char* key, Make make) {
+  if (!record->is_object()) return make();
+  auto it = record->find(key);
+  if (it == record->end()) return make();
+  nlohmann::json value = std::move(*it);
+  record->erase(it);
+  return value;
+}
+
 nlohmann::json ActionJson(const std::optional<world::Task>& action) {
   if (!action) return nullptr;
   nlohmann::json j = {{"action", action->action}};
@@ -247,11 +258,14 @@ HandlerResult HitService::SayLocked(const ConnPtr& conn, const std::shared_ptr<L
   w->dialog = dialog_id;
   w->turn = turn;
   w->session = session;
-  w->input = dialog::ToJson(*input);
-  w->output = dialog::ToJson(*out);
+  w->record = dlg->TakeTurnRecord();
+  // The record holds the turn's input and output as dialog::ToJson made them
+  // (TaskDialog): moved out, not built a second time; the store keeps them in
+  // their own columns and never in the record (turn_record.h).
+  w->input = TakeMember(&w->record, "input", [&] { return dialog::ToJson(*input); });
+  w->output = TakeMember(&w->record, "output", [&] { return dialog::ToJson(*out); });
   // Dumped once: the store keeps this text and the reply carries it.
   w->output_text = w->output.dump(-1, ' ', false, Json::error_handler_t::replace);
-  w->record = dlg->TakeTurnRecord();
   if (TakesSnapshot(turn, state_turn, *out))
     w->state_text = (out->done ? dlg->ClosedState() : dlg->SaveState()).dump();
   w->received_at = received_at;

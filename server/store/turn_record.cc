@@ -161,10 +161,20 @@ void Write(const Json& j, Shape shape, std::string* out) {
   std::vector<std::string> rounded;  // kDistribution: each member's rounded mass, in member order
   if (shape == Shape::kDistribution) {
     rounded.reserve(j.size());
+    // Most of a distribution's values hold the same flat mass: each run of one
+    // mass is formatted once.
+    double last = 0;
+    bool have_last = false;
     for (const auto& item : j.items())
       if (item.value().is_number()) {
-        largest = std::max(largest, item.value().get<double>());
-        rounded.push_back(Rounded(item.value().get<double>()));
+        const double mass = item.value().get<double>();
+        largest = std::max(largest, mass);
+        if (have_last && mass == last && std::signbit(mass) == std::signbit(last)) {  // (-0 prints otherwise)
+          rounded.push_back(rounded.back());
+        } else {
+          rounded.push_back(Rounded(mass));
+          last = mass, have_last = true;
+        }
       }
     // The mass most values share (the least as text among ties); a mass that
     // would be left out anyway is not folded either.
