@@ -128,7 +128,11 @@ Question NextQuestion(const BeliefState& belief, const PolicyConfig& config, con
     const int task_asks = asked == memory.open_asked.end() ? 0 : asked->second;
     const int failed_task = std::max(memory.failed_open_task, task_asks >= 3 ? 2 : 0);
     if (failed_task == 0) return Ask(QuestionKind::kOpenTask, Role::kAction, known);
-    if (failed_task == 1) return Ask(QuestionKind::kRephraseTask, Role::kAction, known);
+    // A command read as more than one kind of task ("move": go, or move
+    // something) was understood: which kind, from the short list, not "tell
+    // me in another way".
+    if (failed_task == 1 && !(memory.ambiguous_open.count(Role::kAction) && !ShortList(belief, Role::kAction, config).empty()))
+      return Ask(QuestionKind::kRephraseTask, Role::kAction, known);
     return OpenOrChoose(Role::kAction, belief, config, memory, known);
   }
 

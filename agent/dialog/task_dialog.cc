@@ -319,18 +319,23 @@ void TaskDialog::FinishTaskText(const Understanding& u, const Question& answered
   if (answered.kind == QuestionKind::kOpenRole) asked = answered.role;
   ApplyUtterance(u, asked, opening_answered_ ? config.belief.rho : config.belief.rho_first);
   const auto known = ConfidentRoles(belief_, config.policy);
-  if (answered.kind == QuestionKind::kOpenRole) {
-    if (!known.count(answered.role)) ++memory_.failed_open[answered.role];
-    // Understood but not settled: most of the answer's B_x names values of the role.
-    auto bx = u.bx.find(answered.role);
+  // Understood but not settled: most of the utterance's B_x names values of
+  // the role, none of them with enough belief ("the pod": five pods; "move":
+  // go, or move something). Asked again, the question says so.
+  auto note_ambiguous = [&](Role role) {
     double named = 0;
-    if (bx != u.bx.end())
+    if (auto bx = u.bx.find(role); bx != u.bx.end())
       for (const auto& [value, mass] : bx->second)
         if (value != kUnknownValue) named += mass;
-    if (!known.count(answered.role) && named > 0.5) memory_.ambiguous_open.insert(answered.role);
-    else memory_.ambiguous_open.erase(answered.role);
+    if (!known.count(role) && named > 0.5) memory_.ambiguous_open.insert(role);
+    else memory_.ambiguous_open.erase(role);
+  };
+  if (answered.kind == QuestionKind::kOpenRole) {
+    if (!known.count(answered.role)) ++memory_.failed_open[answered.role];
+    note_ambiguous(answered.role);
   } else if (!known.count(Role::kAction)) {
     ++memory_.failed_open_task;
+    note_ambiguous(Role::kAction);
   }
   if (!opening_answered_) {
     opening_answered_ = true;

@@ -67,6 +67,19 @@ TEST(TaskDialog, AReaskSaysWhetherTheAnswerFitSeveralOrNothing) {
   EXPECT_FALSE(PolicyMemory().ToJson().contains("ambiguous_open"));
 }
 
+// A command read as two kinds of task ("move": go, or move something) was
+// understood: the kinds it names come as a list at once, not "Could you tell
+// me what to do in another way?"; a command read as no task still gets that.
+TEST(TaskDialog, ACommandOfTwoKindsOfTaskGetsTheirListAtOnce) {
+  TaskDialog bare(&SeedAgent(), NoConceptQuestions());
+  std::string t = RunScript(bare, {"move"});
+  EXPECT_NE(t.find("Which of these do you mean? What kind of task is it"), std::string::npos) << t;
+  EXPECT_EQ(t.find("in another way"), std::string::npos) << t;
+  TaskDialog garbled(&SeedAgent(), NoConceptQuestions());
+  t = RunScript(garbled, {"zqxw vvk"});
+  EXPECT_NE(t.find("Could you tell me what to do in another way?"), std::string::npos) << t;
+}
+
 TEST(TaskDialog, ShortListWhenTheBeliefSitsOnAFewValues) {
   TaskDialog d(&SeedAgent(), NoConceptQuestions());
   std::string t = RunScript(d, {"go to the lounge", "choice:3514", "yes"});
@@ -203,7 +216,8 @@ TEST(TaskDialog, AWronglyDeniedGoalNamedInAWholeCommandComesBack) {
 // (it was, three times, until the task list).
 TEST(TaskDialog, TheSameCommandAgainDoesNotTakeBackANoToTheAction) {
   TaskDialog d(&SeedAgent(), NoConceptQuestions());
-  std::string t = RunScript(d, {"go to d", "no", "no", "go to d", "go to d", "choice:move"});
+  // Said again after the no, the command names only the denied walk: the kinds of task, as a list.
+  std::string t = RunScript(d, {"go to d", "no", "no", "go to d", "choice:move"});
   ExpectGolden("same_command_after_action_no.txt", t);
   size_t asks = 0;
   for (size_t at = t.find("go somewhere?"); at != std::string::npos; at = t.find("go somewhere?", at + 1)) ++asks;
