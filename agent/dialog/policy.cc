@@ -131,8 +131,9 @@ Question NextQuestion(const BeliefState& belief, const PolicyConfig& config, con
     // A command read as more than one kind of task ("move": go, or move
     // something) was understood: which kind, from the short list, not "tell
     // me in another way".
-    if (failed_task == 1 && !(memory.ambiguous_open.count(Role::kAction) && !ShortList(belief, Role::kAction, config).empty()))
-      return Ask(QuestionKind::kRephraseTask, Role::kAction, known);
+    const bool kinds_named =
+        memory.ambiguous_open.count(Role::kAction) && !ShortList(belief, Role::kAction, config).empty();
+    if (failed_task == 1 && !kinds_named) return Ask(QuestionKind::kRephraseTask, Role::kAction, known);
     return OpenOrChoose(Role::kAction, belief, config, memory, known);
   }
 

@@ -100,7 +100,8 @@ void ScoreCommands(const parser::Lexicon& lexicon, const parser::Weights& weight
       options.command = false;
       options.asked_role = a.role;
       dialog::Understanding ua = dialog::Understand(parser, grounder, *kb, a.utterance, options);
-      eval.AddAnswer(a.role, truth->second, dialog::TopAnswer(ua, a.role, lexicon.ontology()), !ua.readings.empty());
+      eval.AddAnswer(a.role, truth->second, dialog::TopAnswer(ua, a.role, lexicon.ontology()),
+                     !ua.readings.empty());
     }
   }
   const dialog::Tally& all = eval.Commands("all");

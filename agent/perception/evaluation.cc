@@ -199,7 +199,8 @@ EvaluationReport EvaluateStore(const ConceptStore& store, const LabelSet& test, 
       Scored s;
       for (const auto& [oidx, v] : te_votes)
         if (v.Majority() != 0)
-          s.Add(model->labels().count(oidx) ? model->ClassifierConfidence(oidx) : model->Confidence(oidx), v.Majority() > 0);
+          s.Add(model->labels().count(oidx) ? model->ClassifierConfidence(oidx) : model->Confidence(oidx),
+                v.Majority() > 0);
       s.Metrics(&a.auc, &a.f1, &a.kappa);
     } else {
       ScoreModel(*model, te_votes).Metrics(&a.auc, &a.f1, &a.kappa);
