@@ -5,6 +5,7 @@
 #include <atomic>
 #include <set>
 #include <thread>
+#include <utility>
 
 namespace gda::perception {
 namespace {
@@ -77,10 +78,7 @@ std::vector<std::string> ConceptStore::Predicates() const {
 // Canonical() would copy the word and look it up twice. A synonym, or an unknown
 // word (""), is then looked up as Canonical() gives it.
 ConceptModel* ConceptStore::MutableFind(const std::string& word) {
-  if (auto own = models_.find(word); own != models_.end()) return &own->second;
-  auto syn = synonyms_.find(word);
-  auto it = models_.find(syn == synonyms_.end() ? std::string() : syn->second);
-  return it == models_.end() ? nullptr : &it->second;
+  return const_cast<ConceptModel*>(std::as_const(*this).Find(word));
 }
 
 const ConceptModel* ConceptStore::Find(const std::string& word) const {

@@ -70,11 +70,15 @@ ConceptModel TrainOn(const ContextCache& cache, const std::map<int, LabelVotes>&
   return model;
 }
 
-// The test objects' majority classes and `model`'s classifier confidences (ties skipped).
-Scored ScoreModel(const ConceptModel& model, const std::map<int, LabelVotes>& test) {
+// The test objects' majority classes and `model`'s classifier confidences (ties skipped);
+// `with_descriptions`: Confidence() (what the agent grounds with) where the model holds no votes for the object.
+Scored ScoreModel(const ConceptModel& model, const std::map<int, LabelVotes>& test, bool with_descriptions = false) {
   Scored s;
-  for (const auto& [oidx, v] : test)
-    if (v.Majority() != 0) s.Add(model.ClassifierConfidence(oidx), v.Majority() > 0);
+  for (const auto& [oidx, v] : test) {
+    if (v.Majority() == 0) continue;
+    const bool described = with_descriptions && !model.labels().count(oidx);
+    s.Add(described ? model.Confidence(oidx) : model.ClassifierConfidence(oidx), v.Majority() > 0);
+  }
   return s;
 }
 
@@ -195,16 +199,7 @@ EvaluationReport EvaluateStore(const ConceptStore& store, const LabelSet& test, 
     a.score.train_neg = Count(model->labels(), -1);
     const bool described = with_descriptions && !model->descriptions().empty();
     if ((!model->trained() && !described) || a.score.test_pos == 0 || a.score.test_neg == 0) continue;
-    if (with_descriptions) {
-      Scored s;
-      for (const auto& [oidx, v] : te_votes)
-        if (v.Majority() != 0)
-          s.Add(model->labels().count(oidx) ? model->ClassifierConfidence(oidx) : model->Confidence(oidx),
-                v.Majority() > 0);
-      s.Metrics(&a.auc, &a.f1, &a.kappa);
-    } else {
-      ScoreModel(*model, te_votes).Metrics(&a.auc, &a.f1, &a.kappa);
-    }
+    ScoreModel(*model, te_votes, with_descriptions).Metrics(&a.auc, &a.f1, &a.kappa);
     a.score.folds = 1;
   }
   return Finish(acc);
