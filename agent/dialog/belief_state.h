@@ -13,11 +13,13 @@
 #define GDA_AGENT_DIALOG_BELIEF_STATE_H_
 
 #include <array>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <set>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "agent/dialog/roles.h"
 #include "agent/util/status.h"
@@ -65,6 +67,17 @@ class BeliefState {
   std::vector<std::string> named(Role role) const;
 
   nlohmann::json ToJson() const;
+  // What ToJson() writes, role by role, for a writer that builds no JSON:
+  // f(role, distribution, confirmed, denied values (sorted) or null, named values or null).
+  template <class F>
+  void ForEachRole(F f) const {
+    for (const auto& [role, dist] : roles_) {
+      auto den = denied_.find(role);
+      auto nam = named_.find(role);
+      f(role, dist, confirmed(role), den == denied_.end() ? nullptr : &den->second,
+        nam == named_.end() ? nullptr : &nam->second);
+    }
+  }
   // `config` gives denial_keep and name_share (they are the agent's, not the state's).
   static Result<BeliefState> FromJson(const nlohmann::json& j, const BeliefConfig& config = BeliefConfig{});
 

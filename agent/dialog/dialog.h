@@ -16,6 +16,8 @@
 
 namespace gda::dialog {
 
+class BeliefState;
+
 // What a dialog is started for.
 struct DialogContext {
   std::vector<int> nearby;  // objects shown to the worker for concept questions (e.g. fold0: 10,3,27,7,18,2,20,17)
@@ -56,6 +58,15 @@ class Dialog {
   // The same record moved out, for a caller that stores it once (the server):
   // TurnRecord() is empty until the next turn.
   virtual nlohmann::json TakeTurnRecord() { return TurnRecord(); }
+  // The belief the last Respond() left, which TurnRecord() holds as "belief",
+  // for a caller that writes it without building that JSON (the server):
+  // take it, then TakeTurnRecordWithoutBelief(). Null when the record has none.
+  virtual const BeliefState* TurnBelief() const { return nullptr; }
+  virtual nlohmann::json TakeTurnRecordWithoutBelief() {
+    nlohmann::json r = TakeTurnRecord();
+    if (r.is_object()) r.erase("belief");
+    return r;
+  }
 };
 
 class Agent {

@@ -60,6 +60,7 @@ grounding::Grounder TaskDialog::MakeGrounder(Reading::GroundedFrom* record) cons
 
 DialogOutput TaskDialog::Open() {
   record_ = {{"turn", 0}};
+  record_belief_ = false;
   DialogOutput out = Ask(Question{QuestionKind::kOpenTask}, "");
   record_["output"] = ToJson(out);
   return out;
@@ -99,6 +100,7 @@ Result<DialogOutput> TaskDialog::Respond(const DialogInput& input) {
   GDA_RETURN_IF_ERROR(CheckInputFits(input));
   ++turns_;
   record_ = {{"turn", turns_}, {"question", pending_.ToJson()}, {"input", ToJson(input)}};
+  record_belief_ = false;
   reply_.reset();
   size_t labels_before = labels_.size(), synonymy_before = synonymy_.size();
   switch (pending_.kind) {
@@ -155,9 +157,27 @@ Result<DialogOutput> TaskDialog::Respond(const DialogInput& input) {
                         {"answer", std::get<2>(synonymy_[i])}});
   record_["labels"] = std::move(labels);
   record_["synonymy"] = std::move(synonymy);
-  record_["belief"] = belief_.ToJson();
+  record_belief_ = true;  // belief_ as it is now: TurnRecord() adds it, the server writes it itself
   record_["output"] = ToJson(out);
   return out;
+}
+
+nlohmann::json TaskDialog::TurnRecord() const {
+  nlohmann::json r = record_;
+  if (record_belief_) r["belief"] = belief_.ToJson();
+  return r;
+}
+
+nlohmann::json TaskDialog::TakeTurnRecord() {
+  const bool belief = record_belief_;
+  nlohmann::json r = TakeTurnRecordWithoutBelief();
+  if (belief) r["belief"] = belief_.ToJson();
+  return r;
+}
+
+nlohmann::json TaskDialog::TakeTurnRecordWithoutBelief() {
+  record_belief_ = false;
+  return std::exchange(record_, nlohmann::json::object());
 }
 
 Understanding TaskDialog::UnderstandText(const std::string& text, std::optional<Role> asked_role, bool command) {

@@ -34,8 +34,10 @@ class TaskDialog : public Dialog {
   bool done() const override { return pending_.kind == QuestionKind::kDone; }
   nlohmann::json SaveState() const override;
   nlohmann::json ClosedState() const override;
-  nlohmann::json TurnRecord() const override { return record_; }
-  nlohmann::json TakeTurnRecord() override { return std::exchange(record_, nlohmann::json::object()); }
+  nlohmann::json TurnRecord() const override;
+  nlohmann::json TakeTurnRecord() override;
+  const BeliefState* TurnBelief() const override { return record_belief_ ? &belief_ : nullptr; }
+  nlohmann::json TakeTurnRecordWithoutBelief() override;
 
   const BeliefState& belief() const { return belief_; }
   const perception::ConceptStore& concepts() const { return concepts_; }
@@ -135,6 +137,7 @@ class TaskDialog : public Dialog {
   bool framed_before_ = false;  // an earlier dialog of the session framed the concept questions
   int task_questions_ = 0;      // task (policy) questions asked, the opening one included
   nlohmann::json record_;
+  bool record_belief_ = false;  // the record's "belief" is belief_, added when it is read (TurnRecord)
 };
 
 }  // namespace gda::dialog

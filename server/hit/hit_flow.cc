@@ -5,15 +5,29 @@
 #include <chrono>
 #include <set>
 
+#include "agent/dialog/belief_state.h"
 #include "server/hit/completion_code.h"
 #include "server/hit/hit_plan.h"
 #include "server/hit/hit_service.h"
 #include "server/hit/live_assignment.h"
 #include "server/hit/work_check.h"
+#include "server/store/turn_record.h"
 
 namespace gda::hit {
 
 namespace {
+
+// The record's belief as stored, written straight from the belief's maps: its
+// JSON tree was the largest a turn built, only to be shortened and dropped.
+void WriteBelief(const dialog::BeliefState& belief, std::string* out) {
+  thread_local std::vector<store::StoredBeliefRole> roles;
+  roles.clear();
+  belief.ForEachRole([&](dialog::Role role, const dialog::RoleDistribution& mass, bool confirmed,
+                         const std::set<std::string>* denied, const std::vector<std::string>* named) {
+    roles.push_back({dialog::RoleName(role), &mass, confirmed, denied, named});
+  });
+  store::WriteStoredBelief(roles, out);
+}
 
 using C = ClientErrorCode;
 
@@ -258,7 +272,12 @@ HandlerResult HitService::SayLocked(const ConnPtr& conn, const std::shared_ptr<L
   w->dialog = dialog_id;
   w->turn = turn;
   w->session = session;
-  w->record = dlg->TakeTurnRecord();
+  if (const dialog::BeliefState* belief = dlg->TurnBelief()) {
+    WriteBelief(*belief, &w->stored_belief);
+    w->record = dlg->TakeTurnRecordWithoutBelief();
+  } else {
+    w->record = dlg->TakeTurnRecord();
+  }
   // The record holds the turn's input and output as dialog::ToJson made them
   // (TaskDialog): moved out, not built a second time; the store keeps them in
   // their own columns and never in the record (turn_record.h).

@@ -14,12 +14,23 @@ std::string NowIso() {
   auto now = std::chrono::system_clock::now();
   auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(now.time_since_epoch()).count() % 1000;
   std::time_t t = std::chrono::system_clock::to_time_t(now);
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  char buf[40];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%S", &tm);
-  char out[48];
-  std::snprintf(out, sizeof out, "%s.%03dZ", buf, static_cast<int>(ms));
+  // The seconds' text changes once a second: formatted then (strftime and
+  // snprintf were 1 % of a served turn), the milliseconds every call.
+  thread_local std::time_t formatted_second = -1;
+  thread_local char seconds[32];
+  if (t != formatted_second) {
+    std::tm tm{};
+    gmtime_r(&t, &tm);
+    std::strftime(seconds, sizeof seconds, "%Y-%m-%dT%H:%M:%S", &tm);
+    formatted_second = t;
+  }
+  std::string out = seconds;
+  const int m = static_cast<int>(ms);
+  out += '.';
+  out += static_cast<char>('0' + m / 100);
+  out += static_cast<char>('0' + m / 10 % 10);
+  out += static_cast<char>('0' + m % 10);
+  out += 'Z';
   return out;
 }
 
@@ -193,7 +204,7 @@ Status InsertTurn(Database& db, const TurnWrite& t) {
   else st->BindNull(3);
   BindJson(*st, 4, t.input);
   thread_local std::string record, output;  // the writer thread's buffers, reused turn after turn
-  WriteStoredRecord(t.record, &record);
+  WriteStoredRecord(t.record, t.stored_belief, &record);
   if (!t.output.is_null()) WriteStoredOutput(t.output, &output);
   else output = t.output_text;
   st->Bind(5, output).Bind(6, record).Bind(7, t.received_at).Bind(8, t.agent_ms);

@@ -65,6 +65,9 @@ struct TurnWrite {
   int64_t session = 0;
   nlohmann::json input;  // null for the opening
   nlohmann::json output, record;
+  // The record's "belief" as stored text (WriteStoredBelief), when the caller
+  // wrote it from the belief itself; `record` then lacks it.
+  std::string stored_belief;
   // `output` as JSON text when the caller has it already; stored only when `output` is null
   // (the store writes the shortened form of `output`, turn_record.h).
   std::string output_text;

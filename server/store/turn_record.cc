@@ -11,13 +11,13 @@ namespace {
 
 using Json = nlohmann::json;
 
-void WriteString(const std::string& s, std::string* out) {
+void WriteString(std::string_view s, std::string* out) {
   // Printable ASCII without quotes or backslashes (keys, ids, most words) is
   // its own JSON text; anything else goes through the library, which escapes
   // control characters and quotes and replaces invalid UTF-8, as the service's replies do.
   for (char c : s)
     if (c < 0x20 || c > 0x7e || c == '"' || c == '\\')
-      return out->append(Json(s).dump(-1, ' ', false, Json::error_handler_t::replace)), void();
+      return out->append(Json(std::string(s)).dump(-1, ' ', false, Json::error_handler_t::replace)), void();
   out->push_back('"');
   out->append(s);
   out->push_back('"');
@@ -131,6 +131,85 @@ void WriteRows(const Json& list, std::initializer_list<const char*> members, std
   out->push_back(']');
 }
 
+// One member of a distribution: a float mass, or (`value` not null and not a
+// float) a value written as it is, an integer keeping its digits.
+struct MassEntry {
+  const std::string* key;
+  const Json* value;  // null: `mass` is the member (a belief written without JSON)
+  double mass;
+  bool number() const { return value == nullptr || value->is_number(); }
+};
+
+// A distribution (value -> mass), in key order: masses under kMinMass left out
+// (the largest always stays), and a mass that kMinFolded or more values share written once as "*".
+void WriteDistribution(const std::vector<MassEntry>& entries, std::string* out) {
+  double largest = -1;
+  std::string flat;  // the rounded mass shared by most values, folded into "*"
+  thread_local std::vector<std::string> rounded;  // each number's rounded mass, in member order
+  rounded.clear();
+  // Most of a distribution's values hold the same flat mass: each run of one
+  // mass is formatted once.
+  double last = 0;
+  bool have_last = false;
+  for (const MassEntry& e : entries)
+    if (e.number()) {
+      largest = std::max(largest, e.mass);
+      if (have_last && e.mass == last && std::signbit(e.mass) == std::signbit(last)) {  // (-0 prints otherwise)
+        rounded.push_back(rounded.back());
+      } else {
+        rounded.push_back(Rounded(e.mass));
+        last = e.mass, have_last = true;
+      }
+    }
+  // The mass most values share (the least as text among ties); a mass that
+  // would be left out anyway is not folded either.
+  thread_local std::vector<const std::string*> eligible;
+  eligible.clear();
+  size_t i = 0;
+  for (const MassEntry& e : entries) {
+    if (!e.number()) continue;
+    const std::string& mass = rounded[i++];
+    if (!e.key->empty() && e.mass >= kMinMass) eligible.push_back(&mass);
+  }
+  std::sort(eligible.begin(), eligible.end(), [](const std::string* a, const std::string* b) { return *a < *b; });
+  int most = kMinFolded - 1;
+  for (size_t run = 0; run < eligible.size();) {
+    size_t end = run;
+    while (end < eligible.size() && *eligible[end] == *eligible[run]) ++end;
+    if (static_cast<int>(end - run) > most) most = static_cast<int>(end - run), flat = *eligible[run];
+    run = end;
+  }
+  out->push_back('{');
+  bool first = true;
+  size_t number = 0;  // index into `rounded`
+  for (const MassEntry& e : entries) {
+    if (!e.number()) {  // not a mass: written as it is
+      if (!first) out->push_back(',');
+      first = false;
+      WriteString(*e.key, out);
+      out->push_back(':');
+      Write(*e.value, Shape::kPlain, out);
+      continue;
+    }
+    const std::string& mass_text = rounded[number++];
+    if (!e.key->empty()) {
+      if (e.mass < kMinMass && e.mass != largest) continue;
+      if (!flat.empty() && mass_text == flat) continue;
+    }
+    if (!first) out->push_back(',');
+    first = false;
+    WriteString(*e.key, out);
+    out->push_back(':');
+    if (e.value == nullptr || e.value->is_number_float()) out->append(mass_text);
+    else Write(*e.value, Shape::kPlain, out);  // an integer keeps its digits
+  }
+  if (!flat.empty()) {
+    if (!first) out->push_back(',');
+    out->append("\"*\":").append(flat);
+  }
+  out->push_back('}');
+}
+
 void Write(const Json& j, Shape shape, std::string* out) {
   switch (j.type()) {
     case Json::value_t::null: out->append("null"); return;
@@ -156,77 +235,25 @@ void Write(const Json& j, Shape shape, std::string* out) {
     case Json::value_t::object: break;
     default: out->append("null"); return;  // binary and discarded values never occur in a record
   }
-  double largest = -1;
-  std::string flat;              // the rounded mass shared by most values, folded into "*"
-  std::vector<std::string> rounded;  // kDistribution: each member's rounded mass, in member order
   if (shape == Shape::kDistribution) {
-    rounded.reserve(j.size());
-    // Most of a distribution's values hold the same flat mass: each run of one
-    // mass is formatted once.
-    double last = 0;
-    bool have_last = false;
+    thread_local std::vector<MassEntry> entries;  // reused: no allocation per distribution
+    entries.clear();
     for (const auto& item : j.items())
-      if (item.value().is_number()) {
-        const double mass = item.value().get<double>();
-        largest = std::max(largest, mass);
-        if (have_last && mass == last && std::signbit(mass) == std::signbit(last)) {  // (-0 prints otherwise)
-          rounded.push_back(rounded.back());
-        } else {
-          rounded.push_back(Rounded(mass));
-          last = mass, have_last = true;
-        }
-      }
-    // The mass most values share (the least as text among ties); a mass that
-    // would be left out anyway is not folded either.
-    std::vector<const std::string*> eligible;
-    eligible.reserve(rounded.size());
-    size_t i = 0;
-    for (const auto& item : j.items()) {
-      if (!item.value().is_number()) continue;
-      const std::string& mass = rounded[i++];
-      if (!item.key().empty() && item.value().get<double>() >= kMinMass) eligible.push_back(&mass);
-    }
-    std::sort(eligible.begin(), eligible.end(), [](const std::string* a, const std::string* b) { return *a < *b; });
-    int most = kMinFolded - 1;
-    for (size_t run = 0; run < eligible.size();) {
-      size_t end = run;
-      while (end < eligible.size() && *eligible[end] == *eligible[run]) ++end;
-      if (static_cast<int>(end - run) > most) most = static_cast<int>(end - run), flat = *eligible[run];
-      run = end;
-    }
+      entries.push_back({&item.key(), &item.value(), item.value().is_number() ? item.value().get<double>() : 0.0});
+    return WriteDistribution(entries, out);
   }
   out->push_back('{');
   bool first = true;
-  size_t number = 0;  // index into `rounded`
   for (const auto& item : j.items()) {
     const std::string& key = item.key();
     const Json& value = item.value();
     if (shape == Shape::kRecord && (key == "input" || key == "output")) continue;  // the turn's own columns
     if (AtDefault(shape, key, value)) continue;
-    if (shape == Shape::kDistribution && value.is_number()) {
-      const std::string& mass_text = rounded[number++];
-      if (!key.empty()) {
-        const double mass = value.get<double>();
-        if (mass < kMinMass && mass != largest) continue;
-        if (!flat.empty() && mass_text == flat) continue;
-      }
-      if (!first) out->push_back(',');
-      first = false;
-      WriteString(key, out);
-      out->push_back(':');
-      if (value.is_number_float()) out->append(mass_text);
-      else Write(value, Shape::kPlain, out);  // an integer keeps its digits
-      continue;
-    }
     if (!first) out->push_back(',');
     first = false;
     WriteString(key, out);
     out->push_back(':');
     Write(value, ChildShape(shape, key), out);
-  }
-  if (!flat.empty()) {
-    if (!first) out->push_back(',');
-    out->append("\"*\":").append(flat);
   }
   out->push_back('}');
 }
@@ -260,9 +287,73 @@ void Expand(Json& j, Shape shape) {
 
 }  // namespace
 
-void WriteStoredRecord(const Json& record, std::string* out) {
+void WriteStoredRecord(const Json& record, std::string* out) { WriteStoredRecord(record, std::string_view(), out); }
+
+void WriteStoredRecord(const Json& record, std::string_view stored_belief, std::string* out) {
   out->clear();
-  Write(record, Shape::kRecord, out);
+  if (stored_belief.empty() || !record.is_object()) return Write(record, Shape::kRecord, out);
+  // Write's kRecord loop with "belief" taken from the text, at its place in key order.
+  out->push_back('{');
+  bool first = true, belief_written = false;
+  auto belief = [&] {
+    if (!first) out->push_back(',');
+    first = false, belief_written = true;
+    out->append("\"belief\":").append(stored_belief);
+  };
+  for (const auto& item : record.items()) {
+    const std::string& key = item.key();
+    if (key == "belief" || key == "input" || key == "output") continue;
+    if (!belief_written && key > "belief") belief();
+    if (!first) out->push_back(',');
+    first = false;
+    WriteString(key, out);
+    out->push_back(':');
+    Write(item.value(), ChildShape(Shape::kRecord, key), out);
+  }
+  if (!belief_written) belief();
+  out->push_back('}');
+}
+
+void WriteStoredBelief(const std::vector<StoredBeliefRole>& roles, std::string* out) {
+  out->clear();
+  thread_local std::vector<const StoredBeliefRole*> sorted;  // by role name, as a JSON object's keys
+  sorted.clear();
+  for (const StoredBeliefRole& r : roles) sorted.push_back(&r);
+  std::sort(sorted.begin(), sorted.end(), [](const auto* a, const auto* b) { return a->role < b->role; });
+  thread_local std::vector<MassEntry> entries;
+  bool first = true;
+  auto member = [&](const char* name) {
+    if (!first) out->push_back(',');
+    first = false;
+    out->push_back('"');
+    out->append(name).append("\":");
+  };
+  auto list = [&](const char* name, const auto& values) {
+    member(name);
+    out->push_back('[');
+    for (const std::string& v : values) {
+      if (&v != &*values.begin()) out->push_back(',');
+      WriteString(v, out);
+    }
+    out->push_back(']');
+  };
+  out->push_back('{');
+  for (const StoredBeliefRole* r : sorted) {
+    if (r != sorted.front()) out->push_back(',');
+    WriteString(r->role, out);
+    out->append(":{");
+    first = true;
+    // kBeliefRole's members in key order, those at their default (false, []) left out.
+    if (r->confirmed) member("confirmed"), out->append("true");
+    if (r->denied != nullptr && !r->denied->empty()) list("denied", *r->denied);
+    member("mass");
+    entries.clear();
+    for (const auto& [value, mass] : *r->mass) entries.push_back({&value, nullptr, mass});
+    WriteDistribution(entries, out);
+    if (r->named != nullptr && !r->named->empty()) list("named", *r->named);
+    out->push_back('}');
+  }
+  out->push_back('}');
 }
 
 void WriteStoredOutput(const Json& output, std::string* out) {

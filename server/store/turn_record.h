@@ -12,8 +12,12 @@
 #ifndef GDA_SERVER_STORE_TURN_RECORD_H_
 #define GDA_SERVER_STORE_TURN_RECORD_H_
 
+#include <map>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <string>
+#include <string_view>
+#include <vector>
 
 namespace gda::store {
 
@@ -23,6 +27,22 @@ constexpr double kMinMass = 0.0005;
 
 // Appends the stored form of `record` to `*out` (cleared first; its capacity is reused).
 void WriteStoredRecord(const nlohmann::json& record, std::string* out);
+// The same with the "belief" member given as its stored text (WriteStoredBelief)
+// instead of a member of `record` (one there is ignored); empty: as above.
+void WriteStoredRecord(const nlohmann::json& record, std::string_view stored_belief, std::string* out);
+
+// One role of a belief, as the record's "belief" holds it ({"mass": value -> mass,
+// "confirmed", "denied", "named"}), for writing it without building its JSON.
+struct StoredBeliefRole {
+  std::string_view role;
+  const std::map<std::string, double>* mass = nullptr;
+  bool confirmed = false;
+  const std::set<std::string>* denied = nullptr;    // may be null: none
+  const std::vector<std::string>* named = nullptr;  // may be null: none
+};
+// The stored form of a belief (`*out` cleared first): exactly what
+// WriteStoredRecord writes for the "belief" member the JSON of these roles would be.
+void WriteStoredBelief(const std::vector<StoredBeliefRole>& roles, std::string* out);
 
 // A turn's output (dialog::ToJson(DialogOutput), what the page was sent) as
 // stored: the members at their default (no action, not done, no objects,

@@ -5,6 +5,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <map>
+#include <random>
+#include <set>
+#include <vector>
+
 namespace gda::store {
 namespace {
 
@@ -104,6 +110,58 @@ TEST(TurnRecord, AnOutputIsStoredWithoutItsDefaultsAndReadBackAsSent) {
   EXPECT_EQ(ReadStoredOutput(stored), done);
   EXPECT_TRUE(ReadStoredOutput("").is_null());
   EXPECT_TRUE(ReadStoredOutput("{not json").is_null());
+}
+
+
+// The server writes a turn's belief straight from its maps (WriteStoredBelief)
+// instead of building its JSON: the stored text must be the same, byte for
+// byte, as the record with that JSON gives, for beliefs like the agent's (a
+// flat remainder, ties, tiny masses, confirmed, denied and named values,
+// names that need escaping) and whichever members the record has around it.
+TEST(TurnRecord, ABeliefWrittenFromItsMapsIsStoredAsItsJsonWouldBe) {
+  std::mt19937 rng(7);
+  const std::vector<std::string> roles = {"action", "goal", "patient", "recipient", "source"};
+  const std::vector<std::string> values = {"",     "3402", "3404", "3414a", "oidx_1", "oidx_12", "walk",
+                                           "bring", "bob",  "dr. \"x\"", "caf\u00e9", "move"};
+  for (int trial = 0; trial < 2000; ++trial) {
+    std::map<std::string, std::map<std::string, double>> mass;
+    std::map<std::string, std::set<std::string>> denied;
+    std::map<std::string, std::vector<std::string>> named;
+    std::vector<StoredBeliefRole> parts;
+    json belief = json::object();
+    for (const std::string& role : roles) {
+      if (rng() % 5 == 0) continue;
+      const double flat = 1.0 / (2 + rng() % 30);
+      for (const std::string& v : values) {
+        if (rng() % 3 == 0) continue;
+        const int kind = rng() % 4;
+        mass[role][v] = kind == 0 ? flat : kind == 1 ? std::uniform_real_distribution<>(0, 1)(rng)
+                                         : kind == 2 ? 1e-7 * (rng() % 10) : 0.0;
+      }
+      for (const std::string& v : values)
+        if (rng() % 7 == 0) denied[role].insert(v);
+      for (const std::string& v : values)
+        if (rng() % 6 == 0) named[role].push_back(v);
+      const bool confirmed = rng() % 4 == 0;
+      belief[role] = {{"mass", mass[role]},
+                      {"confirmed", confirmed},
+                      {"denied", std::vector<std::string>(denied[role].begin(), denied[role].end())},
+                      {"named", named[role]}};
+      parts.push_back({role, &mass[role], confirmed, denied.count(role) ? &denied[role] : nullptr,
+                       named.count(role) ? &named[role] : nullptr});
+    }
+    std::shuffle(parts.begin(), parts.end(), rng);  // any order: the stored form sorts roles by name
+    json record = {{"turn", trial}, {"belief", belief}};
+    if (trial % 2) record["labels"] = json::array({{{"predicate", "red"}, {"oidx", 3}, {"label", true}}});
+    if (trial % 3) record["question"] = {{"kind", "confirm_role"}, {"value", "3514"}};
+    if (trial % 5 == 0) record = {{"belief", belief}};
+    std::string from_json, stored_belief, from_maps;
+    WriteStoredRecord(record, &from_json);
+    WriteStoredBelief(parts, &stored_belief);
+    record.erase("belief");
+    WriteStoredRecord(record, stored_belief, &from_maps);
+    ASSERT_EQ(from_maps, from_json) << "trial " << trial;
+  }
 }
 
 }  // namespace
