@@ -9,11 +9,16 @@
 // Top() is kept per role until the role's mass or denials change (the policy
 // asks for it several times a turn; the walk over a cold map was ~3 % of a
 // served turn), so even const calls write that cache: not for concurrent use.
+// Each role's distribution is two flat arrays, values in a map's key order and
+// their masses, the values shared by copies: a served turn walked, copied and
+// freed ~100 map nodes of cold memory several times (the replay after a
+// concept answer, the record, the state).
 #ifndef GDA_AGENT_DIALOG_BELIEF_STATE_H_
 #define GDA_AGENT_DIALOG_BELIEF_STATE_H_
 
 #include <array>
 #include <map>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <set>
@@ -57,7 +62,6 @@ class BeliefState {
   std::pair<std::string, double> Top(Role role) const;
   double Mass(Role role, const std::string& value) const;
   double UnknownMass(Role role) const { return Mass(role, kUnknownValue); }
-  const RoleDistribution& Of(Role role) const { return roles_.at(role); }
   // Values of `role` other than ∅ ranked by mass, best first: values not
   // denied, then (with `with_denied`) the denied ones, also by mass.
   std::vector<std::pair<std::string, double>> Ranked(Role role, bool with_denied = false) const;
@@ -68,13 +72,15 @@ class BeliefState {
 
   nlohmann::json ToJson() const;
   // What ToJson() writes, role by role, for a writer that builds no JSON:
-  // f(role, distribution, confirmed, denied values (sorted) or null, named values or null).
+  // f(role, values (sorted, ∅ "" first), their masses, confirmed, denied values (sorted) or null, named values or null).
   template <class F>
   void ForEachRole(F f) const {
-    for (const auto& [role, dist] : roles_) {
+    for (Role role : kAllRoles) {
+      const RoleMass& d = roles_[static_cast<size_t>(role)];
+      if (!d.values) continue;
       auto den = denied_.find(role);
       auto nam = named_.find(role);
-      f(role, dist, confirmed(role), den == denied_.end() ? nullptr : &den->second,
+      f(role, *d.values, d.mass, confirmed(role), den == denied_.end() ? nullptr : &den->second,
         nam == named_.end() ? nullptr : &nam->second);
     }
   }
@@ -82,12 +88,24 @@ class BeliefState {
   static Result<BeliefState> FromJson(const nlohmann::json& j, const BeliefConfig& config = BeliefConfig{});
 
  private:
+  // One role's distribution: values sorted as a map's keys, the mass of
+  // values[i] at mass[i]. Copies share `values`; a value that joins copies them.
+  struct RoleMass {
+    std::shared_ptr<const std::vector<std::string>> values;
+    std::vector<double> mass;
+    // The index of `value`, or -1.
+    int Find(const std::string& value) const;
+    // The index of `value`, added with mass 0 where absent.
+    size_t Slot(const std::string& value);
+  };
+  RoleMass& Of(Role role) { return roles_[static_cast<size_t>(role)]; }
+  const RoleMass& Of(Role role) const { return roles_[static_cast<size_t>(role)]; }
   void Renormalise(Role role);
   // Forgets the cached Top() of `role` (every mutation of its mass or denials calls it).
   void Changed(Role role) { top_[static_cast<size_t>(role)].reset(); }
 
   BeliefConfig config_;
-  std::map<Role, RoleDistribution> roles_;
+  std::array<RoleMass, kAllRoles.size()> roles_;  // by Role; values null until set
   std::set<Role> confirmed_;
   std::map<Role, std::set<std::string>> denied_;
   std::map<Role, std::vector<std::string>> named_;

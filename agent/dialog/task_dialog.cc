@@ -24,7 +24,8 @@ TaskDialog::TaskDialog(const AgentModel* model, DialogContext context)
   for (int oidx : model_->config().items) candidates_.items.push_back("oidx_" + std::to_string(oidx));
   for (const world::Person& p : model_->world().office().people()) candidates_.people.push_back(p.id);
   for (const world::Room& r : model_->world().office().rooms()) candidates_.rooms.push_back(r.id);
-  belief_ = BeliefState(candidates_, model_->config().belief);
+  initial_belief_ = BeliefState(candidates_, model_->config().belief);
+  belief_ = initial_belief_;
   inherited_.insert(context_.asked_before.begin(), context_.asked_before.end());
   inherited_.insert(context_.asked_of_worker.begin(), context_.asked_of_worker.end());
   asked_ = inherited_;

@@ -98,6 +98,7 @@ class TaskDialog : public Dialog {
   DialogContext context_;
   std::mt19937_64 rng_;
   RoleCandidates candidates_;
+  BeliefState initial_belief_;  // before any event: where Replay() starts
   BeliefState belief_;
   PolicyMemory memory_;
   perception::ConceptStore concepts_;

@@ -118,7 +118,7 @@ void TaskDialog::HandleConceptAnswer(const DialogInput& input) {
 void TaskDialog::Reground() { Replay(); }
 
 void TaskDialog::Replay() {
-  BeliefState belief(candidates_, model_->config().belief);
+  BeliefState belief = initial_belief_;  // a copy shares its value lists: no sort, no strings copied
   std::lock_guard<std::mutex> lock(model_->parse_mutex());
   Reading::GroundedFrom from;  // what the grounder asks while it grounds one reading
   grounding::Grounder grounder = MakeGrounder(&from);

@@ -17,14 +17,14 @@ namespace gda::hit {
 
 namespace {
 
-// The record's belief as stored, written straight from the belief's maps: its
+// The record's belief as stored, written straight from the belief's arrays: its
 // JSON tree was the largest a turn built, only to be shortened and dropped.
 void WriteBelief(const dialog::BeliefState& belief, std::string* out) {
   thread_local std::vector<store::StoredBeliefRole> roles;
   roles.clear();
-  belief.ForEachRole([&](dialog::Role role, const dialog::RoleDistribution& mass, bool confirmed,
-                         const std::set<std::string>* denied, const std::vector<std::string>* named) {
-    roles.push_back({dialog::RoleName(role), &mass, confirmed, denied, named});
+  belief.ForEachRole([&](dialog::Role role, const std::vector<std::string>& values, const std::vector<double>& mass,
+                         bool confirmed, const std::set<std::string>* denied, const std::vector<std::string>* named) {
+    roles.push_back({dialog::RoleName(role), &values, &mass, confirmed, denied, named});
   });
   store::WriteStoredBelief(roles, out);
 }

@@ -348,7 +348,7 @@ void WriteStoredBelief(const std::vector<StoredBeliefRole>& roles, std::string* 
     if (r->denied != nullptr && !r->denied->empty()) list("denied", *r->denied);
     member("mass");
     entries.clear();
-    for (const auto& [value, mass] : *r->mass) entries.push_back({&value, nullptr, mass});
+    for (size_t i = 0; i < r->values->size(); ++i) entries.push_back({&(*r->values)[i], nullptr, (*r->mass)[i]});
     WriteDistribution(entries, out);
     if (r->named != nullptr && !r->named->empty()) list("named", *r->named);
     out->push_back('}');

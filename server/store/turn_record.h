@@ -12,7 +12,6 @@
 #ifndef GDA_SERVER_STORE_TURN_RECORD_H_
 #define GDA_SERVER_STORE_TURN_RECORD_H_
 
-#include <map>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <string>
@@ -35,7 +34,8 @@ void WriteStoredRecord(const nlohmann::json& record, std::string_view stored_bel
 // "confirmed", "denied", "named"}), for writing it without building its JSON.
 struct StoredBeliefRole {
   std::string_view role;
-  const std::map<std::string, double>* mass = nullptr;
+  const std::vector<std::string>* values = nullptr;  // in a map's key order
+  const std::vector<double>* mass = nullptr;          // mass[i] of values[i]
   bool confirmed = false;
   const std::set<std::string>* denied = nullptr;    // may be null: none
   const std::vector<std::string>* named = nullptr;  // may be null: none

@@ -113,12 +113,12 @@ TEST(TurnRecord, AnOutputIsStoredWithoutItsDefaultsAndReadBackAsSent) {
 }
 
 
-// The server writes a turn's belief straight from its maps (WriteStoredBelief)
+// The server writes a turn's belief straight from its arrays (WriteStoredBelief)
 // instead of building its JSON: the stored text must be the same, byte for
 // byte, as the record with that JSON gives, for beliefs like the agent's (a
 // flat remainder, ties, tiny masses, confirmed, denied and named values,
 // names that need escaping) and whichever members the record has around it.
-TEST(TurnRecord, ABeliefWrittenFromItsMapsIsStoredAsItsJsonWouldBe) {
+TEST(TurnRecord, ABeliefWrittenFromItsArraysIsStoredAsItsJsonWouldBe) {
   std::mt19937 rng(7);
   const std::vector<std::string> roles = {"action", "goal", "patient", "recipient", "source"};
   const std::vector<std::string> values = {"",     "3402", "3404", "3414a", "oidx_1", "oidx_12", "walk",
@@ -126,7 +126,8 @@ TEST(TurnRecord, ABeliefWrittenFromItsMapsIsStoredAsItsJsonWouldBe) {
   for (int trial = 0; trial < 2000; ++trial) {
     std::map<std::string, std::map<std::string, double>> mass;
     std::map<std::string, std::set<std::string>> denied;
-    std::map<std::string, std::vector<std::string>> named;
+    std::map<std::string, std::vector<std::string>> named, keys;
+    std::map<std::string, std::vector<double>> masses;
     std::vector<StoredBeliefRole> parts;
     json belief = json::object();
     for (const std::string& role : roles) {
@@ -147,7 +148,8 @@ TEST(TurnRecord, ABeliefWrittenFromItsMapsIsStoredAsItsJsonWouldBe) {
                       {"confirmed", confirmed},
                       {"denied", std::vector<std::string>(denied[role].begin(), denied[role].end())},
                       {"named", named[role]}};
-      parts.push_back({role, &mass[role], confirmed, denied.count(role) ? &denied[role] : nullptr,
+      for (const auto& [v, m] : mass[role]) keys[role].push_back(v), masses[role].push_back(m);
+      parts.push_back({role, &keys[role], &masses[role], confirmed, denied.count(role) ? &denied[role] : nullptr,
                        named.count(role) ? &named[role] : nullptr});
     }
     std::shuffle(parts.begin(), parts.end(), rng);  // any order: the stored form sorts roles by name
