@@ -117,8 +117,14 @@ class ChartBuilder {
     return true;
   }
 
+  // The canonical form of an entry: the lexicon's own (index >= 0) was computed
+  // when it was added; extra and synthesized entries' are computed here.
+  TermId EntryCanonical(const LexicalEntry& entry, int32_t index) {
+    return index >= 0 ? entry.canonical : pool_.Canonical(entry.term);
+  }
+
   void AddLeaf(int b, int e, const LexicalEntry& entry, int32_t index, Rule rule, float similarity, int rivals = 0) {
-    TermId canonical = pool_.Canonical(entry.term);
+    TermId canonical = EntryCanonical(entry, index);
     if (canonical == kNoTerm || !Allowed(canonical)) return;
     ChartItem it;
     it.category = entry.category;
@@ -202,14 +208,14 @@ class ChartBuilder {
     std::vector<std::pair<CategoryId, TermId>> added;
     for (const Lent& a : lent) {
       const LexicalEntry& e = lex_->entry(a.id);
-      const TermId meaning = pool_.Canonical(e.term);
+      const TermId meaning = e.canonical;
       if (std::find(added.begin(), added.end(), std::make_pair(e.category, meaning)) != added.end()) continue;
       added.emplace_back(e.category, meaning);
       std::vector<size_t> rivals;
       for (const Lent& b : lent) {
         const LexicalEntry& o = lex_->entry(b.id);
         if (b.neighbour == a.neighbour || o.category != e.category) continue;
-        if (pool_.Canonical(o.term) == meaning) continue;
+        if (o.canonical == meaning) continue;
         if (std::find(rivals.begin(), rivals.end(), b.neighbour) == rivals.end()) rivals.push_back(b.neighbour);
       }
       AddLeaf(i, i + 1, e, static_cast<int32_t>(a.id), Rule::kBorrowed, a.similarity, static_cast<int>(rivals.size()));
@@ -360,28 +366,40 @@ class ChartBuilder {
     });
   }
 
-  void TypeRaise(std::vector<ChartItem>* cands) {
-    size_t n = cands->size();
-    for (size_t k = 0; k < n; ++k) {
-      const ChartItem& c = (*cands)[k];
-      if (c.category != n_cat_) continue;
-      semantics::TypeId t = pool_.type(c.term);
-      semantics::TypeTable& types = pool_.types();
-      if (!types.IsFunction(t) || types.Ret(t) != types.truth() || types.IsFunction(types.Arg(t))) continue;
+  // N : P  =>  NP : a_X(lambda x.P(x)), the bare noun as a definite description;
+  // {kNoTerm, kNoTerm} when P is not a predicate over entities with a choice
+  // constant. Memoized per P: skipping copies each N item into the wider spans.
+  std::pair<TermId, TermId> Raise(TermId p) {
+    auto memo = raised_.find(p);
+    if (memo != raised_.end()) return memo->second;
+    std::pair<TermId, TermId> r{kNoTerm, kNoTerm};
+    semantics::TypeId t = pool_.type(p);
+    semantics::TypeTable& types = pool_.types();
+    if (types.IsFunction(t) && types.Ret(t) == types.truth() && !types.IsFunction(types.Arg(t))) {
       semantics::TypeId entity = types.Arg(t);
       auto cached = choice_.find(entity);
       if (cached == choice_.end()) {
         auto c_id = lex_->ontology().ChoiceFor(entity);
         cached = choice_.emplace(entity, c_id ? pool_.Const(*c_id) : kNoTerm).first;
       }
-      if (cached->second == kNoTerm) continue;
-      // N : P  =>  NP : a_X(lambda x.P(x)), the bare noun as a definite description.
-      semantics::VarId x = pool_.InternVar("x");
-      TermId lam = pool_.Lambda(x, entity, pool_.Apply(c.term, pool_.Var(x, entity)));
-      TermId raised = pool_.Apply(cached->second, lam);
-      if (raised == kNoTerm) continue;
-      TermId canonical = pool_.Canonical(raised);
-      if (!Allowed(canonical)) continue;
+      if (cached->second != kNoTerm) {
+        semantics::VarId x = pool_.InternVar("x");
+        TermId lam = pool_.Lambda(x, entity, pool_.Apply(p, pool_.Var(x, entity)));
+        r.first = pool_.Apply(cached->second, lam);
+        if (r.first != kNoTerm) r.second = pool_.Canonical(r.first);
+      }
+    }
+    raised_.emplace(p, r);
+    return r;
+  }
+
+  void TypeRaise(std::vector<ChartItem>* cands) {
+    size_t n = cands->size();
+    for (size_t k = 0; k < n; ++k) {
+      const ChartItem& c = (*cands)[k];
+      if (c.category != n_cat_) continue;
+      const auto [raised, canonical] = Raise(c.term);
+      if (raised == kNoTerm || !Allowed(canonical)) continue;
       ChartItem it = c;
       it.category = np_cat_;
       it.term = raised;
@@ -443,6 +461,7 @@ class ChartBuilder {
   semantics::VarId compose_var_;
   std::vector<std::vector<ChartItem>> leaves_;
   std::unordered_map<semantics::TypeId, TermId> choice_;
+  std::unordered_map<TermId, std::pair<TermId, TermId>> raised_;  // see Raise
   std::unordered_map<TermId, bool> allowed_memo_;
   FeatureVector feats_;
   std::vector<double> skip_score_;  // per token, set in Build()

@@ -94,6 +94,8 @@ size_t Lexicon::Add(LexicalEntry entry) {
   if (entry.key == 0) entry.key = StableStringHash(EntryLine(entry));
   auto it = by_key_.find(entry.key);
   if (it != by_key_.end()) return it->second;
+  // Recomputed even when set: a copied entry may carry another lexicon's id.
+  entry.canonical = pool_->Canonical(entry.term);
   size_t index = entries_.size();
   by_first_word_[entry.tokens[0]].push_back(index);
   by_key_.emplace(entry.key, index);

@@ -25,6 +25,9 @@ struct LexicalEntry {
   std::vector<std::string> tokens;  // lowercase surface words
   CategoryId category = kNoCategory;
   semantics::TermId term = semantics::kNoTerm;
+  // Canonical(term) in the lexicon's pool, set by Lexicon::Add so that parses
+  // do not recompute it; kNoTerm in entries not (yet) in a lexicon.
+  semantics::TermId canonical = semantics::kNoTerm;
   uint64_t key = 0;  // StableStringHash of the entry's line: names it in features
   EntrySource source = EntrySource::kSeed;
 };
@@ -46,7 +49,8 @@ class Lexicon {
   // Parses one entry line into its parts without adding it.
   Result<LexicalEntry> ParseLine(std::string_view line);
   // Adds an entry unless an identical one (same words, category and meaning)
-  // exists; returns its index either way.
+  // exists; returns its index either way. Computes the entry's canonical form
+  // in pool(), so no parse may be running on this lexicon meanwhile.
   size_t Add(LexicalEntry entry);
 
   // The entry's line in file notation; for seed lines, exactly the input line.

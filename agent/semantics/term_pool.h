@@ -92,6 +92,9 @@ class TermPool {
   // The long beta-eta normal form with bound variables named by depth, `and`
   // flattened, sorted and deduplicated, commutative arguments sorted. Two terms
   // are equal up to alpha and commutativity iff their canonical ids are equal.
+  // An overlay takes a base term's form from the base's memo when the base has
+  // computed it (the same id it would build: canonical variables are interned
+  // by name, bases first), so canonicalise lexicon terms in the base, once.
   TermId Canonical(TermId t);
   bool Equivalent(TermId a, TermId b) { return Canonical(a) == Canonical(b); }
   // A copy of t whose bound variables have readable distinct names (x, y, z
@@ -114,6 +117,7 @@ class TermPool {
   const uint32_t* FreeVarData(TermId t) const;
 
   TermId CanonicalAt(TermId t, std::vector<std::pair<VarId, VarId>>* env);
+  const TermId* BaseCanonical(TermId t) const;
   TermId EtaExpand(TermId t, std::vector<std::pair<VarId, VarId>>* env);
   VarId CanonicalVar(size_t depth);
   TermId PrettifyAt(TermId t, std::vector<std::pair<VarId, VarId>>* env, int* entity_n, int* pred_n);

@@ -107,12 +107,24 @@ TermId TermPool::EtaExpand(TermId t, std::vector<std::pair<VarId, VarId>>* env) 
   return CanonicalAt(lam, env);
 }
 
+// The form a base pool has memoized for t, read only: overlays on one base may
+// canonicalise in parallel. A form the base built after this overlay was made
+// is not taken: its ids would be this overlay's own.
+const TermId* TermPool::BaseCanonical(TermId t) const {
+  for (const TermPool* p = this; p->base_ != nullptr && t < p->base_size_; p = p->base_) {
+    auto it = p->base_->canonical_memo_.find(t);
+    if (it != p->base_->canonical_memo_.end()) return it->second < p->base_size_ ? &it->second : nullptr;
+  }
+  return nullptr;
+}
+
 TermId TermPool::CanonicalAt(TermId t, std::vector<std::pair<VarId, VarId>>* env) {
   if (t == kNoTerm) return kNoTerm;
   bool closed = IsClosed(t);
   if (closed) {
     auto it = canonical_memo_.find(t);
     if (it != canonical_memo_.end()) return it->second;
+    if (const TermId* base = BaseCanonical(t)) return *base;
     if (!env->empty()) {
       // A closed term's canonical form does not depend on its context, so it
       // is computed from depth 0 and shared by every context.

@@ -4,7 +4,9 @@
 //   latency   p50/p99 parse time of 12-token commands, seed lexicon plus a
 //             few hundred induced entries
 //   train600  wall time of 10 epochs over 600 pairs
-// Usage: gda_parser_bench [seed|loo|latency|train600|all] [--data DIR]
+// Usage: gda_parser_bench [seed|loo|latency|train600|all] [--data DIR] [--no-deadline]
+// --no-deadline lifts the per-parse time bound, so that a run under valgrind
+// does the same work as a native one (instruction counts compare builds).
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -33,9 +35,10 @@ double Seconds(Clock::time_point since) { return std::chrono::duration<double>(C
 
 std::string g_data = GDA_SOURCE_DIR "/data";
 std::shared_ptr<const WordVectors> g_vectors;
+ParseOptions g_parse;  // per-parse options; see --no-deadline
 
 bool TopIsGold(CkyParser& parser, const TrainingPair& p) {
-  auto r = parser.Parse(p.utterance);
+  auto r = parser.Parse(p.utterance, g_parse);
   if (!r.ok() || (*r)->parses().empty()) return false;
   ParseResult& res = **r;
   auto gold = semantics::ReadTerm(&res.pool(), p.form);
@@ -57,6 +60,7 @@ Trained Train(const std::vector<TrainingPair>& pairs, int epochs) {
   t.parser = std::make_unique<CkyParser>(t.model.lexicon.get(), &t.model.weights);
   TrainOptions opt;
   opt.epochs = epochs;
+  opt.parse.max_millis = g_parse.max_millis;
   PerceptronTrainer trainer(t.parser.get(), opt);
   auto stats = trainer.Train(pairs, &t.model.weights);
   if (!stats.ok()) {
@@ -137,7 +141,7 @@ void Latency() {
     ms.clear();
     for (const std::string& c : commands) {
       auto start = Clock::now();
-      auto r = t.parser->Parse(c);
+      auto r = t.parser->Parse(c, g_parse);
       ms.push_back(Seconds(start) * 1000);
       if (rep == 1 && r.ok() && !(*r)->parses().empty()) ++parsed;
       if (rep == 1 && r.ok()) slow.emplace_back(ms.back(), c + " [work " + std::to_string((*r)->work()) + "]");
@@ -176,6 +180,8 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--data") && i + 1 < argc) {
       g_data = argv[++i];
+    } else if (!std::strcmp(argv[i], "--no-deadline")) {
+      g_parse.max_millis = 1e12;
     } else if (!std::strcmp(argv[i], "--no-vectors")) {
       vectors = false;
     } else {

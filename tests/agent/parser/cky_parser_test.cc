@@ -2,9 +2,16 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
+#include <nlohmann/json.hpp>
 
+#include <chrono>
+#include <fstream>
+
+#include "agent/parser/parser_model.h"
+#include "agent/parser/similarity_index.h"
+#include "agent/parser/wordnet_vectors.h"
 #include "agent/semantics/term_reader.h"
+#include "agent/semantics/term_writer.h"
 
 namespace gda::parser {
 namespace {
@@ -172,6 +179,47 @@ TEST_F(CkyTest, ConstantFilterKeepsOnlyGoldConstants) {
     res->pool().CollectConstants(p.canonical, &used);
     for (auto c : used) EXPECT_TRUE(std::binary_search(allowed.begin(), allowed.end(), c));
   }
+}
+
+// Leaves take their lexicon entry's stored canonical form (issue 16). Every
+// item of real commands' charts, borrowed entries included, must still carry
+// the canonical form of its meaning as an unrelated pool computes it.
+TEST(CkyChart, ItemsCarryTheCanonicalFormsOfTheirMeanings) {
+  Result<ParserModel> model = ParserModel::LoadSeed(GDA_TEST_DATA_DIR);
+  ASSERT_TRUE(model.ok()) << model.status().message();
+  Result<WordVectors> vectors = LoadDefaultWordVectors(GDA_TEST_DATA_DIR);
+  ASSERT_TRUE(vectors.ok()) << vectors.status().message();
+  SimilarityIndex sim(std::make_shared<WordVectors>(std::move(*vectors)), model->lexicon->BorrowableWords());
+  CkyParser parser(model->lexicon.get(), &model->weights, &sim);
+  std::ifstream in(GDA_TEST_FIXTURES_DIR "/parser/golden_commands.jsonl");
+  std::string line;
+  int leaves = 0, items = 0;
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    const std::string command = nlohmann::json::parse(line)["command"];
+    Result<std::unique_ptr<ParseResult>> r = parser.Parse(command);
+    ASSERT_TRUE(r.ok()) << r.status().message();
+    ParseResult& res = **r;
+    semantics::TermPool alone(&model->lexicon->ontology());
+    const int n = static_cast<int>(res.tokens().size());
+    for (int b = 0; b < n; ++b) {
+      for (int e = b + 1; e <= n; ++e) {
+        res.chart().ForEachItem(b, e, [&](int32_t id) {
+          const ChartItem& it = res.chart().item(id);
+          if (it.entry >= 0 && (it.rule == Rule::kLexical || it.rule == Rule::kBorrowed)) {
+            EXPECT_EQ(it.canonical, model->lexicon->entry(static_cast<size_t>(it.entry)).canonical) << command;
+            ++leaves;
+          }
+          EXPECT_EQ(semantics::WriteTerm(res.pool(), it.canonical),
+                    semantics::WriteTerm(alone, alone.Canonical(alone.Import(res.pool(), it.term))))
+              << command;
+          ++items;
+        });
+      }
+    }
+  }
+  EXPECT_GT(leaves, 50);
+  EXPECT_GT(items, 1000);
 }
 
 }  // namespace

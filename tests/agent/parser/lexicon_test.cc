@@ -7,6 +7,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "agent/parser/parser_model.h"
+#include "agent/semantics/term_writer.h"
 #include "agent/util/strings.h"
 
 namespace gda::parser {
@@ -91,6 +93,38 @@ TEST(Lexicon, MultiWordSurfacesAndInducedSectionRoundTrip) {
   // Adding an identical entry is a no-op.
   EXPECT_EQ(lex.Add(*lex.ParseLine("mal :- NP : m")), 1u);
   EXPECT_EQ(lex.entries().size(), 2u);
+}
+
+// Add stores each entry's canonical form so that parses need not recompute it
+// (issue 16): it must be the id a parse's overlay would build, and the form an
+// unrelated pool computes.
+TEST(Lexicon, EveryEntryCarriesTheCanonicalFormAParseWouldBuild) {
+  Result<ParserModel> model = ParserModel::LoadSeed(GDA_TEST_DATA_DIR);
+  ASSERT_TRUE(model.ok()) << model.status().message();
+  Lexicon& lex = *model->lexicon;
+  // A copied entry's stale id is replaced, as for entries learnt later.
+  LexicalEntry learnt = *lex.ParseLine("zorble :- N : can");
+  learnt.canonical = lex.entry(0).canonical;
+  lex.Add(learnt);
+  semantics::TermPool alone(&lex.ontology());
+  semantics::TermPool overlay(&lex.pool());
+  const semantics::TypeTable& types = lex.pool().types();
+  int expanded = 0;
+  for (const LexicalEntry& e : lex.entries()) {
+    ASSERT_NE(e.canonical, semantics::kNoTerm) << lex.EntryLine(e);
+    EXPECT_EQ(semantics::WriteTerm(lex.pool(), e.canonical),
+              semantics::WriteTerm(alone, alone.Canonical(alone.Import(lex.pool(), e.term))))
+        << lex.EntryLine(e);
+    // lambda v.term(v) is new to the base, so the overlay canonicalises it afresh.
+    semantics::TypeId t = lex.pool().type(e.term);
+    if (!types.IsFunction(t)) continue;
+    semantics::VarId v = overlay.FreshVar("v");
+    semantics::TermId eta = overlay.Lambda(v, types.Arg(t), overlay.Apply(e.term, overlay.Var(v, types.Arg(t))));
+    EXPECT_EQ(overlay.Canonical(eta), e.canonical) << lex.EntryLine(e);
+    ++expanded;
+  }
+  EXPECT_GT(expanded, 50);
+  EXPECT_EQ(lex.entries().back().tokens[0], "zorble");
 }
 
 }  // namespace

@@ -141,6 +141,35 @@ TEST_F(TermTest, OverlayReusesBaseAndFreesItsOwnNodes) {
   EXPECT_GT(pool_->size(), base_size);
 }
 
+// Lexicons canonicalise their entries in the base pool once (issue 16); a
+// parse's overlay must then see the very ids it would have built itself.
+TEST_F(TermTest, OverlayBuildsTheBasesCanonicalForms) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"lambda y:p.(lambda x:i.(bring(x, y)))", "lambda qq:p.(lambda rr:i.(bring(rr, qq)))"},
+      {"lambda P:<l,t>.(a_l(lambda x:l.(P(x))))", "lambda RR:<l,t>.(a_l(RR))"},
+      {"lambda P:<i,t>.(lambda Q:<i,t>.(and(P, Q)))", "lambda SS:<i,t>.(lambda TT:<i,t>.(and(TT, SS)))"},
+      {"a_l(lambda x:l.(adjacent(x, 3402)))", "a_l(lambda qq:l.(adjacent(3402, qq)))"},
+      {"and(north, east)", "lambda qq:l.(and(east(qq), north(qq)))"},
+      {"can", "lambda qq:i.(can(qq))"},
+  };
+  std::vector<TermId> terms, forms;
+  for (const auto& c : cases) {
+    terms.push_back(Read(c.first));
+    forms.push_back(pool_->Canonical(terms.back()));
+  }
+  const size_t base_size = pool_->size();
+  TermPool overlay(pool_.get());
+  for (size_t i = 0; i < terms.size(); ++i) {
+    EXPECT_EQ(overlay.Canonical(terms[i]), forms[i]) << cases[i].first;  // the base's memo
+    // An alpha/eta variant the base has never seen is canonicalised afresh in
+    // the overlay, and lands on the base's nodes and canonical variables.
+    Result<TermId> variant = ReadTerm(&overlay, cases[i].second);
+    ASSERT_TRUE(variant.ok()) << variant.status().message();
+    EXPECT_GE(*variant, static_cast<TermId>(base_size)) << cases[i].second;
+    EXPECT_EQ(overlay.Canonical(*variant), forms[i]) << cases[i].second;
+  }
+}
+
 TEST_F(TermTest, PrettifyNamesBindersDistinctly) {
   TermId t = Read("a_l(lambda x:l.(and(pod(x), adjacent(x, a_l(lambda x:l.(office(x)))))))");
   EXPECT_EQ(Write(pool_->Prettify(t)), "a_l(lambda x:l.(and(pod(x), adjacent(x, a_l(lambda y:l.(office(y)))))))");
