@@ -77,7 +77,7 @@ std::optional<Question> NextConceptQuestion(const ConceptQuestionContext& ctx, s
   // Every predicate with its own model, as Predicates() lists them; each model is at hand (no Find per word).
   for (const auto& [word, model] : ctx.concepts->models()) {
     if (std::find(ctx.on_topic.begin(), ctx.on_topic.end(), word) != ctx.on_topic.end()) continue;
-    double u = Uncertainty(model, ctx.items);
+    double u = Uncertainty(*model, ctx.items);
     if (u <= 0) continue;
     words.push_back(word);
     weights.push_back(u);

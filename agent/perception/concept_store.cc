@@ -39,7 +39,7 @@ std::string ConceptStore::Canonical(const std::string& word) const {
 Status ConceptStore::AddPredicate(const std::string& word) {
   if (!ValidWord(word)) return Status::InvalidArgument("predicate '" + word + "' must be lower-case letters, '_' or '-'");
   if (Has(word)) return Status::InvalidArgument("predicate '" + word + "' already exists");
-  models_[word] = ConceptModel();
+  models_[word] = std::make_shared<ConceptModel>();
   return Status::Ok();
 }
 
@@ -52,8 +52,8 @@ Status ConceptStore::AddSynonym(const std::string& word, const std::string& of) 
   if (own != models_.end()) {
     // The word had its own model: its labels now count for the shared one, and
     // any synonyms of the word follow it.
-    ConceptModel& shared = models_[target];
-    for (const auto& [oidx, v] : own->second.labels()) {
+    ConceptModel& shared = Own(models_[target]);
+    for (const auto& [oidx, v] : own->second->labels()) {
       LabelVotes sum = v;
       auto it = shared.labels().find(oidx);
       if (it != shared.labels().end()) sum.positive += it->second.positive, sum.negative += it->second.negative;
@@ -77,15 +77,28 @@ std::vector<std::string> ConceptStore::Predicates() const {
 // Find and MutableFind look a predicate up once (the dialog's per-turn case);
 // Canonical() would copy the word and look it up twice. A synonym, or an unknown
 // word (""), is then looked up as Canonical() gives it.
+std::map<std::string, ConceptStore::ModelPtr>::const_iterator ConceptStore::FindEntry(const std::string& word) const {
+  if (auto own = models_.find(word); own != models_.end()) return own;
+  auto syn = synonyms_.find(word);
+  return models_.find(syn == synonyms_.end() ? std::string() : syn->second);
+}
+
 ConceptModel* ConceptStore::MutableFind(const std::string& word) {
-  return const_cast<ConceptModel*>(std::as_const(*this).Find(word));
+  auto it = FindEntry(word);
+  if (it == models_.end()) return nullptr;
+  return &Own(models_.erase(it, it)->second);  // (erase of an empty range: the mutable iterator)
 }
 
 const ConceptModel* ConceptStore::Find(const std::string& word) const {
-  if (auto own = models_.find(word); own != models_.end()) return &own->second;
-  auto syn = synonyms_.find(word);
-  auto it = models_.find(syn == synonyms_.end() ? std::string() : syn->second);
-  return it == models_.end() ? nullptr : &it->second;
+  auto it = FindEntry(word);
+  return it == models_.end() ? nullptr : it->second.get();
+}
+
+ConceptModel& ConceptStore::Own(ModelPtr& p) {
+  if (!p) p = std::make_shared<ConceptModel>();
+  else if (p.use_count() > 1) p = std::make_shared<ConceptModel>(*p);
+  // Every model is made non-const (make_shared<ConceptModel>) and this store is its only holder now.
+  return const_cast<ConceptModel&>(*p);
 }
 
 Status ConceptStore::AddLabel(const std::string& word, int oidx, bool applies, bool retrain) {
@@ -112,7 +125,7 @@ Status ConceptStore::AddLabels(const LabelSet& labels) {
     touched.insert(Canonical(word));
   }
   std::vector<ConceptModel*> models;
-  for (const std::string& word : touched) models.push_back(&models_[word]);
+  for (const std::string& word : touched) models.push_back(&Own(models_[word]));
   TrainMany(models, /*threads=*/0);
   return Status::Ok();
 }
@@ -140,7 +153,7 @@ void ConceptStore::TrainMany(const std::vector<ConceptModel*>& models, int threa
 
 void ConceptStore::TrainAll(int threads) {
   std::vector<ConceptModel*> all;
-  for (auto& [word, model] : models_) all.push_back(&model);
+  for (auto& [word, model] : models_) all.push_back(&Own(model));
   TrainMany(all, threads);
 }
 
@@ -162,7 +175,7 @@ Status ConceptStore::SetVotes(const LabelSet& votes, int threads) {
   }
   std::vector<ConceptModel*> touched;
   for (auto& [word, objects] : merged) {
-    ConceptModel& model = models_[word];  // creates the fresh ones
+    ConceptModel& model = Own(models_[word]);  // creates the fresh ones
     std::vector<int> old;
     for (const auto& [oidx, v] : model.labels()) old.push_back(oidx);
     for (int oidx : old) model.SetVotes(oidx, {});
@@ -192,7 +205,7 @@ Status ConceptStore::SetDescriptions(const std::map<std::string, std::map<int, i
   if (describers) describers_ = std::move(*describers);
   for (auto& [word, model] : models_) {
     auto it = merged.find(word);
-    model.SetDescriptions(it == merged.end() ? std::map<int, int>{} : it->second, describers_);
+    Own(model).SetDescriptions(it == merged.end() ? std::map<int, int>{} : it->second, describers_);
   }
   return Status::Ok();
 }

@@ -47,7 +47,10 @@ class ConceptStore {
   // Predicates with their own model (synonyms excluded), sorted.
   std::vector<std::string> Predicates() const;
   // The same predicates with their models, without copying the words (the dialog walks them per question).
-  const std::map<std::string, ConceptModel>& models() const { return models_; }
+  // A model is shared with copies of the store (every dialog copies the agent's:
+  // ~5,000 map nodes each, copied and freed per dialog) until one of them changes it.
+  using ModelPtr = std::shared_ptr<const ConceptModel>;
+  const std::map<std::string, ModelPtr>& models() const { return models_; }
   const std::map<std::string, std::string>& synonyms() const { return synonyms_; }
 
   // --- labels and training ---
@@ -102,11 +105,14 @@ class ConceptStore {
 
  private:
   ConceptModel* MutableFind(const std::string& word);
+  // The model `p` holds, made this store's own first (cloned while shared, created when null).
+  static ConceptModel& Own(ModelPtr& p);
+  std::map<std::string, ModelPtr>::const_iterator FindEntry(const std::string& word) const;
   void TrainMany(const std::vector<ConceptModel*>& models, int threads);
 
   std::shared_ptr<const ContextCache> cache_;
   ConceptModelOptions options_;
-  std::map<std::string, ConceptModel> models_;       // predicate -> model
+  std::map<std::string, ModelPtr> models_;           // predicate -> model (copy on write)
   std::map<std::string, std::string> synonyms_;      // word -> predicate
   std::map<int, int> describers_;                    // oidx -> workers who described it (descriptions)
 };

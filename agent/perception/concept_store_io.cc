@@ -132,16 +132,16 @@ Status ConceptStore::Save(const std::string& path) const {
   json predicates = json::object();
   for (const auto& [word, model] : models_) {
     json labels = json::array();
-    for (const auto& [oidx, v] : model.labels()) labels.push_back({oidx, v.positive, v.negative});
+    for (const auto& [oidx, v] : model->labels()) labels.push_back({oidx, v.positive, v.negative});
     json confidence = json::array();
-    for (const auto& [oidx, c] : model.classifier_confidence()) confidence.push_back({oidx, c});
+    for (const auto& [oidx, c] : model->classifier_confidence()) confidence.push_back({oidx, c});
     predicates[word] = {{"labels", labels},
-                        {"trained", model.trained()},
-                        {"weights", model.context_weights()},
+                        {"trained", model->trained()},
+                        {"weights", model->context_weights()},
                         {"confidence", confidence}};
-    if (!model.descriptions().empty()) {
+    if (!model->descriptions().empty()) {
       json described = json::array();
-      for (const auto& [oidx, n] : model.descriptions()) described.push_back({oidx, n});
+      for (const auto& [oidx, n] : model->descriptions()) described.push_back({oidx, n});
       predicates[word]["described"] = described;
     }
   }
@@ -223,7 +223,7 @@ Result<ConceptStore> ConceptStore::Load(const std::string& path, std::shared_ptr
       } else {
         model.Train(*store.cache_, store.options_);  // features changed: relearn from the labels
       }
-      store.models_[word] = std::move(model);
+      store.models_[word] = std::make_shared<ConceptModel>(std::move(model));
     }
     const json synonyms = doc.value("synonyms", json::object());
     for (const auto& [word, of] : synonyms.items()) {

@@ -172,7 +172,8 @@ TEST(CommandGrounding, TheFarthestRoomOfItsKindAndTheCorners) {
   EXPECT_EQ(TopAction(a.Read("go to the lab on the east side")), (TaskValues{{Role::kAction, "walk"}}));  // three labs
   // "eastern" is the east half too: the three eastern labs, not all four.
   std::set<std::string> eastern;
-  for (const auto& [room, p] : a.Read("go to the eastern lab").bx.at(Role::kGoal))
+  const Understanding eastern_lab = a.Read("go to the eastern lab");  // (a temporary would die before the loop)
+  for (const auto& [room, p] : eastern_lab.bx.at(Role::kGoal))
     if (p > 0.2) eastern.insert(room);
   EXPECT_EQ(eastern, (std::set<std::string>{"3414", "3414b", "3436"}));
   EXPECT_EQ(TopAction(a.Read("Go to the large lounge.")), walk("3406"));  // v2
