@@ -26,6 +26,7 @@ packages=(
   # operations (deploy/): nginx in front of gda serve, systemd-analyze for the units, Slurm for sharded retrain
   nginx openssl systemd slurm-wlm munge
   time                                   # /usr/bin/time: CPU seconds in scripts/bench-shards
+  valgrind                               # scripts/loadtest --callgrind 1: instructions a turn, which a busy machine does not move
 )
 
 sudo_cmd=()
