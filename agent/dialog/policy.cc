@@ -137,7 +137,7 @@ Question NextQuestion(const BeliefState& belief, const PolicyConfig& config, con
     return OpenOrChoose(Role::kAction, belief, config, memory, known);
   }
 
-  const std::vector<Role> needed = RolesOfAction(action);
+  const std::vector<Role>& needed = RolesOfAction(action);
   bool all_confirmed = belief.confirmed(Role::kAction), all_known = true;
   for (Role r : needed) {
     all_confirmed = all_confirmed && belief.confirmed(r);

@@ -19,10 +19,17 @@ std::optional<Role> RoleFromName(const std::string& name) {
   return std::nullopt;
 }
 
-std::vector<Role> RolesOfAction(const std::string& action) {
-  std::vector<Role> out;
-  for (const std::string& name : world::RolesOf(action)) out.push_back(*RoleFromName(name));
-  return out;
+const std::vector<Role>& RolesOfAction(const std::string& action) {
+  // Built once: grounding asks for every denotation (a vector built per call was 4 % of a served turn).
+  static const std::map<std::string, std::vector<Role>, std::less<>> kByAction = [] {
+    std::map<std::string, std::vector<Role>, std::less<>> by_action;
+    for (const auto& [name, roles] : world::ActionRoles())
+      for (const std::string& role : roles) by_action[name].push_back(*RoleFromName(role));
+    return by_action;
+  }();
+  static const std::vector<Role> kNone;
+  auto it = kByAction.find(action);
+  return it == kByAction.end() ? kNone : it->second;
 }
 
 const std::vector<std::string>& RoleCandidates::For(Role role) const {

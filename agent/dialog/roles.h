@@ -21,7 +21,7 @@ inline constexpr std::array<Role, 5> kAllRoles = {Role::kAction, Role::kPatient,
 const char* RoleName(Role role);  // "action", "patient", ...
 std::optional<Role> RoleFromName(const std::string& name);
 // The roles an action needs besides the action itself (walk: goal; bring: patient, recipient; ...).
-std::vector<Role> RolesOfAction(const std::string& action);
+const std::vector<Role>& RolesOfAction(const std::string& action);
 
 // The constants that may fill each role, by kind of atom.
 struct RoleCandidates {

@@ -37,7 +37,7 @@ std::optional<Role> RoleOfAtom(const std::string& type, std::optional<Role> aske
 // its type answers.
 void AddToRoles(const std::string& head, semantics::TypeId type, const std::vector<std::string>& args, double conf,
                 const semantics::Ontology& ontology, std::optional<Role> asked_role, RoleDistributions* roles) {
-  const std::vector<Role> action_roles = RolesOfAction(head);
+  const std::vector<Role>& action_roles = RolesOfAction(head);
   if (!action_roles.empty()) {
     (*roles)[Role::kAction][head] += conf;
     for (size_t a = 0; a < args.size() && a < action_roles.size(); ++a) (*roles)[action_roles[a]][args[a]] += conf;

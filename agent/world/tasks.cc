@@ -28,12 +28,16 @@ Status CheckValue(const std::string& role, const std::string& value, const Offic
 
 }  // namespace
 
-const std::vector<std::string>& RolesOf(const std::string& action) {
+const std::map<std::string, std::vector<std::string>>& ActionRoles() {
   static const std::map<std::string, std::vector<std::string>> kRoles = {
       {"walk", {"goal"}}, {"bring", {"patient", "recipient"}}, {"move", {"patient", "source", "goal"}}};
+  return kRoles;
+}
+
+const std::vector<std::string>& RolesOf(const std::string& action) {
   static const std::vector<std::string> kNone;
-  auto it = kRoles.find(action);
-  return it == kRoles.end() ? kNone : it->second;
+  auto it = ActionRoles().find(action);
+  return it == ActionRoles().end() ? kNone : it->second;
 }
 
 std::string Task::ToString() const {

@@ -16,6 +16,8 @@ namespace gda::world {
 
 // The roles an action takes, in the order of its arguments in the ontology.
 const std::vector<std::string>& RolesOf(const std::string& action);
+// Every action with its roles.
+const std::map<std::string, std::vector<std::string>>& ActionRoles();
 
 struct Task {
   std::string action;                       // walk, bring, move

@@ -50,7 +50,7 @@ void BindJson(Statement& st, int i, const nlohmann::json& j) {
 }  // namespace
 
 Result<std::optional<AssignmentRow>> FindAssignment(Database& db, const std::string& assignment_id) {
-  auto st = db.Prepare(
+  auto st = db.PrepareCached(
       "SELECT id, assignment_id, hit_id, worker_id, phase, mode, condition, snapshot_id, turk_submit_to, seed, stage, "
       "task_index, COALESCE(completion_code, '') FROM assignments WHERE assignment_id = ?");
   if (!st.ok()) return st.status();
@@ -77,7 +77,7 @@ Result<std::optional<AssignmentRow>> FindAssignment(Database& db, const std::str
 }
 
 Result<bool> WorkerHasOtherAssignment(Database& db, const std::string& worker_id, const std::string& assignment_id) {
-  auto st = db.Prepare("SELECT COUNT(*) FROM assignments WHERE worker_id = ? AND assignment_id <> ?");
+  auto st = db.PrepareCached("SELECT COUNT(*) FROM assignments WHERE worker_id = ? AND assignment_id <> ?");
   if (!st.ok()) return st.status();
   st->Bind(1, worker_id).Bind(2, assignment_id);
   if (!st->Step()) return st->status().ok() ? Status::IoError("count returned no row") : st->status();
@@ -86,7 +86,7 @@ Result<bool> WorkerHasOtherAssignment(Database& db, const std::string& worker_id
 
 Result<std::vector<nlohmann::json>> DialogStatesOfWorker(Database& db, const std::string& worker_id,
                                                          const std::string& assignment_id) {
-  auto st = db.Prepare(
+  auto st = db.PrepareCached(
       "SELECT d.state FROM dialogs d JOIN assignments a ON d.assignment = a.id "
       "WHERE a.worker_id = ? AND a.assignment_id <> ? AND d.state IS NOT NULL ORDER BY a.id, d.position");
   if (!st.ok()) return st.status();
@@ -101,10 +101,10 @@ Result<std::vector<nlohmann::json>> DialogStatesOfWorker(Database& db, const std
 }
 
 Status InsertAssignment(Database& db, AssignmentRow& row, std::vector<DialogRow>& dialogs) {
-  auto w = db.Prepare("INSERT OR IGNORE INTO workers(id) VALUES (?)");
+  auto w = db.PrepareCached("INSERT OR IGNORE INTO workers(id) VALUES (?)");
   if (!w.ok()) return w.status();
   GDA_RETURN_IF_ERROR(w->Bind(1, row.worker_id).Run());
-  auto a = db.Prepare(
+  auto a = db.PrepareCached(
       "INSERT INTO assignments(assignment_id, hit_id, worker_id, phase, mode, condition, snapshot_id, turk_submit_to, "
       "seed, stage, task_index) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
   if (!a.ok()) return a.status();
@@ -114,7 +114,7 @@ Status InsertAssignment(Database& db, AssignmentRow& row, std::vector<DialogRow>
   GDA_RETURN_IF_ERROR(a->Run());
   row.id = db.LastInsertId();
   for (DialogRow& d : dialogs) {
-    auto st = db.Prepare("INSERT INTO dialogs(assignment, position, task_type, task, status) VALUES (?, ?, ?, ?, ?)");
+    auto st = db.PrepareCached("INSERT INTO dialogs(assignment, position, task_type, task, status) VALUES (?, ?, ?, ?, ?)");
     if (!st.ok()) return st.status();
     st->Bind(1, row.id).Bind(2, static_cast<int64_t>(d.position)).Bind(3, d.task_type).Bind(4, d.task.dump());
     GDA_RETURN_IF_ERROR(st->Bind(5, d.status).Run());
@@ -130,7 +130,7 @@ Status SetStage(Database& db, int64_t assignment, const std::string& stage, int 
 }
 
 Result<std::vector<DialogRow>> LoadDialogs(Database& db, int64_t assignment) {
-  auto st = db.Prepare(
+  auto st = db.PrepareCached(
       "SELECT id, position, task_type, task, status, turns, COALESCE(state, ''), COALESCE(state_turn, turns - 1) "
       "FROM dialogs WHERE assignment = ? ORDER BY position");
   if (!st.ok()) return st.status();
@@ -259,7 +259,7 @@ Status SaveDialogStateText(Database& db, int64_t dialog, const std::string& stat
 }
 
 Status SaveInitAnswer(Database& db, int64_t dialog, const std::string& command, const std::string& rephrasing) {
-  auto st = db.Prepare(
+  auto st = db.PrepareCached(
       "UPDATE dialogs SET command = ?, rephrasing = ?, status = 'answered', "
       "started_at = COALESCE(started_at, strftime('%Y-%m-%dT%H:%M:%fZ','now')), "
       "ended_at = strftime('%Y-%m-%dT%H:%M:%fZ','now') WHERE id = ?");
@@ -291,21 +291,21 @@ Result<int64_t> CloseSessionsLeftOpen(Database& db) {
 }
 
 Result<int64_t> CountCompletionCodes(Database& db) {
-  auto st = db.Prepare("SELECT COUNT(*) FROM assignments WHERE completion_code IS NOT NULL AND completion_code != ''");
+  auto st = db.PrepareCached("SELECT COUNT(*) FROM assignments WHERE completion_code IS NOT NULL AND completion_code != ''");
   if (!st.ok()) return st.status();
   if (!st->Step()) return st->status().ok() ? Status::IoError("sqlite: no row from COUNT(*)") : st->status();
   return st->ColumnInt(0);
 }
 
 Status SaveSurvey(Database& db, int64_t assignment, const SurveyRow& s, const std::string& code) {
-  auto st = db.Prepare(
+  auto st = db.PrepareCached(
       "INSERT INTO surveys(assignment, tasks_easy, understood, frustrated, object_qs, use_navigation, use_delivery, "
       "use_relocation, comment) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)");
   if (!st.ok()) return st.status();
   st->Bind(1, assignment);
   for (int i = 0; i < 7; ++i) st->Bind(2 + i, static_cast<int64_t>(s.answers[i]));
   GDA_RETURN_IF_ERROR(st->Bind(9, s.comment).Run());
-  auto a = db.Prepare(
+  auto a = db.PrepareCached(
       "UPDATE assignments SET stage = 'submitted', completion_code = ?, "
       "submitted_at = strftime('%Y-%m-%dT%H:%M:%fZ','now') WHERE id = ?");
   if (!a.ok()) return a.status();

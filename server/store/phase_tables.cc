@@ -105,7 +105,7 @@ Status InsertPhase(Database& db, const PhaseRow& p) {
 }
 
 Result<std::optional<PhaseRow>> FindPhase(Database& db, const std::string& name) {
-  auto st = db.Prepare(std::string(kPhaseColumns) + " WHERE name = ?");
+  auto st = db.PrepareCached(std::string(kPhaseColumns) + " WHERE name = ?");
   if (!st.ok()) return st.status();
   st->Bind(1, name);
   if (!st->Step()) {
@@ -116,7 +116,7 @@ Result<std::optional<PhaseRow>> FindPhase(Database& db, const std::string& name)
 }
 
 Result<std::vector<PhaseRow>> ListPhases(Database& db) {
-  auto st = db.Prepare(std::string(kPhaseColumns) + " ORDER BY created_at, name");
+  auto st = db.PrepareCached(std::string(kPhaseColumns) + " ORDER BY created_at, name");
   if (!st.ok()) return st.status();
   std::vector<PhaseRow> out;
   while (st->Step()) out.push_back(ReadPhase(*st));
