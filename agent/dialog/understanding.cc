@@ -41,7 +41,7 @@ void AddToRoles(const std::string& head, semantics::TypeId type, const std::vect
   if (!action_roles.empty()) {
     (*roles)[Role::kAction][head] += conf;
     for (size_t a = 0; a < args.size() && a < action_roles.size(); ++a) (*roles)[action_roles[a]][args[a]] += conf;
-  } else if (auto role = RoleOfAtom(ontology.types().ToString(type), asked_role)) {
+  } else if (auto role = RoleOfAtom(ontology.types().AtomName(type), asked_role)) {
     (*roles)[*role][head] += conf;
   }
 }
@@ -230,7 +230,7 @@ Understanding Understand(const parser::CkyParser& parser, const grounding::Groun
       auto [head, args] = SplitDenotation(r.groundings.front().first);
       auto id = ontology.Find(head);
       if (!args.empty() || !id) return false;
-      const bool fits = RoleOfAtom(ontology.types().ToString(ontology.constant(*id).type), options.asked_role) ==
+      const bool fits = RoleOfAtom(ontology.types().AtomName(ontology.constant(*id).type), options.asked_role) ==
                         options.asked_role;
       return fits == want;
     };

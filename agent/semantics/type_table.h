@@ -41,6 +41,8 @@ class TypeTable {
   // Parses "i" or "<i,<p,a>>"; an error names the offending column.
   Result<TypeId> Parse(std::string_view text);
   std::string ToString(TypeId t) const;
+  // An atomic type's name ("i"), "" for a function type: ToString without building a string.
+  const std::string& AtomName(TypeId t) const { return nodes_[t].name; }
   size_t size() const { return nodes_.size(); }
 
  private:
