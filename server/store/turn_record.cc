@@ -100,6 +100,9 @@ bool AtDefault(Shape shape, const std::string& key, const Json& value) {
 }
 
 void Write(const Json& j, Shape shape, std::string* out);
+// An object's members in key order, those at their shape's default left out;
+// `stored_belief` (a record's belief as stored text) stands for its "belief".
+void WriteMembers(const Json& j, Shape shape, std::string* out, std::string_view stored_belief = {});
 
 // A reading whose weight (its share of the parses' mass) no role's mass would keep.
 bool NegligibleReading(const Json& r) {
@@ -242,19 +245,30 @@ void Write(const Json& j, Shape shape, std::string* out) {
       entries.push_back({&item.key(), &item.value(), item.value().is_number() ? item.value().get<double>() : 0.0});
     return WriteDistribution(entries, out);
   }
+  WriteMembers(j, shape, out);
+}
+
+void WriteMembers(const Json& j, Shape shape, std::string* out, std::string_view stored_belief) {
   out->push_back('{');
   bool first = true;
-  for (const auto& item : j.items()) {
-    const std::string& key = item.key();
-    const Json& value = item.value();
-    if (shape == Shape::kRecord && (key == "input" || key == "output")) continue;  // the turn's own columns
-    if (AtDefault(shape, key, value)) continue;
+  auto member = [&](std::string_view key) {
     if (!first) out->push_back(',');
     first = false;
     WriteString(key, out);
     out->push_back(':');
+  };
+  bool belief_due = !stored_belief.empty();
+  for (const auto& item : j.items()) {
+    const std::string& key = item.key();
+    const Json& value = item.value();
+    if (shape == Shape::kRecord && (key == "input" || key == "output")) continue;  // the turn's own columns
+    if (belief_due && key >= "belief") member("belief"), out->append(stored_belief), belief_due = false;
+    if (!stored_belief.empty() && key == "belief") continue;  // the text given stands for it
+    if (AtDefault(shape, key, value)) continue;
+    member(key);
     Write(value, ChildShape(shape, key), out);
   }
+  if (belief_due) member("belief"), out->append(stored_belief);
   out->push_back('}');
 }
 
@@ -291,27 +305,8 @@ void WriteStoredRecord(const Json& record, std::string* out) { WriteStoredRecord
 
 void WriteStoredRecord(const Json& record, std::string_view stored_belief, std::string* out) {
   out->clear();
-  if (stored_belief.empty() || !record.is_object()) return Write(record, Shape::kRecord, out);
-  // Write's kRecord loop with "belief" taken from the text, at its place in key order.
-  out->push_back('{');
-  bool first = true, belief_written = false;
-  auto belief = [&] {
-    if (!first) out->push_back(',');
-    first = false, belief_written = true;
-    out->append("\"belief\":").append(stored_belief);
-  };
-  for (const auto& item : record.items()) {
-    const std::string& key = item.key();
-    if (key == "belief" || key == "input" || key == "output") continue;
-    if (!belief_written && key > "belief") belief();
-    if (!first) out->push_back(',');
-    first = false;
-    WriteString(key, out);
-    out->push_back(':');
-    Write(item.value(), ChildShape(Shape::kRecord, key), out);
-  }
-  if (!belief_written) belief();
-  out->push_back('}');
+  if (!record.is_object()) return Write(record, Shape::kRecord, out);
+  WriteMembers(record, Shape::kRecord, out, stored_belief);
 }
 
 void WriteStoredBelief(const std::vector<StoredBeliefRole>& roles, std::string* out) {

@@ -157,6 +157,7 @@ TEST(TurnRecord, ABeliefWrittenFromItsArraysIsStoredAsItsJsonWouldBe) {
     if (trial % 2) record["labels"] = json::array({{{"predicate", "red"}, {"oidx", 3}, {"label", true}}});
     if (trial % 3) record["question"] = {{"kind", "confirm_role"}, {"value", "3514"}};
     if (trial % 5 == 0) record = {{"belief", belief}};
+    if (trial % 7 == 0) record["answer"] = "a member before the belief";
     std::string from_json, stored_belief, from_maps;
     WriteStoredRecord(record, &from_json);
     WriteStoredBelief(parts, &stored_belief);
