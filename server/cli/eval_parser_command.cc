@@ -37,7 +37,7 @@ class EvalParserCommand : public Command {
     flags.Add("labels", &labels_path_, "oidx,predicate,label CSV the concept models are trained on first");
     flags.Add("k", &k_, "parses grounded per utterance");
     flags.Add("json", &json_, "print only the JSON summary (pretty)");
-    flags.Add("verbose", &verbose_, "print every command with what it grounded to");
+    flags.Add("verbose", &verbose_, "print every command (and role answer) with what it grounded to");
     agent_.Define(flags);
   }
   int Run() override {
@@ -73,7 +73,12 @@ class EvalParserCommand : public Command {
         options.asked_role = a.role;
         options.command = false;
         dialog::Understanding ua = dialog::Understand(m.parser(), grounder, m.kb(), a.utterance, options);
-        eval.AddAnswer(a.role, truth->second, dialog::TopAnswer(ua, a.role, ontology), !ua.readings.empty());
+        std::string answer = dialog::TopAnswer(ua, a.role, ontology);
+        eval.AddAnswer(a.role, truth->second, answer, !ua.readings.empty());
+        if (verbose_)
+          std::cout << (answer == truth->second ? "  ok   " : "  miss ") << dialog::RoleName(a.role) << ": "
+                    << a.utterance << "\n       truth: " << truth->second << "  got: " << (answer.empty() ? "-" : answer)
+                    << "\n";
       }
     }
     nlohmann::json summary = eval.ToJson();
