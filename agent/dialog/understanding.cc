@@ -164,17 +164,50 @@ void KeepGroundings(const std::vector<grounding::Grounding>& all, const semantic
                     std::optional<Role> asked_role, Reading* r) {
   r->groundings.clear();
   r->roles.clear();
-  std::vector<std::string> args;
+  // Each (role, constant)'s mass summed in the groundings' order, as adding to
+  // the maps one grounding at a time would (the same doubles), but by index:
+  // "move the object" has ~20,000 groundings and only ~60 distinct values.
+  constexpr size_t kRoles = kAllRoles.size();
+  thread_local std::vector<double> mass;
+  thread_local std::vector<uint8_t> seen;
+  thread_local std::vector<uint32_t> touched;  // role * size + constant, in first-touch order
+  auto clear = [] {
+    for (uint32_t at : touched) mass[at] = 0.0, seen[at] = 0;
+    touched.clear();
+  };
+  clear();  // (left set only if the last call threw)
+  const size_t n = ontology.size();
+  if (mass.size() < kRoles * n) mass.assign(kRoles * n, 0.0), seen.assign(kRoles * n, 0);
+  auto add = [&](Role role, semantics::ConstId c, double conf) {
+    const size_t at = static_cast<size_t>(role) * n + static_cast<size_t>(c);
+    if (!seen[at]) seen[at] = 1, touched.push_back(static_cast<uint32_t>(at));
+    mass[at] += conf;
+  };
+  semantics::ConstId last_head = -1;
+  const std::vector<Role>* action_roles = nullptr;
+  std::optional<Role> atom_role;
   for (const grounding::Grounding& g : all) {
     const grounding::Denotation& d = g.denotation;
     if (static_cast<int>(r->groundings.size()) < kGroundingsKept)
       r->groundings.push_back({d.ToString(ontology), g.confidence});
     if (d.kind == grounding::Denotation::Kind::kTruth || d.head < 0) continue;
-    args.clear();
-    for (semantics::ConstId a : d.args) args.push_back(ontology.constant(a).name);
-    const semantics::Constant& head = ontology.constant(d.head);
-    AddToRoles(head.name, head.type, args, g.confidence, ontology, asked_role, &r->roles);
+    if (d.head != last_head) {  // groundings come in runs of one head: look its roles up once a run
+      const semantics::Constant& head = ontology.constant(d.head);
+      last_head = d.head;
+      action_roles = &RolesOfAction(head.name);
+      atom_role = action_roles->empty() ? RoleOfAtom(ontology.types().AtomName(head.type), asked_role) : std::nullopt;
+    }
+    if (!action_roles->empty()) {
+      add(Role::kAction, d.head, g.confidence);
+      for (size_t a = 0; a < d.args.size() && a < action_roles->size(); ++a)
+        add((*action_roles)[a], d.args[a], g.confidence);
+    } else if (atom_role) {
+      add(*atom_role, d.head, g.confidence);
+    }
   }
+  for (uint32_t at : touched)
+    r->roles[static_cast<Role>(at / n)][ontology.constant(static_cast<semantics::ConstId>(at % n)).name] = mass[at];
+  clear();
 }
 
 Understanding Understand(const parser::CkyParser& parser, const grounding::Grounder& grounder,

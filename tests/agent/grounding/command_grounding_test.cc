@@ -8,6 +8,7 @@
 
 #include "agent/dialog/command_eval.h"
 #include "agent/dialog/understanding.h"
+#include "agent/parser/tokenizer.h"
 #include "tests/agent/dialog/seed_agent.h"
 
 namespace gda::dialog {
@@ -276,6 +277,63 @@ TEST(CommandGrounding, ABareVerbIsItsActionWithTheRolesOpen) {
 
 // Every reading of every fixture command (and role answer) is normalised, and
 // every B_x sums to one; nothing crashes on what workers typed.
+// KeepGroundings sums each role's mass by constant index; the same sums, in the
+// same order, as adding every grounding's confidence to the role maps one by
+// one, down to the last bit (the belief and its stored text depend on it).
+// "move the object" has one grounding per object and pair of rooms.
+TEST(CommandGrounding, RoleMassesAreTheGroundingsSummedInOrder) {
+  const Agent& a = TheAgent();
+  const semantics::Ontology& ontology = a.model.lexicon().ontology();
+  auto role_of_type = [](const std::string& t, std::optional<Role> asked) -> std::optional<Role> {
+    std::optional<Role> r = t == "i" ? Role::kPatient : t == "p" ? Role::kRecipient : t == "l" ? Role::kGoal
+                           : t == "a" ? std::optional<Role>(Role::kAction) : std::nullopt;
+    if (!asked) return r == Role::kAction ? std::nullopt : r;
+    if (t == "l" && (*asked == Role::kSource || *asked == Role::kGoal)) return asked;
+    return r == asked ? r : std::nullopt;
+  };
+  int readings = 0, big = 0;
+  const std::vector<std::pair<std::string, std::optional<Role>>> said = {
+      {"move the object", std::nullopt}, {"take the coke to the pod", std::nullopt},
+      {"bring bob a red can", std::nullopt}, {"the lab", Role::kSource}, {"bob", Role::kRecipient},
+      {"go to the office", std::nullopt}, {"the lounge", std::nullopt}, {"the can", Role::kPatient}};
+  for (const auto& [text, asked] : said) {
+    parser::ParseOptions options;
+    options.k = 5;
+    auto result = a.model.parser().ParseTokens(parser::Tokenize(text), options);
+    ASSERT_TRUE(result.ok()) << text;
+    for (const parser::Parse& p : (*result)->parses()) {
+      auto groundings = a.grounder.Ground(&(*result)->pool(), p.term);
+      if (!groundings.ok() || groundings->empty()) continue;
+      RoleDistributions want;
+      for (const grounding::Grounding& g : *groundings) {
+        const grounding::Denotation& d = g.denotation;
+        if (d.kind == grounding::Denotation::Kind::kTruth || d.head < 0) continue;
+        const semantics::Constant& head = ontology.constant(d.head);
+        const std::vector<Role>& roles = RolesOfAction(head.name);
+        if (!roles.empty()) {
+          want[Role::kAction][head.name] += g.confidence;
+          for (size_t i = 0; i < d.args.size() && i < roles.size(); ++i)
+            want[roles[i]][ontology.constant(d.args[i]).name] += g.confidence;
+        } else if (auto role = role_of_type(ontology.types().ToString(head.type), asked)) {
+          want[*role][head.name] += g.confidence;
+        }
+      }
+      Reading r;
+      KeepGroundings(*groundings, ontology, asked, &r);
+      ASSERT_EQ(r.roles.size(), want.size()) << text;
+      for (const auto& [role, dist] : want) {
+        ASSERT_EQ(r.roles[role].size(), dist.size()) << text << " " << RoleName(role);
+        for (const auto& [v, m] : dist) EXPECT_EQ(r.roles[role][v], m) << text << " " << RoleName(role) << " " << v;
+      }
+      EXPECT_EQ(r.groundings.size(), std::min<size_t>(groundings->size(), kGroundingsKept));
+      ++readings;
+      big += groundings->size() > 1000;
+    }
+  }
+  EXPECT_GE(readings, 8);
+  EXPECT_GE(big, 1);  // "move the object" over every object and pair of rooms
+}
+
 TEST(CommandGrounding, FixtureCommandsGroundNormalised) {
   auto pairs = LoadCommandPairs(std::string(GDA_TEST_FIXTURES_DIR) + "/study/commands-sample.jsonl");
   ASSERT_TRUE(pairs.ok()) << pairs.status().message();
