@@ -64,6 +64,7 @@ DialogOutput TaskDialog::Open() {
   record_belief_ = false;
   DialogOutput out = Ask(Question{QuestionKind::kOpenTask}, "");
   record_["output"] = ToJson(out);
+  only_opened_ = true;
   return out;
 }
 
@@ -99,6 +100,7 @@ Status TaskDialog::CheckInputFits(const DialogInput& in) const {
 Result<DialogOutput> TaskDialog::Respond(const DialogInput& input) {
   if (done()) return Status::InvalidArgument("the dialog is over: the agent has already performed the task");
   GDA_RETURN_IF_ERROR(CheckInputFits(input));
+  only_opened_ = false;
   ++turns_;
   record_ = {{"turn", turns_}, {"question", pending_.ToJson()}, {"input", ToJson(input)}};
   record_belief_ = false;

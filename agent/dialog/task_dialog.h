@@ -113,6 +113,9 @@ class TaskDialog : public Dialog {
   std::set<std::string> inherited_;
   int turns_ = 0;
   bool opening_answered_ = false;
+  // Nothing but Open() has happened: SaveState() is then the context alone
+  // (Restore opens the dialog again from it), not the whole state.
+  bool only_opened_ = false;
   std::string preface_;  // said before the next question ("Thanks. Now, back to business.")
 
   // New-word sub-dialog.

@@ -49,6 +49,17 @@ std::vector<Reading> ReadingsFromJson(const nlohmann::json& j) {
 }  // namespace
 
 nlohmann::json TaskDialog::SaveState() const {
+  // Fresh from Open(): what opened it is the whole state (the dialog is a
+  // function of the agent and its context), a few hundred bytes instead of
+  // the full belief, and a twentieth of the cost (every dialog saves this).
+  if (only_opened_)
+    return {{"version", kStateVersion},
+            {"snapshot", model_->id()},
+            {"opening",
+             {{"nearby", context_.nearby},
+              {"seed", context_.seed},
+              {"asked_before", context_.asked_before},
+              {"asked_of_worker", context_.asked_of_worker}}}};
   nlohmann::json rng;
   if (std::optional<int> draws = DrawsSinceSeed(rng_, context_.seed)) {
     rng = *draws;
@@ -130,6 +141,15 @@ Result<std::unique_ptr<TaskDialog>> TaskDialog::Restore(const AgentModel* model,
     return Status::InvalidArgument("dialog state: missing or unsupported version");
   if (IsClosedState(s)) return Status::InvalidArgument("dialog state: the dialog is closed (finished) and cannot go on");
   try {
+    if (auto opening = s.find("opening"); opening != s.end()) {
+      DialogContext context{opening->at("nearby").get<std::vector<int>>(), opening->at("seed").get<uint64_t>(),
+                            opening->at("asked_before").get<std::vector<std::string>>(),
+                            opening->at("asked_of_worker").get<std::vector<std::string>>()};
+      auto d = std::make_unique<TaskDialog>(model, std::move(context));
+      d->Open();  // the same opening question and random draws as when it was saved
+      d->record_ = nlohmann::json::object();  // (a restored dialog has no last turn to record)
+      return d;
+    }
     DialogContext context{s.at("nearby").get<std::vector<int>>(), s.at("seed").get<uint64_t>(), {}, {}};
     auto d = std::make_unique<TaskDialog>(model, context);
     if (const nlohmann::json& rng = s.at("rng"); rng.is_number_integer()) {

@@ -314,6 +314,47 @@ TEST_P(SaveAndRestore, MidDialogContinuesIdentically) {
   EXPECT_EQ(a.SaveState(), (*b)->SaveState());
 }
 
+// Fresh from Open(), a dialog saves only what opened it (every dialog stores
+// this with its opening turn) and restores by opening again: the same opening,
+// then the same answers to the same inputs, the earlier dialogs' and the
+// worker's other HITs' concept questions still not asked again.
+TEST(TaskDialog, AnOpenedDialogSavesItsContextAndOpensAgainIdentically) {
+  TaskDialog probe(&SeedAgent(), {kFold0, 23, {}, {}});
+  probe.Open();
+  ASSERT_TRUE(probe.Respond(Input("bring the yellow can to bob")).ok());
+  ASSERT_TRUE(probe.Respond(Input("the yellow can")).ok());
+  ASSERT_TRUE(probe.Respond(Input("object:2")).ok());
+  const std::vector<std::string> asked = ConceptQuestionsAsked(probe.SaveState());
+  ASSERT_FALSE(asked.empty());
+  const DialogContext context{kFold0, 23, {asked.front()}, {asked.begin() + 1, asked.end()}};
+  TaskDialog a(&SeedAgent(), context);
+  const DialogOutput opening = a.Open();
+  const nlohmann::json saved = a.SaveState();
+  ASSERT_TRUE(saved.contains("opening")) << saved.dump();
+  EXPECT_FALSE(saved.contains("belief"));
+  EXPECT_LT(saved.dump().size(), 1000u);
+  EXPECT_TRUE(ConceptQuestionsAsked(saved).empty()) << "an opening asks no concept question";
+  auto b = TaskDialog::Restore(&SeedAgent(), nlohmann::json::parse(saved.dump()));
+  ASSERT_TRUE(b.ok()) << b.status().message();
+  EXPECT_EQ((*b)->SaveState(), saved);
+  TaskDialog fresh(&SeedAgent(), context);
+  EXPECT_EQ(ToJson(fresh.Open()), ToJson(opening));
+  for (const std::string& in : {"bring the yellow can to bob", "the yellow can", "object:2", "none", "yes", "yes"}) {
+    auto oa = a.Respond(Input(in));
+    auto ob = (*b)->Respond(Input(in));
+    ASSERT_EQ(oa.ok(), ob.ok()) << in;
+    if (oa.ok()) EXPECT_EQ(ToJson(*oa), ToJson(*ob)) << "after " << in;
+    EXPECT_EQ(a.TurnRecord(), (*b)->TurnRecord()) << "after " << in;
+  }
+  EXPECT_EQ(a.SaveState(), (*b)->SaveState());
+  EXPECT_TRUE(a.SaveState().contains("belief")) << "past the opening, the whole state";
+  // An input the agent refuses changes nothing, so the state stays the opening's.
+  TaskDialog c(&SeedAgent(), context);
+  c.Open();
+  EXPECT_FALSE(c.Respond(Input("object:2")).ok());
+  EXPECT_TRUE(c.SaveState().contains("opening"));
+}
+
 // Regression: a worker was asked the same word about the same object in task 1
 // and task 3 of a HIT, and the "I'm still learning" framing came in every task.
 TEST(TaskDialog, ConceptQuestionsOfEarlierDialogsAreNotAskedAgain) {
