@@ -61,6 +61,20 @@ nlohmann::json SavedState(const store::DialogRow& d) {
   return d.state_text.empty() ? d.state : nlohmann::json::parse(d.state_text, nullptr, /*allow_exceptions=*/false);
 }
 
+// The facts of d's state, parsed only when its text is not the one they were read from.
+const StateFacts& FactsOf(HitService::Live& live, const store::DialogRow& d) {
+  StateFacts& f = live.state_facts[d.id];
+  if (d.state_text.empty() || f.text != d.state_text) {
+    const nlohmann::json s = SavedState(d);
+    f = {d.state_text, dialog::IsClosedState(s), dialog::ConceptQuestionsAsked(s)};
+  }
+  return f;
+}
+
+StateFacts FactsOfTree(const nlohmann::json& state) {
+  return {std::string(), dialog::IsClosedState(state), dialog::ConceptQuestionsAsked(state)};
+}
+
 // (*record)[key] moved out of the record, or make() when the record lacks it.
 template <typename Make>
 nlohmann::json TakeMember(nlohmann::json* record, const char* key, Make make) {
@@ -92,7 +106,7 @@ Status HitService::EnsureDialog(Live& live, const store::Store::Job& first, std:
     // The session's earlier dialogs' concept questions are not asked again.
     for (const store::DialogRow& earlier : live.dialogs)
       if (earlier.position < d->position)
-        for (const std::string& key : dialog::ConceptQuestionsAsked(SavedState(earlier))) context.asked_before.push_back(key);
+        for (const std::string& key : FactsOf(live, earlier).concept_questions) context.asked_before.push_back(key);
     context.asked_of_worker = live.asked_of_worker;
     auto started = live.agent->StartDialog(context);
     if (!started.ok()) return started.status();
@@ -163,7 +177,7 @@ nlohmann::json HitService::ClosingState(Live& live) {
   store::DialogRow* d = live.current();
   if (!d || live.phase.shape == "init" || d->turns == 0) return nullptr;
   // Closed already: its last turn ended the task and stored the closed state.
-  if (d->state_turn >= d->turns - 1 && dialog::IsClosedState(SavedState(*d))) return nullptr;
+  if (d->state_turn >= d->turns - 1 && FactsOf(live, *d).closed) return nullptr;
   // A dialog left mid-task is restored once to close it; a state saved before
   // closed states existed (a done dialog is never restored) stays as it is.
   if (!live.dialog && (!EnsureDialog(live).ok() || !live.dialog)) return nullptr;
@@ -285,29 +299,34 @@ HandlerResult HitService::SayLocked(const ConnPtr& conn, const std::shared_ptr<L
   w->output = TakeMember(&w->record, "output", [&] { return dialog::ToJson(*out); });
   // Dumped once: the store keeps this text and the reply carries it.
   w->output_text = w->output.dump(-1, ' ', false, Json::error_handler_t::replace);
-  if (TakesSnapshot(turn, state_turn, *out))
-    w->state_text = (out->done ? dlg->ClosedState() : dlg->SaveState()).dump();
+  std::shared_ptr<StateFacts> facts;
+  if (TakesSnapshot(turn, state_turn, *out)) {
+    const nlohmann::json state = out->done ? dlg->ClosedState() : dlg->SaveState();
+    w->state_text = state.dump();
+    facts = std::make_shared<StateFacts>(FactsOfTree(state));
+  }
   w->received_at = received_at;
   w->agent_ms = MsBetween(t0, options_.clock());
   w->dialog_status = out->done ? "done" : "open";
   w->chosen = ActionJson(out->action);
   // This thread holds no lock here: it may commit the turn itself (SubmitHere).
   store_.SubmitHere([w](store::Database& db) { return store::InsertTurn(db, *w); },
-                [this, live, w, t0](const Status& s) {
+                [this, live, w, t0, facts](const Status& s) {
                   // On the store's thread (or this one). The assignment's lock only when free: a
                   // handler holding it may be waiting for this very writer
                   // (Advance), so then the pool finishes the turn.
                   std::unique_lock<std::mutex> relock(live->mu, std::try_to_lock);
-                  if (relock.owns_lock()) return FinishTurn(*live, *w, t0, s);
-                  pool_.Post([this, live, w, t0, s] {
+                  if (relock.owns_lock()) return FinishTurn(*live, *w, t0, s, facts.get());
+                  pool_.Post([this, live, w, t0, s, facts] {
                     std::lock_guard<std::mutex> wait(live->mu);
-                    FinishTurn(*live, *w, t0, s);
+                    FinishTurn(*live, *w, t0, s, facts.get());
                   });
                 });
   return std::nullopt;
 }
 
-void HitService::FinishTurn(Live& live, store::TurnWrite& w, std::chrono::steady_clock::time_point t0, const Status& s) {
+void HitService::FinishTurn(Live& live, store::TurnWrite& w, std::chrono::steady_clock::time_point t0, const Status& s,
+                            StateFacts* facts) {
   live.busy = false;
   store::DialogRow* cur = live.current();
   if (!s.ok() || !cur || cur->id != w.dialog) {
@@ -320,6 +339,7 @@ void HitService::FinishTurn(Live& live, store::TurnWrite& w, std::chrono::steady
   cur->turns = w.turn + 1;
   cur->status = w.dialog_status;
   if (!w.state_text.empty()) {
+    if (facts) facts->text = w.state_text, live.state_facts[cur->id] = std::move(*facts);
     cur->state_text = std::move(w.state_text);
     cur->state = nullptr;
     cur->state_turn = w.turn;
@@ -377,6 +397,11 @@ Status HitService::Advance(Live& live, const std::string& finished_status) {
   // The dialog's closed state is its snapshot from now on: the next task's context reads its asked questions.
   nlohmann::json closing = ClosingState(live);
   std::string state = closing.is_null() ? std::string() : closing.dump();
+  if (!state.empty()) {
+    StateFacts facts = FactsOfTree(closing);
+    facts.text = state;
+    live.state_facts[dialog_id] = std::move(facts);  // (a state the store refuses is not this dialog's text)
+  }
   d = live.current();
   const int state_turn = d->turns - 1;
   const int stage_index = stage == "survey" ? live.row.task_index : next;

@@ -5,6 +5,7 @@
 #ifndef GDA_SERVER_HIT_LIVE_ASSIGNMENT_H_
 #define GDA_SERVER_HIT_LIVE_ASSIGNMENT_H_
 
+#include <map>
 #include <memory>
 #include <mutex>
 #include <nlohmann/json.hpp>
@@ -18,6 +19,15 @@
 #include "server/store/phase_tables.h"
 
 namespace gda::hit {
+
+// What the service reads of a dialog's stored state besides restoring from it,
+// kept for the state text it was read from (parsing the state to ask was 2 %
+// of a served turn's instructions).
+struct StateFacts {
+  std::string text;  // the state these facts are of
+  bool closed = false;
+  std::vector<std::string> concept_questions;  // dialog::ConceptQuestionsAsked
+};
 
 struct HitService::Live {
   std::mutex mu;
@@ -39,6 +49,7 @@ struct HitService::Live {
   // as they commit; empty where this process has not seen every one of them
   // (a dialog left in an earlier visit): the survey then reads the turns back.
   std::vector<std::optional<DialogTally>> tallies;
+  std::map<int64_t, StateFacts> state_facts;  // by dialog id
 
   store::DialogRow* current() {
     return row.stage == "tasks" && row.task_index < static_cast<int>(dialogs.size()) ? &dialogs[row.task_index]

@@ -79,6 +79,12 @@ try {
   assert.equal(Number(sql('SELECT COUNT(DISTINCT dialog) FROM turns')), 3);
   assert.equal(Number(sql("SELECT COUNT(*) FROM turns WHERE record NOT LIKE '%belief%' AND turn > 0")), 0);
   assert.ok(Number(sql('SELECT COUNT(*) FROM concept_labels')) > 0, 'concept labels stored');
+  // A concept question one dialog asked is not asked in a later one (the next
+  // dialog's context reads the closed state, the restarted server included).
+  const q = (m) => `json_extract(output, '$.question.${m}')`;
+  const repeated = sql(`SELECT ${q('kind')} || ':' || ${q('word')} || ':' || COALESCE(${q('oidx')}, -1) AS k ` +
+    `FROM turns WHERE ${q('kind')} LIKE 'concept%' GROUP BY k HAVING COUNT(DISTINCT dialog) > 1`);
+  assert.equal(repeated, '', `concept questions asked again in a later dialog: ${repeated}`);
   c.close();
   console.log(`ok: whole HIT with the real agent, ${sql('SELECT COUNT(*) FROM turns')} turns stored, ` +
     `${sql('SELECT COUNT(*) FROM concept_labels')} concept labels, SIGKILL + restart survived`);
