@@ -17,6 +17,7 @@
 namespace gda::dialog {
 
 class BeliefState;
+struct UnderstandingRecord;
 
 // What a dialog is started for.
 struct DialogContext {
@@ -59,14 +60,13 @@ class Dialog {
   // TurnRecord() is empty until the next turn.
   virtual nlohmann::json TakeTurnRecord() { return TurnRecord(); }
   // The belief the last Respond() left, which TurnRecord() holds as "belief",
-  // for a caller that writes it without building that JSON (the server):
-  // take it, then TakeTurnRecordWithoutBelief(). Null when the record has none.
+  // and the understanding of the text it read ("understanding"), for a caller
+  // that writes them without building their JSON (the server): take them,
+  // then TakeTurnRecordBare(). Null when the record has none (or keeps it as JSON).
   virtual const BeliefState* TurnBelief() const { return nullptr; }
-  virtual nlohmann::json TakeTurnRecordWithoutBelief() {
-    nlohmann::json r = TakeTurnRecord();
-    if (r.is_object()) r.erase("belief");
-    return r;
-  }
+  virtual const UnderstandingRecord* TurnUnderstanding() const { return nullptr; }
+  // TakeTurnRecord() without the members TurnBelief() and TurnUnderstanding() stand for.
+  virtual nlohmann::json TakeTurnRecordBare() { return TakeTurnRecord(); }
 };
 
 class Agent {

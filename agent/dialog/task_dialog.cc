@@ -62,6 +62,7 @@ grounding::Grounder TaskDialog::MakeGrounder(Reading::GroundedFrom* record) cons
 DialogOutput TaskDialog::Open() {
   record_ = {{"turn", 0}};
   record_belief_ = false;
+  record_understanding_.reset();
   DialogOutput out = Ask(Question{QuestionKind::kOpenTask}, "");
   record_["output"] = ToJson(out);
   only_opened_ = true;
@@ -104,6 +105,7 @@ Result<DialogOutput> TaskDialog::Respond(const DialogInput& input) {
   ++turns_;
   record_ = {{"turn", turns_}, {"question", pending_.ToJson()}, {"input", ToJson(input)}};
   record_belief_ = false;
+  record_understanding_.reset();
   reply_.reset();
   size_t labels_before = labels_.size(), synonymy_before = synonymy_.size();
   switch (pending_.kind) {
@@ -168,18 +170,22 @@ Result<DialogOutput> TaskDialog::Respond(const DialogInput& input) {
 nlohmann::json TaskDialog::TurnRecord() const {
   nlohmann::json r = record_;
   if (record_belief_) r["belief"] = belief_.ToJson();
+  if (record_understanding_) r["understanding"] = record_understanding_->ToJson();
   return r;
 }
 
 nlohmann::json TaskDialog::TakeTurnRecord() {
   const bool belief = record_belief_;
-  nlohmann::json r = TakeTurnRecordWithoutBelief();
+  std::optional<UnderstandingRecord> understanding = std::move(record_understanding_);
+  nlohmann::json r = TakeTurnRecordBare();
   if (belief) r["belief"] = belief_.ToJson();
+  if (understanding) r["understanding"] = understanding->ToJson();
   return r;
 }
 
-nlohmann::json TaskDialog::TakeTurnRecordWithoutBelief() {
+nlohmann::json TaskDialog::TakeTurnRecordBare() {
   record_belief_ = false;
+  record_understanding_.reset();
   return std::exchange(record_, nlohmann::json::object());
 }
 
@@ -200,7 +206,7 @@ Understanding TaskDialog::UnderstandText(const std::string& text, std::optional<
                                          return false;
                                        }),
                         u.unknown_words.end());
-  record_["understanding"] = u.ToJson();
+  record_understanding_ = UnderstandingRecord::Of(u);
   return u;
 }
 

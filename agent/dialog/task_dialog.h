@@ -37,7 +37,10 @@ class TaskDialog : public Dialog {
   nlohmann::json TurnRecord() const override;
   nlohmann::json TakeTurnRecord() override;
   const BeliefState* TurnBelief() const override { return record_belief_ ? &belief_ : nullptr; }
-  nlohmann::json TakeTurnRecordWithoutBelief() override;
+  const UnderstandingRecord* TurnUnderstanding() const override {
+    return record_understanding_ ? &*record_understanding_ : nullptr;
+  }
+  nlohmann::json TakeTurnRecordBare() override;
 
   const BeliefState& belief() const { return belief_; }
   const perception::ConceptStore& concepts() const { return concepts_; }
@@ -142,6 +145,7 @@ class TaskDialog : public Dialog {
   int task_questions_ = 0;      // task (policy) questions asked, the opening one included
   nlohmann::json record_;
   bool record_belief_ = false;  // the record's "belief" is belief_, added when it is read (TurnRecord)
+  std::optional<UnderstandingRecord> record_understanding_;  // the record's "understanding", likewise
 };
 
 }  // namespace gda::dialog

@@ -65,9 +65,23 @@ std::pair<std::string, std::vector<std::string>> SplitDenotation(const std::stri
   return {d.substr(0, open), args};
 }
 
-nlohmann::json Understanding::ToJson() const {
+nlohmann::json Understanding::ToJson() const { return UnderstandingRecord::Of(*this).ToJson(); }
+
+UnderstandingRecord UnderstandingRecord::Of(const Understanding& u) {
+  UnderstandingRecord out;
+  out.tokens = u.tokens;
+  out.unknown_words = u.unknown_words;
+  out.readings.reserve(u.readings.size());
+  for (const Reading& r : u.readings) out.readings.push_back({r.category, r.form, r.score, r.weight, r.groundings});
+  out.bx = u.bx;
+  out.yes_no = u.yes_no;
+  out.perceptual_predicates = u.perceptual_predicates;
+  return out;
+}
+
+nlohmann::json UnderstandingRecord::ToJson() const {
   nlohmann::json readings_j = nlohmann::json::array();
-  for (const Reading& r : readings) {
+  for (const ReadingRecord& r : readings) {
     nlohmann::json g = nlohmann::json::array();
     for (const auto& [d, c] : r.groundings) g.push_back({{"denotation", d}, {"confidence", c}});
     readings_j.push_back({{"category", r.category}, {"form", r.form}, {"score", r.score}, {"weight", r.weight}, {"groundings", std::move(g)}});

@@ -59,6 +59,31 @@ struct Understanding {
   nlohmann::json ToJson() const;
 };
 
+// What a turn's record keeps of an Understanding (its ToJson()), without what
+// only the turn itself reads (each reading's roles and grounding provenance):
+// the agent keeps this instead of the JSON, which a caller that stores the
+// record writes straight to text (the server, store/turn_record.h).
+struct UnderstandingRecord {
+  struct ReadingRecord {
+    std::string category;
+    std::string form;
+    double score = 0;
+    double weight = 0;
+    std::vector<std::pair<std::string, double>> groundings;
+  };
+  std::vector<std::string> tokens;
+  std::vector<std::string> unknown_words;
+  std::vector<ReadingRecord> readings;
+  RoleDistributions bx;
+  std::optional<bool> yes_no;
+  std::vector<std::string> perceptual_predicates;
+
+  static UnderstandingRecord Of(const Understanding& u);
+  nlohmann::json ToJson() const;  // Understanding::ToJson() of the understanding it is of
+  // The agent made something of the text: a reading grounded to a role, a yes/no, or a perceptual word.
+  bool MadeSomethingOf() const { return !bx.empty() || yes_no.has_value() || !perceptual_predicates.empty(); }
+};
+
 struct UnderstandingOptions {
   int k = 5;                             // parses considered
   std::optional<Role> asked_role;        // the role an open question asked about, if any

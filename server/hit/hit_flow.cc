@@ -10,24 +10,13 @@
 #include "server/hit/hit_plan.h"
 #include "server/hit/hit_service.h"
 #include "server/hit/live_assignment.h"
+#include "server/hit/stored_turn.h"
 #include "server/hit/work_check.h"
 #include "server/store/turn_record.h"
 
 namespace gda::hit {
 
 namespace {
-
-// The record's belief as stored, written straight from the belief's arrays: its
-// JSON tree was the largest a turn built, only to be shortened and dropped.
-void WriteBelief(const dialog::BeliefState& belief, std::string* out) {
-  thread_local std::vector<store::StoredBeliefRole> roles;
-  roles.clear();
-  belief.ForEachRole([&](dialog::Role role, const std::vector<std::string>& values, const std::vector<double>& mass,
-                         bool confirmed, const std::set<std::string>* denied, const std::vector<std::string>* named) {
-    roles.push_back({dialog::RoleName(role), &values, &mass, confirmed, denied, named});
-  });
-  store::WriteStoredBelief(roles, out);
-}
 
 using C = ClientErrorCode;
 
@@ -286,12 +275,13 @@ HandlerResult HitService::SayLocked(const ConnPtr& conn, const std::shared_ptr<L
   w->dialog = dialog_id;
   w->turn = turn;
   w->session = session;
-  if (const dialog::BeliefState* belief = dlg->TurnBelief()) {
-    WriteBelief(*belief, &w->stored_belief);
-    w->record = dlg->TakeTurnRecordWithoutBelief();
-  } else {
-    w->record = dlg->TakeTurnRecord();
+  auto notes = std::make_shared<TurnNotes>();
+  if (const dialog::BeliefState* belief = dlg->TurnBelief()) WriteStoredBelief(*belief, &w->stored_belief);
+  if (const dialog::UnderstandingRecord* u = dlg->TurnUnderstanding()) {
+    WriteStoredUnderstanding(*u, &w->stored_understanding);
+    notes->text_understood = u->MadeSomethingOf();  // for the work check, which reads it in the record otherwise
   }
+  w->record = dlg->TakeTurnRecordBare();
   // The record holds the turn's input and output as dialog::ToJson made them
   // (TaskDialog): moved out, not built a second time; the store keeps them in
   // their own columns and never in the record (turn_record.h).
@@ -299,11 +289,10 @@ HandlerResult HitService::SayLocked(const ConnPtr& conn, const std::shared_ptr<L
   w->output = TakeMember(&w->record, "output", [&] { return dialog::ToJson(*out); });
   // Dumped once: the store keeps this text and the reply carries it.
   w->output_text = w->output.dump(-1, ' ', false, Json::error_handler_t::replace);
-  std::shared_ptr<StateFacts> facts;
   if (TakesSnapshot(turn, state_turn, *out)) {
     const nlohmann::json state = out->done ? dlg->ClosedState() : dlg->SaveState();
     w->state_text = state.dump();
-    facts = std::make_shared<StateFacts>(FactsOfTree(state));
+    notes->facts = FactsOfTree(state);
   }
   w->received_at = received_at;
   w->agent_ms = MsBetween(t0, options_.clock());
@@ -311,22 +300,22 @@ HandlerResult HitService::SayLocked(const ConnPtr& conn, const std::shared_ptr<L
   w->chosen = ActionJson(out->action);
   // This thread holds no lock here: it may commit the turn itself (SubmitHere).
   store_.SubmitHere([w](store::Database& db) { return store::InsertTurn(db, *w); },
-                [this, live, w, t0, facts](const Status& s) {
+                [this, live, w, t0, notes](const Status& s) {
                   // On the store's thread (or this one). The assignment's lock only when free: a
                   // handler holding it may be waiting for this very writer
                   // (Advance), so then the pool finishes the turn.
                   std::unique_lock<std::mutex> relock(live->mu, std::try_to_lock);
-                  if (relock.owns_lock()) return FinishTurn(*live, *w, t0, s, facts.get());
-                  pool_.Post([this, live, w, t0, s, facts] {
+                  if (relock.owns_lock()) return FinishTurn(*live, *w, t0, s, notes.get());
+                  pool_.Post([this, live, w, t0, s, notes] {
                     std::lock_guard<std::mutex> wait(live->mu);
-                    FinishTurn(*live, *w, t0, s, facts.get());
+                    FinishTurn(*live, *w, t0, s, notes.get());
                   });
                 });
   return std::nullopt;
 }
 
 void HitService::FinishTurn(Live& live, store::TurnWrite& w, std::chrono::steady_clock::time_point t0, const Status& s,
-                            StateFacts* facts) {
+                            TurnNotes* notes) {
   live.busy = false;
   store::DialogRow* cur = live.current();
   if (!s.ok() || !cur || cur->id != w.dialog) {
@@ -339,7 +328,7 @@ void HitService::FinishTurn(Live& live, store::TurnWrite& w, std::chrono::steady
   cur->turns = w.turn + 1;
   cur->status = w.dialog_status;
   if (!w.state_text.empty()) {
-    if (facts) facts->text = w.state_text, live.state_facts[cur->id] = std::move(*facts);
+    if (notes->facts) notes->facts->text = w.state_text, live.state_facts[cur->id] = std::move(*notes->facts);
     cur->state_text = std::move(w.state_text);
     cur->state = nullptr;
     cur->state_turn = w.turn;
@@ -354,7 +343,7 @@ void HitService::FinishTurn(Live& live, store::TurnWrite& w, std::chrono::steady
   if (std::optional<DialogTally>* tally = live.tally_of(w.dialog); tally && *tally) {
     const Json* previous = live.transcript.empty() ? nullptr : &live.transcript.back();
     if (previous && previous->value("turn", -1) == w.turn - 1)
-      (*tally)->Add(w.turn, w.input, (*previous)["output"], w.output, w.record);
+      (*tally)->Add(w.turn, w.input, (*previous)["output"], w.output, w.record, notes->text_understood);
     else
       tally->reset();  // the transcript does not hold the turn before: the survey reads the turns back
   }

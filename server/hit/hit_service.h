@@ -35,7 +35,7 @@ struct TurnWrite;
 
 namespace gda::hit {
 
-struct StateFacts;
+struct TurnNotes;
 
 // The agent for a snapshot id, or nullptr while none is loaded ("agent not
 // ready"); the agent must outlive the service. Called on pool threads.
@@ -107,9 +107,8 @@ class HitService : public http::WebSocketHandler {
                           const std::string& received_at);
   // With live.mu held, once the store has answered for turn `w`: the turn
   // joins the live assignment and its reply goes out (or the error, if `s` is one).
-  // `facts`: of the state the turn stores, when it stores one.
   void FinishTurn(Live& live, store::TurnWrite& w, std::chrono::steady_clock::time_point t0, const Status& s,
-                  StateFacts* facts);
+                  TurnNotes* notes);
   HandlerResult HandleInitAnswer(const ConnPtr& conn, const std::shared_ptr<Live>& live, const Json& msg);
   HandlerResult HandleNext(const ConnPtr& conn, const std::shared_ptr<Live>& live, const Json& msg);
   HandlerResult HandleSurvey(const ConnPtr& conn, const std::shared_ptr<Live>& live, const Json& msg);

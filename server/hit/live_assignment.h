@@ -29,6 +29,12 @@ struct StateFacts {
   std::vector<std::string> concept_questions;  // dialog::ConceptQuestionsAsked
 };
 
+// What a turn hands to FinishTurn besides what it stores.
+struct TurnNotes {
+  std::optional<StateFacts> facts;      // of the state the turn stores, when it stores one
+  std::optional<bool> text_understood;  // of the text it read, when the record does not hold its understanding
+};
+
 struct HitService::Live {
   std::mutex mu;
   bool loaded = false;   // row, phase and dialogs read from the store

@@ -11,7 +11,8 @@ std::string Str(const nlohmann::json& j, const char* key) {
 
 }  // namespace
 
-bool IsOnTask(const nlohmann::json& input, const nlohmann::json& previous_output, const nlohmann::json& record) {
+bool IsOnTask(const nlohmann::json& input, const nlohmann::json& previous_output, const nlohmann::json& record,
+              std::optional<bool> text_understood) {
   const std::string kind = Str(input, "kind"), expects = Str(previous_output, "expects");
   if (kind == "yes" || kind == "no") return expects == "yes_no";
   // "none of them" is what a script clicks without reading: never on task.
@@ -20,6 +21,7 @@ bool IsOnTask(const nlohmann::json& input, const nlohmann::json& previous_output
   if (kind != "text") return false;
   // Text counts when the agent made something of it: a reading grounded to a
   // role, a yes/no, or a perceptual word. "asdf" gives none of these.
+  if (text_understood) return *text_understood;
   auto u = record.is_object() ? record.find("understanding") : record.end();
   if (!record.is_object() || u == record.end() || !u->is_object()) return false;
   auto bx = u->find("bx");
@@ -31,10 +33,11 @@ bool IsOnTask(const nlohmann::json& input, const nlohmann::json& previous_output
 }
 
 void DialogTally::Add(int turn, const nlohmann::json& input, const nlohmann::json& previous_output,
-                      const nlohmann::json& output, const nlohmann::json& record) {
+                      const nlohmann::json& output, const nlohmann::json& record,
+                      std::optional<bool> text_understood) {
   if (turn > 0) {
     ++worker_turns;
-    if (IsOnTask(input, previous_output, record)) ++on_task_turns;
+    if (IsOnTask(input, previous_output, record, text_understood)) ++on_task_turns;
   }
   if (output.is_object())
     if (auto a = output.find("action"); a != output.end() && a->is_object()) action = *a;

@@ -10,6 +10,7 @@
 #define GDA_SERVER_HIT_WORK_CHECK_H_
 
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -47,8 +48,10 @@ struct DialogTally {
   // Adds the dialog's next stored turn: `turn` (0 is the agent's opening, with
   // no input), its input, the output before it (ignored for the opening), its
   // output and record (whole or as stored: IsOnTask reads only what the stored form keeps).
+  // `text_understood`: what the record's understanding would say of a text
+  // input (UnderstandingRecord::MadeSomethingOf), for a record without it.
   void Add(int turn, const nlohmann::json& input, const nlohmann::json& previous_output, const nlohmann::json& output,
-           const nlohmann::json& record);
+           const nlohmann::json& record, std::optional<bool> text_understood = std::nullopt);
 };
 
 // `turns[i]` are the stored turns of `dialogs[i]`, in order, records included
@@ -65,7 +68,8 @@ Result<std::vector<std::vector<store::TurnRow>>> LoadAllTurns(store::Database& d
                                                              const std::vector<store::DialogRow>& dialogs);
 
 // True when a worker input answered the output before it in the way it asked.
-bool IsOnTask(const nlohmann::json& input, const nlohmann::json& previous_output, const nlohmann::json& record);
+bool IsOnTask(const nlohmann::json& input, const nlohmann::json& previous_output, const nlohmann::json& record,
+              std::optional<bool> text_understood = std::nullopt);
 
 }  // namespace gda::hit
 

@@ -204,7 +204,7 @@ Status InsertTurn(Database& db, const TurnWrite& t) {
   else st->BindNull(3);
   BindJson(*st, 4, t.input);
   thread_local std::string record, output;  // the writer thread's buffers, reused turn after turn
-  WriteStoredRecord(t.record, t.stored_belief, &record);
+  WriteStoredRecord(t.record, t.stored_belief, t.stored_understanding, &record);
   if (!t.output.is_null()) WriteStoredOutput(t.output, &output);
   else output = t.output_text;
   st->Bind(5, output).Bind(6, record).Bind(7, t.received_at).Bind(8, t.agent_ms);

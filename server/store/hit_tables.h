@@ -68,6 +68,8 @@ struct TurnWrite {
   // The record's "belief" as stored text (WriteStoredBelief), when the caller
   // wrote it from the belief itself; `record` then lacks it.
   std::string stored_belief;
+  // Its "understanding" likewise (WriteStoredUnderstanding).
+  std::string stored_understanding;
   // `output` as JSON text when the caller has it already; stored only when `output` is null
   // (the store writes the shortened form of `output`, turn_record.h).
   std::string output_text;

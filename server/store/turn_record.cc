@@ -101,8 +101,11 @@ bool AtDefault(Shape shape, const std::string& key, const Json& value) {
 
 void Write(const Json& j, Shape shape, std::string* out);
 // An object's members in key order, those at their shape's default left out;
-// `stored_belief` (a record's belief as stored text) stands for its "belief".
-void WriteMembers(const Json& j, Shape shape, std::string* out, std::string_view stored_belief = {});
+// `spliced`: members given as stored text, in key order, standing for those of `j`.
+struct Spliced {
+  std::string_view key, text;
+};
+void WriteMembers(const Json& j, Shape shape, std::string* out, const std::vector<Spliced>& spliced = {});
 
 // A reading whose weight (its share of the parses' mass) no role's mass would keep.
 bool NegligibleReading(const Json& r) {
@@ -248,7 +251,7 @@ void Write(const Json& j, Shape shape, std::string* out) {
   WriteMembers(j, shape, out);
 }
 
-void WriteMembers(const Json& j, Shape shape, std::string* out, std::string_view stored_belief) {
+void WriteMembers(const Json& j, Shape shape, std::string* out, const std::vector<Spliced>& spliced) {
   out->push_back('{');
   bool first = true;
   auto member = [&](std::string_view key) {
@@ -257,18 +260,18 @@ void WriteMembers(const Json& j, Shape shape, std::string* out, std::string_view
     WriteString(key, out);
     out->push_back(':');
   };
-  bool belief_due = !stored_belief.empty();
+  size_t next = 0;  // the next spliced member not written yet
   for (const auto& item : j.items()) {
     const std::string& key = item.key();
     const Json& value = item.value();
     if (shape == Shape::kRecord && (key == "input" || key == "output")) continue;  // the turn's own columns
-    if (belief_due && key >= "belief") member("belief"), out->append(stored_belief), belief_due = false;
-    if (!stored_belief.empty() && key == "belief") continue;  // the text given stands for it
+    for (; next < spliced.size() && key >= spliced[next].key; ++next) member(spliced[next].key), out->append(spliced[next].text);
+    if (std::any_of(spliced.begin(), spliced.end(), [&](const Spliced& m) { return m.key == key; })) continue;
     if (AtDefault(shape, key, value)) continue;
     member(key);
     Write(value, ChildShape(shape, key), out);
   }
-  if (belief_due) member("belief"), out->append(stored_belief);
+  for (; next < spliced.size(); ++next) member(spliced[next].key), out->append(spliced[next].text);
   out->push_back('}');
 }
 
@@ -304,9 +307,81 @@ void Expand(Json& j, Shape shape) {
 void WriteStoredRecord(const Json& record, std::string* out) { WriteStoredRecord(record, std::string_view(), out); }
 
 void WriteStoredRecord(const Json& record, std::string_view stored_belief, std::string* out) {
+  WriteStoredRecord(record, stored_belief, std::string_view(), out);
+}
+
+void WriteStoredRecord(const Json& record, std::string_view stored_belief, std::string_view stored_understanding,
+                       std::string* out) {
   out->clear();
   if (!record.is_object()) return Write(record, Shape::kRecord, out);
-  WriteMembers(record, Shape::kRecord, out, stored_belief);
+  thread_local std::vector<Spliced> spliced;
+  spliced.clear();
+  if (!stored_belief.empty()) spliced.push_back({"belief", stored_belief});  // (in key order)
+  if (!stored_understanding.empty()) spliced.push_back({"understanding", stored_understanding});
+  WriteMembers(record, Shape::kRecord, out, spliced);
+}
+
+void WriteStoredUnderstanding(const StoredUnderstanding& u, std::string* out) {
+  out->clear();
+  auto strings = [&](const std::vector<std::string>* list) {
+    out->push_back('[');
+    if (list != nullptr)
+      for (size_t i = 0; i < list->size(); ++i) {
+        if (i > 0) out->push_back(',');
+        WriteString((*list)[i], out);
+      }
+    out->push_back(']');
+  };
+  // kUnderstanding's members in key order: bx, perceptual_predicates, readings, tokens, unknown_words, yes_no.
+  out->append("{\"bx\":{");
+  thread_local std::vector<std::pair<std::string_view, const std::map<std::string, double>*>> roles;
+  roles.assign(u.bx.begin(), u.bx.end());
+  std::sort(roles.begin(), roles.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  thread_local std::vector<MassEntry> entries;
+  for (size_t i = 0; i < roles.size(); ++i) {
+    if (i > 0) out->push_back(',');
+    WriteString(roles[i].first, out);
+    out->push_back(':');
+    entries.clear();
+    for (const auto& [value, mass] : *roles[i].second) entries.push_back({&value, nullptr, mass});
+    WriteDistribution(entries, out);
+  }
+  out->append("},\"perceptual_predicates\":");
+  strings(u.perceptual_predicates);
+  out->append(",\"readings\":[");
+  // As kReadings: a reading no role's mass would keep left out, the first always written.
+  bool first = true;
+  for (const StoredReading& r : u.readings) {
+    if (!first && r.weight < kMinMass) continue;
+    if (!first) out->push_back(',');
+    first = false;
+    out->append("{\"category\":");
+    WriteString(r.category, out);
+    out->append(",\"form\":");
+    WriteString(r.form, out);
+    out->append(",\"groundings\":[");
+    if (r.groundings != nullptr)
+      for (size_t i = 0; i < r.groundings->size(); ++i) {
+        if (i > 0) out->push_back(',');
+        out->push_back('[');
+        WriteString((*r.groundings)[i].first, out);
+        out->push_back(',');
+        WriteNumber((*r.groundings)[i].second, out);
+        out->push_back(']');
+      }
+    out->append("],\"score\":");
+    WriteNumber(r.score, out);
+    out->append(",\"weight\":");
+    WriteNumber(r.weight, out);
+    out->push_back('}');
+  }
+  out->append("],\"tokens\":");
+  strings(u.tokens);
+  out->append(",\"unknown_words\":");
+  strings(u.unknown_words);
+  out->append(",\"yes_no\":");
+  out->append(!u.yes_no ? "null" : *u.yes_no ? "true" : "false");
+  out->push_back('}');
 }
 
 void WriteStoredBelief(const std::vector<StoredBeliefRole>& roles, std::string* out) {

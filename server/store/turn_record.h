@@ -12,7 +12,9 @@
 #ifndef GDA_SERVER_STORE_TURN_RECORD_H_
 #define GDA_SERVER_STORE_TURN_RECORD_H_
 
+#include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 #include <string>
 #include <string_view>
@@ -26,9 +28,12 @@ constexpr double kMinMass = 0.0005;
 
 // Appends the stored form of `record` to `*out` (cleared first; its capacity is reused).
 void WriteStoredRecord(const nlohmann::json& record, std::string* out);
-// The same with the "belief" member given as its stored text (WriteStoredBelief)
-// instead of a member of `record` (one there is ignored); empty: as above.
+// The same with the "belief" and "understanding" members given as their stored
+// text (WriteStoredBelief, WriteStoredUnderstanding) instead of members of
+// `record` (one there is ignored); an empty text: the record's member as above.
 void WriteStoredRecord(const nlohmann::json& record, std::string_view stored_belief, std::string* out);
+void WriteStoredRecord(const nlohmann::json& record, std::string_view stored_belief,
+                       std::string_view stored_understanding, std::string* out);
 
 // One role of a belief, as the record's "belief" holds it ({"mass": value -> mass,
 // "confirmed", "denied", "named"}), for writing it without building its JSON.
@@ -43,6 +48,27 @@ struct StoredBeliefRole {
 // The stored form of a belief (`*out` cleared first): exactly what
 // WriteStoredRecord writes for the "belief" member the JSON of these roles would be.
 void WriteStoredBelief(const std::vector<StoredBeliefRole>& roles, std::string* out);
+
+// An understanding of one utterance, as the record's "understanding" holds it
+// ({"bx": role -> value -> mass, "perceptual_predicates", "readings":
+// [{"category", "form", "groundings": [{"confidence", "denotation"}], "score",
+// "weight"}], "tokens", "unknown_words", "yes_no"}), for writing it without its JSON.
+struct StoredReading {
+  std::string_view category, form;
+  double score = 0, weight = 0;
+  const std::vector<std::pair<std::string, double>>* groundings = nullptr;  // (denotation, confidence)
+};
+struct StoredUnderstanding {
+  const std::vector<std::string>* tokens = nullptr;
+  const std::vector<std::string>* unknown_words = nullptr;
+  std::vector<StoredReading> readings;
+  std::vector<std::pair<std::string_view, const std::map<std::string, double>*>> bx;  // role name -> distribution
+  std::optional<bool> yes_no;
+  const std::vector<std::string>* perceptual_predicates = nullptr;
+};
+// The stored form of an understanding (`*out` cleared first): exactly what
+// WriteStoredRecord writes for the "understanding" member its JSON would be.
+void WriteStoredUnderstanding(const StoredUnderstanding& u, std::string* out);
 
 // A turn's output (dialog::ToJson(DialogOutput), what the page was sent) as
 // stored: the members at their default (no action, not done, no objects,

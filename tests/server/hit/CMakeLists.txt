@@ -5,6 +5,12 @@ add_executable(gda_hit_tests completion_code_test.cc hit_plan_test.cc secret_tes
 target_link_libraries(gda_hit_tests PRIVATE gda_hit GTest::gtest_main)
 gtest_discover_tests(gda_hit_tests PROPERTIES LABELS unit)
 
+add_executable(gda_stored_turn_tests stored_turn_test.cc)
+target_link_libraries(gda_stored_turn_tests PRIVATE gda_hit GTest::gtest_main)
+target_compile_definitions(gda_stored_turn_tests PRIVATE GDA_TEST_DATA_DIR="${GDA_TEST_DATA_DIR}"
+                           GDA_TEST_HITS_DIR="${PROJECT_SOURCE_DIR}/hits" GDA_TEST_FIXTURES_DIR="${GDA_TEST_FIXTURES_DIR}")
+gtest_discover_tests(gda_stored_turn_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
 add_executable(gda_fake_serve fake_serve_main.cc)
 target_link_libraries(gda_fake_serve PRIVATE gda_hit)
 set_target_properties(gda_fake_serve PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
