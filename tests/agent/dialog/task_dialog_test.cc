@@ -348,6 +348,14 @@ TEST(TaskDialog, AnOpenedDialogSavesItsContextAndOpensAgainIdentically) {
   }
   EXPECT_EQ(a.SaveState(), (*b)->SaveState());
   EXPECT_TRUE(a.SaveState().contains("belief")) << "past the opening, the whole state";
+  // A broken opening state (an operator's edit, a truncated row) is refused with a reason.
+  for (const char* broken : {R"({"version":1,"opening":{"nearby":[1],"asked_before":[],"asked_of_worker":[]}})",
+                             R"({"version":1,"opening":{"nearby":"x","seed":1,"asked_before":[],"asked_of_worker":[]}})",
+                             R"({"version":1,"opening":[]})"}) {
+    auto r = TaskDialog::Restore(&SeedAgent(), nlohmann::json::parse(broken));
+    EXPECT_FALSE(r.ok()) << broken;
+    if (!r.ok()) EXPECT_NE(r.status().message().find("dialog state"), std::string::npos) << r.status().message();
+  }
   // An input the agent refuses changes nothing, so the state stays the opening's.
   TaskDialog c(&SeedAgent(), context);
   c.Open();
