@@ -292,7 +292,8 @@ HandlerResult HitService::SayLocked(const ConnPtr& conn, const std::shared_ptr<L
   if (TakesSnapshot(turn, state_turn, *out)) {
     const nlohmann::json state = out->done ? dlg->ClosedState() : dlg->SaveState();
     w->state_text = state.dump();
-    notes->facts = FactsOfTree(state);
+    // A closed state is what later dialogs read (a mid-dialog one, tens of KB, is not kept twice).
+    if (out->done) notes->facts = FactsOfTree(state);
   }
   w->received_at = received_at;
   w->agent_ms = MsBetween(t0, options_.clock());
