@@ -43,7 +43,9 @@ export function reply(output, task, directory, turn, maxTurns = 30) {
   switch (q.kind) {
     case 'open_task': case 'rephrase_task': return { kind: 'text', text: commandFor(task, directory) };
     case 'open_role':
-      if (q.role === 'action') return { kind: 'text', text: commandFor(task, directory) };
+      // The action, or a role the worker's task does not have (the agent misread
+      // the command): the worker says the whole task again.
+      if (q.role === 'action' || value(q.role) === undefined) return { kind: 'text', text: commandFor(task, directory) };
       if (q.role === 'recipient') return { kind: 'text', text: personName(task.recipient, directory) };
       if (q.role === 'patient') return { kind: 'text', text: 'the object' };
       return { kind: 'text', text: roomName(value(q.role), directory) };
