@@ -304,11 +304,7 @@ void Expand(Json& j, Shape shape) {
 
 }  // namespace
 
-void WriteStoredRecord(const Json& record, std::string* out) { WriteStoredRecord(record, std::string_view(), out); }
-
-void WriteStoredRecord(const Json& record, std::string_view stored_belief, std::string* out) {
-  WriteStoredRecord(record, stored_belief, std::string_view(), out);
-}
+void WriteStoredRecord(const Json& record, std::string* out) { WriteStoredRecord(record, {}, {}, out); }
 
 void WriteStoredRecord(const Json& record, std::string_view stored_belief, std::string_view stored_understanding,
                        std::string* out) {

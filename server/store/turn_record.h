@@ -31,7 +31,6 @@ void WriteStoredRecord(const nlohmann::json& record, std::string* out);
 // The same with the "belief" and "understanding" members given as their stored
 // text (WriteStoredBelief, WriteStoredUnderstanding) instead of members of
 // `record` (one there is ignored); an empty text: the record's member as above.
-void WriteStoredRecord(const nlohmann::json& record, std::string_view stored_belief, std::string* out);
 void WriteStoredRecord(const nlohmann::json& record, std::string_view stored_belief,
                        std::string_view stored_understanding, std::string* out);
 

@@ -162,7 +162,7 @@ TEST(TurnRecord, ABeliefWrittenFromItsArraysIsStoredAsItsJsonWouldBe) {
     WriteStoredRecord(record, &from_json);
     WriteStoredBelief(parts, &stored_belief);
     record.erase("belief");
-    WriteStoredRecord(record, stored_belief, &from_maps);
+    WriteStoredRecord(record, stored_belief, {}, &from_maps);
     ASSERT_EQ(from_maps, from_json) << "trial " << trial;
   }
 }
