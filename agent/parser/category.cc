@@ -29,6 +29,9 @@ CategoryId CategoryTable::Atomic(std::string_view name) {
 }
 
 CategoryId CategoryTable::Complex(CategoryId result, Slash slash, CategoryId arg) {
+  const uint64_t key = (static_cast<uint64_t>(static_cast<uint32_t>(result)) << 32) |
+                       (static_cast<uint64_t>(static_cast<uint32_t>(arg)) << 1) | (slash == Slash::kForward ? 1 : 0);
+  if (auto found = complex_index_.find(key); found != complex_index_.end()) return found->second;
   // Left-associative text: the result needs no parentheses, a complex argument does.
   std::string text = nodes_[result].text;
   text += slash == Slash::kForward ? '/' : '\\';
@@ -38,10 +41,11 @@ CategoryId CategoryTable::Complex(CategoryId result, Slash slash, CategoryId arg
     text += "(" + nodes_[arg].text + ")";
   }
   auto it = index_.find(text);
-  if (it != index_.end()) return it->second;
+  if (it != index_.end()) return complex_index_[key] = it->second;
   CategoryId id = static_cast<CategoryId>(nodes_.size());
   nodes_.push_back(Node{slash, result, arg, text, StableStringHash(text)});
   index_.emplace(text, id);
+  complex_index_[key] = id;
   return id;
 }
 

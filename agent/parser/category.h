@@ -50,6 +50,9 @@ class CategoryTable {
 
   std::vector<Node> nodes_;
   std::unordered_map<std::string, CategoryId> index_;  // by text
+  // Complex categories by (result, slash, arg): the parser asks for them in
+  // its inner loop, where building the text to look up cost more than a rule.
+  std::unordered_map<uint64_t, CategoryId> complex_index_;
 };
 
 // FNV-1a over bytes: stable across runs and platforms.

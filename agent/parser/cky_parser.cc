@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <unordered_map>
-#include <unordered_set>
 
 #include "agent/parser/similarity_index.h"
 #include "agent/parser/tokenizer.h"
@@ -259,10 +258,17 @@ class ChartBuilder {
     return !exhausted_;
   }
 
+  // Memoized per parse: every pair of groups asks again.
   double RuleScore(Rule r, CategoryId l, CategoryId rc) {
-    feats_.clear();
-    RuleFeatures(cats_, r, l, rc, &feats_);
-    return w_.Dot(feats_);
+    const uint64_t key = (static_cast<uint64_t>(r) << 56) | (static_cast<uint64_t>(static_cast<uint32_t>(l) & 0xfffffff) << 28) |
+                         (static_cast<uint32_t>(rc) & 0xfffffff);
+    auto [it, added] = rule_scores_.try_emplace(key, 0.0);
+    if (added) {
+      feats_.clear();
+      RuleFeatures(cats_, r, l, rc, &feats_);
+      it->second = w_.Dot(feats_);
+    }
+    return it->second;
   }
 
   bool IsEntityPredicate(semantics::TypeId t) const {
@@ -283,6 +289,9 @@ class ChartBuilder {
     return pool_.Lambda(compose_var_, zt, outer);
   }
 
+  // Candidates are made without their meaning: a cell keeps cell_beam of
+  // them, so meanings are built best first in Prune (Meaning) and never for
+  // the many that fall below the beam.
   void Pairs(const Chart::Group& gl, const Chart::Group& gr, Rule rule, CategoryId result,
              std::vector<ChartItem>* cands) {
     double rule_score = RuleScore(rule, gl.category, gr.category);
@@ -291,26 +300,15 @@ class ChartBuilder {
       for (int32_t b = gr.first; b < gr.first + gr.count; ++b) {
         if (!Spend()) return;
         const ChartItem& r = chart_.item(chart_.item_at(b));
-        TermId t = kNoTerm;
-        switch (rule) {
-          case Rule::kForwardApply: t = pool_.Apply(l.term, r.term); break;
-          case Rule::kBackwardApply: t = pool_.Apply(r.term, l.term); break;
-          case Rule::kForwardCompose: t = Compose(l.term, r.term); break;
-          case Rule::kBackwardCompose: t = Compose(r.term, l.term); break;
-          case Rule::kMerge:
-            // Only truth values and predicates over entities conjoin.
-            if (pool_.type(l.term) == pool_.type(r.term) && l.canonical != r.canonical &&
-                IsEntityPredicate(pool_.type(l.term))) {
-              t = pool_.And({l.term, r.term});
-            }
-            break;
-          default: break;
+        // Only truth values and predicates over entities conjoin.
+        if (rule == Rule::kMerge && !(pool_.type(l.term) == pool_.type(r.term) && l.canonical != r.canonical &&
+                                      IsEntityPredicate(pool_.type(l.term)))) {
+          continue;
         }
-        if (t == kNoTerm) continue;
         ChartItem it;
         it.category = result;
-        it.term = t;
-        it.canonical = kNoTerm;  // computed in Prune, only for items that may be kept
+        it.term = kNoTerm;       // built in Prune, only for items that may be kept
+        it.canonical = kNoTerm;
         it.score = l.score + r.score + rule_score;
         it.left = chart_.item_at(a);
         it.right = chart_.item_at(b);
@@ -320,6 +318,46 @@ class ChartBuilder {
         cands->push_back(it);
       }
     }
+  }
+
+  // The meaning of a combined candidate from its children's; kNoTerm when the
+  // types do not fit.
+  // Memoized per rule and pair of child meanings: skipping copies items into
+  // wider spans, so the same two meanings meet again and again.
+  TermId Combined(const ChartItem& it) {
+    const TermId l = chart_.item(it.left).term, r = chart_.item(it.right).term;
+    const uint64_t key = (static_cast<uint64_t>(static_cast<uint32_t>(l)) << 32) | static_cast<uint32_t>(r);
+    auto [memo, added] = combined_[static_cast<int>(it.rule) % kCombinedRules].try_emplace(key, kNoTerm);
+    if (!added) return memo->second;
+    switch (it.rule) {
+      case Rule::kForwardApply: memo->second = pool_.Apply(l, r); break;
+      case Rule::kBackwardApply: memo->second = pool_.Apply(r, l); break;
+      case Rule::kForwardCompose: memo->second = Compose(l, r); break;
+      case Rule::kBackwardCompose: memo->second = Compose(r, l); break;
+      case Rule::kMerge: memo->second = pool_.And({l, r}); break;
+      default: break;
+    }
+    return memo->second;
+  }
+
+  // Builds candidate k's meaning (and a raised one's canonical form and kept
+  // child) if it has none yet; false when it has none to build.
+  bool Meaning(std::vector<ChartItem>& c, size_t k) {
+    if (c[k].term != kNoTerm) return true;
+    if (c[k].rule != Rule::kTypeRaise) {
+      c[k].term = Combined(c[k]);
+      return c[k].term != kNoTerm;
+    }
+    const size_t base = raised_from_[k - raised_first_];
+    if (!Meaning(c, base)) return false;
+    const auto [raised, canonical] = Raise(c[base].term);
+    if (raised == kNoTerm || !Allowed(canonical)) return false;
+    c[k].term = raised;
+    c[k].canonical = canonical;
+    // The N item may be pruned from its cell, so the raised item keeps its
+    // own copy of it outside any cell.
+    c[k].left = chart_.AddHidden(c[base]);
+    return true;
   }
 
   void Combine(int b, int m, int e, std::vector<ChartItem>* cands) {
@@ -393,24 +431,26 @@ class ChartBuilder {
     return r;
   }
 
+  // Every N candidate may also be an NP (Raise); the raised candidates are
+  // made here without their meaning, which Meaning builds from the N's.
   void TypeRaise(std::vector<ChartItem>* cands) {
-    size_t n = cands->size();
+    const size_t n = cands->size();
+    raised_first_ = n;
+    raised_from_.clear();
+    const double rule_score = RuleScore(Rule::kTypeRaise, n_cat_, kNoCategory);
     for (size_t k = 0; k < n; ++k) {
       const ChartItem& c = (*cands)[k];
       if (c.category != n_cat_) continue;
-      const auto [raised, canonical] = Raise(c.term);
-      if (raised == kNoTerm || !Allowed(canonical)) continue;
       ChartItem it = c;
       it.category = np_cat_;
-      it.term = raised;
-      it.canonical = canonical;
-      it.score = c.score + RuleScore(Rule::kTypeRaise, n_cat_, kNoCategory);
-      // The N item may be pruned from its cell, so the raised item keeps its
-      // own copy of it outside any cell.
-      it.left = chart_.AddHidden(c);
+      it.term = kNoTerm;
+      it.canonical = kNoTerm;
+      it.score = c.score + rule_score;
+      it.left = -1;  // the kept copy of the N item, made in Meaning
       it.right = -1;
       it.entry = -1;
       it.rule = Rule::kTypeRaise;
+      raised_from_.push_back(k);
       cands->push_back(it);
     }
   }
@@ -418,24 +458,32 @@ class ChartBuilder {
   void Prune(std::vector<ChartItem>* cands) {
     std::vector<ChartItem>& c = *cands;
     auto by_score = [&](size_t a, size_t b) { return c[a].score != c[b].score ? c[a].score > c[b].score : a < b; };
-    std::vector<size_t> order(c.size());
-    for (size_t k = 0; k < c.size(); ++k) order[k] = k;
-    std::sort(order.begin(), order.end(), by_score);
+    // Sorted as (score, index) pairs side by side: the comparisons then read
+    // no candidate (by_score's order, ties by index).
+    std::vector<std::pair<double, uint32_t>>& order = order_;
+    order.resize(c.size());
+    for (size_t k = 0; k < c.size(); ++k) order[k] = {c[k].score, static_cast<uint32_t>(k)};
+    std::sort(order.begin(), order.end(), [](const std::pair<double, uint32_t>& a, const std::pair<double, uint32_t>& b) {
+      return a.first != b.first ? a.first > b.first : a.second < b.second;
+    });
     // Best first, the best derivation per (category, meaning), so spurious
-    // ambiguity collapses. Canonical forms cost most of a parse: they are
-    // computed here, best first, and not at all below the beam.
-    std::unordered_set<uint64_t> seen;
-    seen.reserve(static_cast<size_t>(opt_.cell_beam) * 2);
+    // ambiguity collapses. Meanings and their canonical forms cost most of a
+    // parse: they are built here, best first, and not at all below the beam.
+    std::vector<uint64_t> seen;  // (category, meaning) of the kept: a few, so a scan
     std::vector<size_t> keep;
-    for (size_t k : order) {
+    for (const auto& [score, index] : order) {
       if (keep.size() >= static_cast<size_t>(opt_.cell_beam)) break;
+      const size_t k = index;
+      if (!Meaning(c, k)) continue;
       if (c[k].canonical == kNoTerm) {
         c[k].canonical = pool_.Canonical(c[k].term);
         if (c[k].canonical == kNoTerm || !Allowed(c[k].canonical)) continue;
       }
       uint64_t key = (static_cast<uint64_t>(static_cast<uint32_t>(c[k].category)) << 32) |
                      static_cast<uint32_t>(c[k].canonical);
-      if (seen.insert(key).second) keep.push_back(k);
+      if (std::find(seen.begin(), seen.end(), key) != seen.end()) continue;
+      seen.push_back(key);
+      keep.push_back(k);
     }
     // Commit groups by category; within a group, best first.
     std::sort(keep.begin(), keep.end(), [&](size_t a, size_t b) {
@@ -463,6 +511,12 @@ class ChartBuilder {
   std::unordered_map<semantics::TypeId, TermId> choice_;
   std::unordered_map<TermId, std::pair<TermId, TermId>> raised_;  // see Raise
   std::unordered_map<TermId, bool> allowed_memo_;
+  std::unordered_map<uint64_t, double> rule_scores_;  // see RuleScore
+  static constexpr int kCombinedRules = 16;            // more than Rule has values
+  std::unordered_map<uint64_t, TermId> combined_[kCombinedRules];  // by rule: see Combined
+  std::vector<std::pair<double, uint32_t>> order_;     // Prune's, reused cell after cell
+  size_t raised_first_ = 0;          // the cell's first raised candidate (TypeRaise)
+  std::vector<size_t> raised_from_;  // per raised candidate, its N candidate
   FeatureVector feats_;
   std::vector<double> skip_score_;  // per token, set in Build()
   std::chrono::steady_clock::time_point start_;

@@ -96,10 +96,24 @@ std::vector<Neighbour> SimilarityIndex::Nearest(std::string_view word, int k) co
 std::vector<Neighbour> SimilarityIndex::NearestPerSense(std::string_view word, int k) const {
   auto q = vectors_->Find(word);
   if (!q) return {};
-  std::vector<Neighbour> out = Search(*q, RowsOf(*q), candidates_, k, /*for_display=*/false);
-  if (auto it = sense_rows_.find(*q); it != sense_rows_.end()) {
+  std::string key = std::to_string(k) + " ";
+  key += word;
+  {
+    std::lock_guard<std::mutex> lock(remembered_mu_);
+    if (auto it = remembered_.find(key); it != remembered_.end()) return it->second;
+  }
+  std::vector<Neighbour> out = SearchPerSense(*q, k);
+  std::lock_guard<std::mutex> lock(remembered_mu_);
+  if (remembered_.size() >= kRememberedWords) remembered_.clear();  // a flood of odd words stays bounded
+  remembered_.emplace(std::move(key), out);
+  return out;
+}
+
+std::vector<Neighbour> SimilarityIndex::SearchPerSense(size_t query, int k) const {
+  std::vector<Neighbour> out = Search(query, RowsOf(query), candidates_, k, /*for_display=*/false);
+  if (auto it = sense_rows_.find(query); it != sense_rows_.end()) {
     for (const Row& sense : it->second) {
-      for (Neighbour& n : Search(*q, {sense}, candidates_, k, /*for_display=*/false)) {
+      for (Neighbour& n : Search(query, {sense}, candidates_, k, /*for_display=*/false)) {
         auto same = std::find_if(out.begin(), out.end(), [&](const Neighbour& o) { return o.word == n.word; });
         if (same == out.end()) out.push_back(std::move(n));
       }

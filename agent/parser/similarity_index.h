@@ -19,6 +19,7 @@
 #define GDA_AGENT_PARSER_SIMILARITY_INDEX_H_
 
 #include <memory>
+#include <mutex>
 #include <string>
 #include <string_view>
 #include <unordered_map>
@@ -50,7 +51,8 @@ class SimilarityIndex {
   // The k candidates nearest to `word` as a whole and, beside them, the k
   // nearest through each of its sense rows, best first: what an unknown word
   // borrows from, so "head" lends "go" (through "head|verb") though eight
-  // nouns are nearer to it as a whole.
+  // nouns are nearer to it as a whole. Remembered per (word, k): the search
+  // scans every candidate, and a dialog parses the same unknown words again.
   std::vector<Neighbour> NearestPerSense(std::string_view word, int k) const;
   // The k vocabulary words nearest to `word`, best first.
   std::vector<Neighbour> NearestInVocabulary(std::string_view word, int k) const;
@@ -75,6 +77,11 @@ class SimilarityIndex {
   std::vector<size_t> candidates_;  // rows of candidate words that have vectors
   std::vector<size_t> all_;         // rows of whole words
   std::unordered_map<size_t, std::vector<Row>> sense_rows_;  // by whole-word row
+
+  static constexpr size_t kRememberedWords = 4096;  // then forgotten all at once
+  std::vector<Neighbour> SearchPerSense(size_t query, int k) const;
+  mutable std::mutex remembered_mu_;
+  mutable std::unordered_map<std::string, std::vector<Neighbour>> remembered_;  // "k word" -> NearestPerSense
 };
 
 }  // namespace gda::parser

@@ -1,7 +1,9 @@
 #include "server/store/hit_tables.h"
 
+#include <algorithm>
 #include <chrono>
 #include <ctime>
+#include <vector>
 
 #include "server/store/turn_record.h"
 
@@ -194,6 +196,12 @@ Status SetDialogStatus(Database& db, int64_t dialog, const std::string& status) 
   return st->Bind(1, status).Bind(2, status).Bind(3, dialog).Run();
 }
 
+namespace {
+// At most this many labels share one INSERT (so at most this many cached
+// statements of different lengths).
+constexpr size_t kLabelsPerStatement = 16;
+}  // namespace
+
 Status InsertTurn(Database& db, const TurnWrite& t) {
   auto st = db.PrepareCached(
       "INSERT INTO turns(dialog, turn, session, input, output, record, received_at, agent_ms) "
@@ -227,12 +235,24 @@ Status InsertTurn(Database& db, const TurnWrite& t) {
   GDA_RETURN_IF_ERROR(d->Bind(next, t.dialog_status).Bind(next + 1, t.dialog).Run());
   if (!t.record.is_object()) return Status::Ok();
   if (auto labels = t.record.find("labels"); labels != t.record.end() && labels->is_array()) {
-    for (const auto& l : *labels) {
-      if (!l.is_object() || !l.value("predicate", nlohmann::json()).is_string()) continue;
-      auto ins = db.PrepareCached("INSERT INTO concept_labels(turn, predicate, oidx, label) VALUES (?, ?, ?, ?)");
+    // One statement for the turn's labels (a shake of the head labels all 8
+    // nearby objects): each statement run costs SQLite more than a row does.
+    std::vector<const nlohmann::json*> rows;
+    for (const auto& l : *labels)
+      if (l.is_object() && l.value("predicate", nlohmann::json()).is_string()) rows.push_back(&l);
+    for (size_t first = 0; first < rows.size(); first += kLabelsPerStatement) {
+      const size_t n = std::min(kLabelsPerStatement, rows.size() - first);
+      std::string sql = "INSERT INTO concept_labels(turn, predicate, oidx, label) VALUES (?, ?, ?, ?)";
+      for (size_t k = 1; k < n; ++k) sql += ", (?, ?, ?, ?)";
+      auto ins = db.PrepareCached(sql);
       if (!ins.ok()) return ins.status();
-      ins->Bind(1, turn_id).Bind(2, l["predicate"].get<std::string>()).Bind(3, l.value("oidx", int64_t{-1}));
-      GDA_RETURN_IF_ERROR(ins->Bind(4, static_cast<int64_t>(l.value("label", false) ? 1 : 0)).Run());
+      for (size_t k = 0; k < n; ++k) {
+        const nlohmann::json& l = *rows[first + k];
+        const int i = static_cast<int>(4 * k);
+        ins->Bind(i + 1, turn_id).Bind(i + 2, l["predicate"].get<std::string>()).Bind(i + 3, l.value("oidx", int64_t{-1}));
+        ins->Bind(i + 4, static_cast<int64_t>(l.value("label", false) ? 1 : 0));
+      }
+      GDA_RETURN_IF_ERROR(ins->Run());
     }
   }
   if (auto syn = t.record.find("synonymy"); syn != t.record.end() && syn->is_array()) {

@@ -97,6 +97,7 @@ TEST(SimilarityIndex, SenseRowsLetAWordMeetNeighboursOfItsRarerPart) {
   std::vector<std::pair<std::string, std::vector<float>>> rows = {
       {"head", {1, 0.1f, 0}}, {"top", {1, 0, 0.2f}}, {"go", {0, 1, 0}}, {"head|verb", {0.05f, 0.2f, 0}}};
   SimilarityIndex with_senses(Table(rows), {"top", "go"});
+  SimilarityIndex fresh(Table(rows), {"top", "go"});  // asked only once per k, below
   auto n = with_senses.Nearest("head", 2);
   ASSERT_EQ(n.size(), 2u);
   EXPECT_EQ(n[1].word, "go");
@@ -122,6 +123,17 @@ TEST(SimilarityIndex, SenseRowsLetAWordMeetNeighboursOfItsRarerPart) {
   EXPECT_EQ(lenders[0].word, "top");
   EXPECT_EQ(lenders[1].word, "go");
   EXPECT_EQ(with_senses.Nearest("head", 1).size(), 1u);
+  // Remembered per word and k: asked again, or with another k, it answers as a fresh index does.
+  for (int k : {1, 2, 1}) {
+    auto again = with_senses.NearestPerSense("head", k), first = fresh.NearestPerSense("head", k);
+    ASSERT_EQ(again.size(), first.size());
+    for (size_t i = 0; i < again.size(); ++i) {
+      EXPECT_EQ(again[i].word, first[i].word);
+      EXPECT_EQ(again[i].similarity, first[i].similarity);
+      EXPECT_EQ(again[i].sense, first[i].sense);
+    }
+  }
+  EXPECT_TRUE(with_senses.NearestPerSense("nowhere", 1).empty());
   // Sense rows are not words of their own.
   for (const Neighbour& x : with_senses.NearestInVocabulary("go", 5)) EXPECT_EQ(x.word.find('|'), std::string::npos);
   // Without sense rows it is plain cosine.

@@ -124,5 +124,52 @@ TEST(HitTables, TurnStoresStateLabelsAndResumes) {
   EXPECT_TRUE(DialogStatesOfWorker(*db, "V", "B")->empty());
 }
 
+TEST(HitTables, EveryLabelOfATurnIsStoredInOrder) {
+  // A shake of the head labels all 8 nearby objects; a turn may carry more
+  // labels than one statement takes (they are inserted 16 to a statement).
+  auto db = FreshDb("labels");
+  PhaseRow p;
+  p.name = "p";
+  p.conditions = {{"initial", "s0"}};
+  ASSERT_TRUE(InsertPhase(*db, p).ok());
+  AssignmentRow a;
+  a.assignment_id = "A";
+  a.worker_id = "W";
+  a.phase = "p";
+  a.mode = "mturk";
+  a.condition = "initial";
+  a.snapshot_id = "s0";
+  std::vector<DialogRow> dialogs(1);
+  dialogs[0].task_type = "walking";
+  dialogs[0].task = {{"action", "walk"}, {"goal", "3512"}};
+  ASSERT_TRUE(InsertAssignment(*db, a, dialogs).ok());
+  const std::vector<int> counts = {8, 1, 37, 0};
+  for (size_t turn = 0; turn < counts.size(); ++turn) {
+    TurnWrite t;
+    t.dialog = dialogs[0].id;
+    t.turn = static_cast<int>(turn);
+    t.output = {{"text", "Thanks."}};
+    t.record = {{"labels", nlohmann::json::array()}};
+    for (int k = 0; k < counts[turn]; ++k)
+      t.record["labels"].push_back({{"predicate", "w" + std::to_string(turn)}, {"oidx", k}, {"label", k % 3 == 0}});
+    t.record["labels"].push_back({{"oidx", 1}});  // no predicate: not a label
+    t.received_at = NowIso();
+    ASSERT_TRUE(InsertTurn(*db, t).ok());
+  }
+  auto st = db->Prepare(
+      "SELECT t.turn, l.predicate, l.oidx, l.label FROM concept_labels l JOIN turns t ON t.id = l.turn ORDER BY l.id");
+  ASSERT_TRUE(st.ok());
+  for (size_t turn = 0; turn < counts.size(); ++turn) {
+    for (int k = 0; k < counts[turn]; ++k) {
+      ASSERT_TRUE(st->Step()) << "turn " << turn << " label " << k;
+      EXPECT_EQ(st->ColumnInt(0), static_cast<int64_t>(turn));
+      EXPECT_EQ(st->ColumnText(1), "w" + std::to_string(turn));
+      EXPECT_EQ(st->ColumnInt(2), k);
+      EXPECT_EQ(st->ColumnInt(3), k % 3 == 0 ? 1 : 0);
+    }
+  }
+  EXPECT_FALSE(st->Step());
+}
+
 }  // namespace
 }  // namespace gda::store
