@@ -300,11 +300,8 @@ class ChartBuilder {
       for (int32_t b = gr.first; b < gr.first + gr.count; ++b) {
         if (!Spend()) return;
         const ChartItem& r = chart_.item(chart_.item_at(b));
-        // Only truth values and predicates over entities conjoin.
-        if (rule == Rule::kMerge && !(pool_.type(l.term) == pool_.type(r.term) && l.canonical != r.canonical &&
-                                      IsEntityPredicate(pool_.type(l.term)))) {
-          continue;
-        }
+        if (!TypesFit(rule, l.term, r.term)) continue;
+        if (rule == Rule::kMerge && l.canonical == r.canonical) continue;  // "the red red can"
         ChartItem it;
         it.category = result;
         it.term = kNoTerm;       // built in Prune, only for items that may be kept
@@ -317,6 +314,26 @@ class ChartBuilder {
         it.rule = rule;
         cands->push_back(it);
       }
+    }
+  }
+
+  // Whether the rule's meaning can be built from these children: the type
+  // checks Apply and Compose would make, before a candidate is made for it.
+  bool TypesFit(Rule rule, TermId l, TermId r) const {
+    const semantics::TypeTable& types = pool_.types();
+    auto applies = [&](TermId f, TermId x) { return types.IsFunction(pool_.type(f)) && types.Arg(pool_.type(f)) == pool_.type(x); };
+    auto composes = [&](TermId f, TermId g) {
+      const semantics::TypeId ft = pool_.type(f), gt = pool_.type(g);
+      return types.IsFunction(ft) && types.IsFunction(gt) && types.Arg(ft) == types.Ret(gt);
+    };
+    switch (rule) {
+      case Rule::kForwardApply: return applies(l, r);
+      case Rule::kBackwardApply: return applies(r, l);
+      case Rule::kForwardCompose: return composes(l, r);
+      case Rule::kBackwardCompose: return composes(r, l);
+      // Only truth values and predicates over entities conjoin.
+      case Rule::kMerge: return pool_.type(l) == pool_.type(r) && IsEntityPredicate(pool_.type(l));
+      default: return true;
     }
   }
 
