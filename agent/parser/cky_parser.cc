@@ -337,10 +337,9 @@ class ChartBuilder {
     }
   }
 
-  // The meaning of a combined candidate from its children's; kNoTerm when the
-  // types do not fit.
-  // Memoized per rule and pair of child meanings: skipping copies items into
-  // wider spans, so the same two meanings meet again and again.
+  // The meaning of a combined candidate from its children's (kNoTerm when
+  // they do not combine), memoized per rule and pair of child meanings:
+  // skipping copies items into wider spans, so the same two meet again and again.
   TermId Combined(const ChartItem& it) {
     const TermId l = chart_.item(it.left).term, r = chart_.item(it.right).term;
     const uint64_t key = (static_cast<uint64_t>(static_cast<uint32_t>(l)) << 32) | static_cast<uint32_t>(r);
