@@ -78,23 +78,29 @@ TEST(StoreWriter, SubmitHereCommitsOnTheCallersThreadWhenIdleAndQueuesWhenBusy) 
   EXPECT_EQ(w.committed(), 4u);
 }
 
-TEST(HitTables, TurnStoresStateLabelsAndResumes) {
-  auto db = FreshDb("tables");
+// Phase "p" and worker W's assignment "A" in it, with one walking dialog.
+void InsertOneDialog(Database& db, AssignmentRow* a, std::vector<DialogRow>* dialogs) {
   PhaseRow p;
   p.name = "p";
   p.conditions = {{"initial", "s0"}};
-  ASSERT_TRUE(InsertPhase(*db, p).ok());
+  ASSERT_TRUE(InsertPhase(db, p).ok());
+  a->assignment_id = "A";
+  a->worker_id = "W";
+  a->phase = "p";
+  a->mode = "mturk";
+  a->condition = "initial";
+  a->snapshot_id = "s0";
+  dialogs->assign(1, DialogRow());
+  (*dialogs)[0].task_type = "walking";
+  (*dialogs)[0].task = {{"action", "walk"}, {"goal", "3512"}};
+  ASSERT_TRUE(InsertAssignment(db, *a, *dialogs).ok());
+}
+
+TEST(HitTables, TurnStoresStateLabelsAndResumes) {
+  auto db = FreshDb("tables");
   AssignmentRow a;
-  a.assignment_id = "A";
-  a.worker_id = "W";
-  a.phase = "p";
-  a.mode = "mturk";
-  a.condition = "initial";
-  a.snapshot_id = "s0";
-  std::vector<DialogRow> dialogs(1);
-  dialogs[0].task_type = "walking";
-  dialogs[0].task = {{"action", "walk"}, {"goal", "3512"}};
-  ASSERT_TRUE(InsertAssignment(*db, a, dialogs).ok());
+  std::vector<DialogRow> dialogs;
+  ASSERT_NO_FATAL_FAILURE(InsertOneDialog(*db, &a, &dialogs));
   TurnWrite t;
   t.dialog = dialogs[0].id;
   t.turn = 0;
@@ -128,21 +134,9 @@ TEST(HitTables, EveryLabelOfATurnIsStoredInOrder) {
   // A shake of the head labels all 8 nearby objects; a turn may carry more
   // labels than one statement takes (they are inserted 16 to a statement).
   auto db = FreshDb("labels");
-  PhaseRow p;
-  p.name = "p";
-  p.conditions = {{"initial", "s0"}};
-  ASSERT_TRUE(InsertPhase(*db, p).ok());
   AssignmentRow a;
-  a.assignment_id = "A";
-  a.worker_id = "W";
-  a.phase = "p";
-  a.mode = "mturk";
-  a.condition = "initial";
-  a.snapshot_id = "s0";
-  std::vector<DialogRow> dialogs(1);
-  dialogs[0].task_type = "walking";
-  dialogs[0].task = {{"action", "walk"}, {"goal", "3512"}};
-  ASSERT_TRUE(InsertAssignment(*db, a, dialogs).ok());
+  std::vector<DialogRow> dialogs;
+  ASSERT_NO_FATAL_FAILURE(InsertOneDialog(*db, &a, &dialogs));
   const std::vector<int> counts = {8, 1, 37, 0};
   for (size_t turn = 0; turn < counts.size(); ++turn) {
     TurnWrite t;
