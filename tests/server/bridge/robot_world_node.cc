@@ -130,9 +130,11 @@ class World {
     return "";
   }
 
-  // A message published before the bridge's subscriber has connected is lost.
+  // A message published before the bridge's subscriber has connected is lost
+  // (after a master restart the bridge connects to this new node's topics
+  // only once the master has told it of them: up to seconds on a busy machine).
   static void WaitForListener(const ros::Publisher& topic) {
-    for (int i = 0; i < 100 && topic.getNumSubscribers() == 0 && ros::ok(); ++i) ros::WallDuration(0.02).sleep();
+    for (int i = 0; i < 250 && topic.getNumSubscribers() == 0 && ros::ok(); ++i) ros::WallDuration(0.02).sleep();
   }
 
   void OnSay(const std_msgs::String::ConstPtr& msg) {
@@ -169,6 +171,7 @@ class World {
     std::cout << "arm: " << event.getConnectionHeader()["topic"] << " " << req.dump() << std::endl;
     std_msgs::String out;
     out.data = nlohmann::json{{"id", req["id"]}, {"ok", true}, {"detail", "done"}}.dump();
+    WaitForListener(result_);
     result_.publish(out);
   }
 
