@@ -175,15 +175,8 @@ nlohmann::json HitService::ClosingState(Live& live) {
 
 nlohmann::json HitService::StateMessage(const Live& live) const {
   auto& l = const_cast<Live&>(live);
-  if (l.task_views.size() != live.dialogs.size()) {
-    l.task_views.clear();
-    for (const store::DialogRow& d : live.dialogs) l.task_views.push_back(TaskView(world_, d));
-  }
   Json tasks = Json::array();
-  for (size_t i = 0; i < live.dialogs.size(); ++i) {
-    tasks.push_back(l.task_views[i]);
-    tasks.back()["status"] = live.dialogs[i].status;  // the one part that moves
-  }
+  for (const store::DialogRow& d : live.dialogs) tasks.push_back(TaskView(world_, d));
   const store::DialogRow* d = l.current();
   const bool init = live.phase.shape == "init";
   Json j = {{"type", "state"},

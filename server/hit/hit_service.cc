@@ -392,7 +392,6 @@ HandlerResult HitService::LoadLive(const ConnPtr& conn, Live& live, const Json& 
     auto dialogs = store::LoadDialogs(db, live.row.id);
     if (!dialogs.ok()) return dialogs.status();
     live.dialogs = std::move(*dialogs);
-    live.task_views.clear();  // made again from these rows (StateMessage)
     for (store::DialogRow& d : live.dialogs)  // held as text while the worker is on it (hit_tables.h)
       if (!d.state.is_null()) d.state_text = d.state.dump(), d.state = nullptr;
     // The keys follow the worker: what they were asked in earlier HITs is not asked again.

@@ -56,9 +56,6 @@ struct HitService::Live {
   // (a dialog left in an earlier visit): the survey then reads the turns back.
   std::vector<std::optional<DialogTally>> tallies;
   std::map<int64_t, StateFacts> state_facts;  // by dialog id
-  // Per dialog (as `dialogs`), what the page shows of its task (TaskView),
-  // made once: a task never changes, and every state message shows them all.
-  std::vector<nlohmann::json> task_views;
 
   store::DialogRow* current() {
     return row.stage == "tasks" && row.task_index < static_cast<int>(dialogs.size()) ? &dialogs[row.task_index]
