@@ -343,7 +343,7 @@ class ChartBuilder {
   TermId Combined(const ChartItem& it) {
     const TermId l = chart_.item(it.left).term, r = chart_.item(it.right).term;
     const uint64_t key = (static_cast<uint64_t>(static_cast<uint32_t>(l)) << 32) | static_cast<uint32_t>(r);
-    auto [memo, added] = combined_[static_cast<int>(it.rule) % kCombinedRules].try_emplace(key, kNoTerm);
+    auto [memo, added] = combined_[static_cast<int>(it.rule)].try_emplace(key, kNoTerm);
     if (!added) return memo->second;
     switch (it.rule) {
       case Rule::kForwardApply: memo->second = pool_.Apply(l, r); break;
@@ -528,8 +528,8 @@ class ChartBuilder {
   std::unordered_map<TermId, std::pair<TermId, TermId>> raised_;  // see Raise
   std::unordered_map<TermId, bool> allowed_memo_;
   std::unordered_map<uint64_t, double> rule_scores_;  // see RuleScore
-  static constexpr int kCombinedRules = 16;            // more than Rule has values
-  std::unordered_map<uint64_t, TermId> combined_[kCombinedRules];  // by rule: see Combined
+  static constexpr int kRules = static_cast<int>(Rule::kSkipRight) + 1;  // Rule's last value
+  std::unordered_map<uint64_t, TermId> combined_[kRules];               // by rule: see Combined
   std::vector<std::pair<double, uint32_t>> order_;     // Prune's, reused cell after cell
   size_t raised_first_ = 0;          // the cell's first raised candidate (TypeRaise)
   std::vector<size_t> raised_from_;  // per raised candidate, its N candidate

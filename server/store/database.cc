@@ -2,6 +2,7 @@
 
 #include <sqlite3.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "server/store/wal_write_buffer.h"
@@ -184,6 +185,32 @@ std::string NewestBackupBeside(const std::string& path) {
     }
   }
   return best;
+}
+
+Status InsertRows(Database& db, const std::string& head, size_t columns, const std::vector<SqlValue>& values,
+                  size_t cached_rows) {
+  const size_t rows = values.size() / columns;
+  const size_t chunk = cached_rows > 0 ? cached_rows : std::max<size_t>(1, 900 / columns);  // under SQLite's bound-parameter limit
+  std::string row = "(";
+  for (size_t c = 0; c < columns; ++c) row += c ? ", ?" : "?";
+  row += ")";
+  for (size_t first = 0; first < rows; first += chunk) {
+    const size_t n = std::min(chunk, rows - first);
+    std::string sql = head;
+    for (size_t r = 0; r < n; ++r) sql += (r ? ", " : "") + row;
+    auto st = cached_rows > 0 ? db.PrepareCached(sql) : db.Prepare(sql);
+    if (!st.ok()) return st.status();
+    for (size_t i = 0; i < n * columns; ++i) {
+      const SqlValue& v = values[first * columns + i];
+      const int at = static_cast<int>(i + 1);
+      if (std::holds_alternative<std::nullptr_t>(v)) st->BindNull(at);
+      else if (auto* x = std::get_if<int64_t>(&v)) st->Bind(at, *x);
+      else if (auto* d = std::get_if<double>(&v)) st->Bind(at, *d);
+      else st->Bind(at, std::get<std::string>(v));
+    }
+    GDA_RETURN_IF_ERROR(st->Run());
+  }
+  return Status::Ok();
 }
 
 Status CheckDatabaseFile(const std::string& path) {

@@ -11,6 +11,8 @@
 #include <optional>
 #include <string>
 #include <unordered_map>
+#include <variant>
+#include <vector>
 
 #include "agent/util/status.h"
 
@@ -94,6 +96,16 @@ class Database {
   int wal_frames_ = 0;
   std::unordered_map<std::string, Cached> cache_;  // by SQL text; node addresses are stable
 };
+
+// A value bound into a statement.
+using SqlValue = std::variant<std::nullptr_t, int64_t, double, std::string>;
+// Inserts rows of `columns` values each, several rows to a statement: `head`
+// is "INSERT INTO t(a, b) VALUES ". Without `cached_rows`, as many rows as
+// SQLite binds to a statement, prepared once (an import's thousands); with it,
+// at most that many, kept prepared (PrepareCached) for a hot path whose row
+// counts repeat (a turn's labels): one statement variant per count.
+Status InsertRows(Database& db, const std::string& head, size_t columns, const std::vector<SqlValue>& values,
+                  size_t cached_rows = 0);
 
 // Checks the file at `path` before a server opens it: a missing file is a
 // fresh start (OK); a 0-byte file with no write-ahead log beside it, or one

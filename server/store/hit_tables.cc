@@ -197,8 +197,7 @@ Status SetDialogStatus(Database& db, int64_t dialog, const std::string& status) 
 }
 
 namespace {
-// At most this many labels share one INSERT (so at most this many cached
-// statements of different lengths).
+// At most this many labels share one INSERT (InsertRows' cached_rows).
 constexpr size_t kLabelsPerStatement = 16;
 }  // namespace
 
@@ -237,23 +236,14 @@ Status InsertTurn(Database& db, const TurnWrite& t) {
   if (auto labels = t.record.find("labels"); labels != t.record.end() && labels->is_array()) {
     // One statement for the turn's labels (a shake of the head labels all 8
     // nearby objects): each statement run costs SQLite more than a row does.
-    std::vector<const nlohmann::json*> rows;
-    for (const auto& l : *labels)
-      if (l.is_object() && l.value("predicate", nlohmann::json()).is_string()) rows.push_back(&l);
-    for (size_t first = 0; first < rows.size(); first += kLabelsPerStatement) {
-      const size_t n = std::min(kLabelsPerStatement, rows.size() - first);
-      std::string sql = "INSERT INTO concept_labels(turn, predicate, oidx, label) VALUES (?, ?, ?, ?)";
-      for (size_t k = 1; k < n; ++k) sql += ", (?, ?, ?, ?)";
-      auto ins = db.PrepareCached(sql);
-      if (!ins.ok()) return ins.status();
-      for (size_t k = 0; k < n; ++k) {
-        const nlohmann::json& l = *rows[first + k];
-        const int i = static_cast<int>(4 * k);
-        ins->Bind(i + 1, turn_id).Bind(i + 2, l["predicate"].get<std::string>()).Bind(i + 3, l.value("oidx", int64_t{-1}));
-        ins->Bind(i + 4, static_cast<int64_t>(l.value("label", false) ? 1 : 0));
-      }
-      GDA_RETURN_IF_ERROR(ins->Run());
+    std::vector<SqlValue> rows;
+    for (const auto& l : *labels) {
+      if (!l.is_object() || !l.value("predicate", nlohmann::json()).is_string()) continue;
+      rows.insert(rows.end(), {turn_id, l["predicate"].get<std::string>(), l.value("oidx", int64_t{-1}),
+                               int64_t{l.value("label", false) ? 1 : 0}});
     }
+    GDA_RETURN_IF_ERROR(InsertRows(db, "INSERT INTO concept_labels(turn, predicate, oidx, label) VALUES ", 4, rows,
+                                   kLabelsPerStatement));
   }
   if (auto syn = t.record.find("synonymy"); syn != t.record.end() && syn->is_array()) {
     for (const auto& s : *syn) {

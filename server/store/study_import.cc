@@ -17,39 +17,10 @@ using learning::StudySession;
 using learning::StudyShape;
 using learning::StudyTurn;
 
-using Value = std::variant<std::nullptr_t, int64_t, double, std::string>;
-
 // Study text may hold Python byte escapes that are not UTF-8; they become U+FFFD.
 std::string Dump(const nlohmann::json& j) { return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace); }
 
-// Inserts rows of `columns` values with one multi-row statement per chunk:
-// `head` is "INSERT INTO t(a, b) VALUES ".
-Status InsertRows(Database& db, const std::string& head, size_t columns, const std::vector<Value>& values) {
-  const size_t rows = values.size() / columns;
-  const size_t chunk = std::max<size_t>(1, 900 / columns);  // well under SQLite's bound-parameter limit
-  std::string row = "(";
-  for (size_t c = 0; c < columns; ++c) row += c ? ", ?" : "?";
-  row += ")";
-  for (size_t first = 0; first < rows; first += chunk) {
-    const size_t n = std::min(chunk, rows - first);
-    std::string sql = head;
-    for (size_t r = 0; r < n; ++r) sql += (r ? ", " : "") + row;
-    auto st = db.Prepare(sql);
-    if (!st.ok()) return st.status();
-    for (size_t i = 0; i < n * columns; ++i) {
-      const Value& v = values[first * columns + i];
-      const int at = static_cast<int>(i + 1);
-      if (std::holds_alternative<std::nullptr_t>(v)) st->BindNull(at);
-      else if (auto* x = std::get_if<int64_t>(&v)) st->Bind(at, *x);
-      else if (auto* d = std::get_if<double>(&v)) st->Bind(at, *d);
-      else st->Bind(at, std::get<std::string>(v));
-    }
-    GDA_RETURN_IF_ERROR(st->Run());
-  }
-  return Status::Ok();
-}
-
-Value JsonOrNull(const std::optional<learning::RoleValues>& v) {
+SqlValue JsonOrNull(const std::optional<learning::RoleValues>& v) {
   if (!v) return nullptr;
   return Dump(learning::TaskJson(*v));
 }
@@ -111,7 +82,7 @@ class SessionWriter {
         "task_index, created_at, submitted_at, imported_from) VALUES ",
         13,
         {assignment_id, std::string(), worker, o_.phase, std::string("mturk"), o_.condition, o_.snapshot, int64_t{0},
-         std::string(submitted ? "submitted" : "tasks"), int64_t{done}, when, submitted ? Value(when) : Value(nullptr),
+         std::string(submitted ? "submitted" : "tasks"), int64_t{done}, when, submitted ? SqlValue(when) : SqlValue(nullptr),
          imported_from}));
     const int64_t assignment = db_.LastInsertId();
     GDA_RETURN_IF_ERROR(InsertRows(
@@ -121,8 +92,8 @@ class SessionWriter {
     ++counts_.sessions;
     if (!s.dialogs.empty()) GDA_RETURN_IF_ERROR(WriteDialogs(s, assignment, session, when));
     if (s.survey) {
-      std::vector<Value> v = {assignment};
-      for (const auto& a : s.survey->answers) v.push_back(a ? Value(int64_t{*a}) : Value(nullptr));
+      std::vector<SqlValue> v = {assignment};
+      for (const auto& a : s.survey->answers) v.push_back(a ? SqlValue(int64_t{*a}) : SqlValue(nullptr));
       v.push_back(s.survey->comment);
       v.push_back(when);
       GDA_RETURN_IF_ERROR(InsertRows(db_,
@@ -138,15 +109,15 @@ class SessionWriter {
 
  private:
   Status WriteDialogs(const StudySession& s, int64_t assignment, int64_t session, const std::string& when) {
-    std::vector<Value> rows;
+    std::vector<SqlValue> rows;
     for (const StudyDialog& d : s.dialogs) {
       const int stored = static_cast<int>(d.turns.size()) + (d.opening ? 1 : 0);
       const bool started = stored > 0;
       rows.insert(rows.end(), {assignment, int64_t{d.position}, d.task_type, Dump(learning::TaskJson(d.task)), d.status,
                                int64_t{stored}, JsonOrNull(d.chosen),
-                               d.command.empty() ? Value(nullptr) : Value(d.command),
-                               d.rephrasing.empty() ? Value(nullptr) : Value(d.rephrasing),
-                               started ? Value(when) : Value(nullptr), started ? Value(when) : Value(nullptr)});
+                               d.command.empty() ? SqlValue(nullptr) : SqlValue(d.command),
+                               d.rephrasing.empty() ? SqlValue(nullptr) : SqlValue(d.rephrasing),
+                               started ? SqlValue(when) : SqlValue(nullptr), started ? SqlValue(when) : SqlValue(nullptr)});
     }
     GDA_RETURN_IF_ERROR(InsertRows(db_,
                                    "INSERT INTO dialogs(assignment, position, task_type, task, status, turns, chosen, "
@@ -162,7 +133,7 @@ class SessionWriter {
       while (st->Step()) dialog_ids[static_cast<int>(st->ColumnInt(0))] = st->ColumnInt(1);
       GDA_RETURN_IF_ERROR(st->status());
     }
-    std::vector<Value> turns;
+    std::vector<SqlValue> turns;
     int64_t turn_count = 0;
     for (const StudyDialog& d : s.dialogs) {
       const int64_t id = dialog_ids[d.position];
@@ -193,7 +164,7 @@ class SessionWriter {
       while (st->Step()) turn_ids[{st->ColumnInt(0), static_cast<int>(st->ColumnInt(1))}] = st->ColumnInt(2);
       GDA_RETURN_IF_ERROR(st->status());
     }
-    std::vector<Value> labels, synonymy;
+    std::vector<SqlValue> labels, synonymy;
     for (const StudyDialog& d : s.dialogs)
       for (size_t i = 0; i < d.turns.size(); ++i) {
         const int64_t turn = turn_ids[{dialog_ids[d.position], static_cast<int>(i) + 1}];
