@@ -339,11 +339,13 @@ TEST(TaskDialog, AnOpenedDialogSavesItsContextAndOpensAgainIdentically) {
   EXPECT_EQ((*b)->SaveState(), saved);
   TaskDialog fresh(&SeedAgent(), context);
   EXPECT_EQ(ToJson(fresh.Open()), ToJson(opening));
-  for (const std::string& in : {"bring the yellow can to bob", "the yellow can", "object:2", "none", "yes", "yes"}) {
+  for (const char* in : {"bring the yellow can to bob", "the yellow can", "object:2", "none", "yes", "yes"}) {
     auto oa = a.Respond(Input(in));
     auto ob = (*b)->Respond(Input(in));
     ASSERT_EQ(oa.ok(), ob.ok()) << in;
-    if (oa.ok()) EXPECT_EQ(ToJson(*oa), ToJson(*ob)) << "after " << in;
+    if (oa.ok()) {
+      EXPECT_EQ(ToJson(*oa), ToJson(*ob)) << "after " << in;
+    }
     EXPECT_EQ(a.TurnRecord(), (*b)->TurnRecord()) << "after " << in;
   }
   EXPECT_EQ(a.SaveState(), (*b)->SaveState());
@@ -354,7 +356,9 @@ TEST(TaskDialog, AnOpenedDialogSavesItsContextAndOpensAgainIdentically) {
                              R"({"version":1,"opening":[]})"}) {
     auto r = TaskDialog::Restore(&SeedAgent(), nlohmann::json::parse(broken));
     EXPECT_FALSE(r.ok()) << broken;
-    if (!r.ok()) EXPECT_NE(r.status().message().find("dialog state"), std::string::npos) << r.status().message();
+    if (!r.ok()) {
+      EXPECT_NE(r.status().message().find("dialog state"), std::string::npos) << r.status().message();
+    }
   }
   // An input the agent refuses changes nothing, so the state stays the opening's.
   TaskDialog c(&SeedAgent(), context);
