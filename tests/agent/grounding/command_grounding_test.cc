@@ -158,6 +158,24 @@ TEST(CommandGrounding, WhereARoomIsFromAnother) {
   EXPECT_EQ(TopAction(a.Read("find the can and bring it to bob")).at(Role::kAction), "bring");
 }
 
+// "Between the other two" of one kind is the middle one (a training worker's
+// command for 3414); between two of another kind it is not, and the seed's
+// "between A and B" still reads two named rooms. "over" as "above".
+TEST(CommandGrounding, TheOneBetweenTheOtherTwoIsTheMiddleOne) {
+  const Agent& a = TheAgent();
+  auto walk = [](const std::string& room) { return TaskValues{{Role::kAction, "walk"}, {Role::kGoal, room}}; };
+  EXPECT_EQ(Top(a.Read("the lab between the other two labs", Role::kGoal)), "3414");
+  EXPECT_EQ(TopAction(a.Read("go to the pod between the two pods")), walk("3410"));
+  EXPECT_EQ(TopAction(a.Read("go to the pod in between the other two pods")), walk("3410"));
+  EXPECT_EQ(TopAction(a.Read("go to the lab between the other labs")), walk("3414"));
+  const Understanding offices = a.Read("go to the pod between the two offices");
+  ASSERT_FALSE(offices.readings.empty());
+  EXPECT_EQ(offices.readings.front().form.find("middle("), std::string::npos) << offices.readings.front().form;
+  EXPECT_EQ(TopAction(a.Read("go to the pod between mal and peggy 's offices")), walk("3504"));  // ICRA
+  EXPECT_EQ(TopAction(a.Read("go to the lab over the kitchen")), walk("3414"));
+  EXPECT_EQ(Top(a.Read("the northeastern pod", Role::kGoal)), "3424");  // ICRA
+}
+
 // The farthest room of its kind that way, the corner rooms, the largest and
 // smallest and the tallest of a kind, and where on the map as a property of the room ("in the
 // ... corner" keeps the noun).
