@@ -8,3 +8,6 @@ if(benchmark_FOUND)
 else()
   message(WARNING "gda_bench_hit_turn skipped: Google Benchmark not found (libbenchmark-dev)")
 endif()
+# The transport alone, for scripts/loadtest --echo 1 (no Google Benchmark needed).
+add_executable(gda_ws_echo_serve ws_echo_serve.cc)
+target_link_libraries(gda_ws_echo_serve PRIVATE gda_http)
