@@ -176,6 +176,24 @@ TEST(CommandGrounding, TheOneBetweenTheOtherTwoIsTheMiddleOne) {
   EXPECT_EQ(Top(a.Read("the northeastern pod", Role::kGoal)), "3424");  // ICRA
 }
 
+// The task's map marks the goal with a red X (its caption: "the room marked
+// X"): the mark is the room the agent must ask about, not a room it guesses.
+// "go to the x" went to Dave's office ("x" borrowed a person's letter) and
+// "the lounge marked with an x in the diagram" to the middle lab (an ICRA command).
+TEST(CommandGrounding, TheMapsMarkIsTheRoomToAskAbout) {
+  const Agent& a = TheAgent();
+  const TaskValues walk_somewhere = {{Role::kAction, "walk"}};
+  EXPECT_EQ(TopAction(a.Read("go to the x")), walk_somewhere);
+  EXPECT_EQ(TopAction(a.Read("go to the red x")), walk_somewhere);
+  EXPECT_EQ(TopAction(a.Read("go to the room marked x")), walk_somewhere);
+  EXPECT_EQ(TopAction(a.Read("go to the room with the red x")), walk_somewhere);
+  const Understanding lounge = a.Read("Please go to the lounge marked with an X in the diagram with green border");
+  std::set<std::string> rooms;
+  for (const auto& [room, p] : lounge.bx.at(Role::kGoal))
+    if (p > 0.2) rooms.insert(room);
+  EXPECT_EQ(rooms, (std::set<std::string>{"3406", "3514"}));  // the two lounges
+}
+
 // The farthest room of its kind that way, the corner rooms, the largest and
 // smallest and the tallest of a kind, and where on the map as a property of the room ("in the
 // ... corner" keeps the noun).
