@@ -183,6 +183,15 @@ Result<std::unique_ptr<AgentModel>> AgentModel::BuildSeed(std::shared_ptr<const 
   if (!stats.ok()) return stats.status();
   spdlog::info("seed parser trained on {} pairs, {} epochs, {:.1f} s", pairs->size(), options.epochs,
                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  if (options.world_names && std::filesystem::exists(parsing + "lex_after_seed.txt")) {
+    // Readings no seed pair exercises, added once the seed weights are set:
+    // trained with them, the perceptron's wrong parses changed and so did
+    // the weights of unrelated entries (a bare "room" moved "from the lab to
+    // office b" to the conference room). A world without the file has none.
+    auto after = ReadFile(parsing + "lex_after_seed.txt");
+    if (!after.ok()) return after.status();
+    GDA_RETURN_IF_ERROR(m->lexicon().LoadText(*after, parsing + "lex_after_seed.txt", parser::EntrySource::kSeed));
+  }
   // The lexicon gained induced entries; rebuild what depends on it.
   GDA_RETURN_IF_ERROR(m->Finish(options.word_vectors));
   auto concepts = perception::ConceptStore::Create(m->world_->objects());

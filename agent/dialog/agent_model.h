@@ -36,7 +36,8 @@ struct SeedOptions {
   bool word_vectors = true;  // load (or build and cache) the WordNet vectors for unknown words
   // Add the world's names (people's names, nicknames, last names, picture
   // letters, possessives without an apostrophe), its perceptual words and
-  // data/parsing/lex_initial.txt to the seed lexicon. Off: the paper's Initial
+  // data/parsing/lex_initial.txt to the seed lexicon (and, after the seed
+  // parser is trained, data/parsing/lex_after_seed.txt). Off: the paper's Initial
   // agent exactly (`gda snapshot seed --paper`).
   bool world_names = true;
 

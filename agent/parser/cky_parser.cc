@@ -198,7 +198,7 @@ class ChartBuilder {
       const std::vector<size_t>* ids = lex_->EntriesStartingWith(nb.word);
       if (ids == nullptr) continue;
       for (size_t id : *ids) {
-        if (lex_->entry(id).tokens.size() == 1) lent.push_back(Lent{id, n, nb.similarity});
+        if (lex_->entry(id).tokens.size() == 1 && !SaysNothing(lex_->entry(id))) lent.push_back(Lent{id, n, nb.similarity});
       }
       ++n;
     }
@@ -219,6 +219,15 @@ class ChartBuilder {
       }
       AddLeaf(i, i + 1, e, static_cast<int32_t>(a.id), Rule::kBorrowed, a.similarity, static_cast<int>(rivals.size()));
     }
+  }
+
+  // An entry that means only "some location" ("room", the map's "x") is not
+  // lent: an unknown word borrowing it reads as somewhere unsaid and outscores
+  // every reading of its own ("the can on the table" went to a room).
+  bool SaysNothing(const LexicalEntry& e) const {
+    const semantics::TermPool& pool = lex_->pool();
+    return pool.kind(e.term) == semantics::TermKind::kConstant &&
+           lex_->ontology().constant(pool.node(e.term).sym).name == "location";
   }
 
   // Seed words `tok` is a plural of (similarity 0.95) or, when no vector knows

@@ -69,13 +69,14 @@ Status ParserModel::CheckSeed(const std::string& data_dir, size_t* entries, size
   if (seed->lexicon->entries().empty())
     return Status::Corruption(data_dir + "/parsing/lex_bare_nouns.txt: no lexical entries");
   // The default Initial agent's additions (AgentModel::BuildSeed), by file:line.
-  const std::string initial_path = data_dir + "/parsing/lex_initial.txt";
-  if (std::filesystem::exists(initial_path)) {
-    std::ifstream in(initial_path, std::ios::binary);
+  for (const char* file : {"/parsing/lex_initial.txt", "/parsing/lex_after_seed.txt"}) {
+    const std::string path = data_dir + file;
+    if (!std::filesystem::exists(path)) continue;
+    std::ifstream in(path, std::ios::binary);
     std::stringstream text;
     text << in.rdbuf();
-    if (!in) return Status::IoError(initial_path + ": cannot read file");
-    GDA_RETURN_IF_ERROR(seed->lexicon->LoadText(text.str(), initial_path, EntrySource::kSeed));
+    if (!in) return Status::IoError(path + ": cannot read file");
+    GDA_RETURN_IF_ERROR(seed->lexicon->LoadText(text.str(), path, EntrySource::kSeed));
   }
   const std::string pairs_path = data_dir + "/parsing/parser_init_commands.txt";
   auto seed_pairs = LoadTrainingPairs(pairs_path);

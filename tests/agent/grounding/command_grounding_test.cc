@@ -194,6 +194,25 @@ TEST(CommandGrounding, TheMapsMarkIsTheRoomToAskAbout) {
   EXPECT_EQ(rooms, (std::set<std::string>{"3406", "3514"}));  // the two lounges
 }
 
+// "the room <relation> X" is the room the relation picks out, not X (the
+// reading used to keep the landmark: Peggy's office, Dave's office, the
+// kitchen). "room" means any location and is never lent to an unknown word:
+// "the table" stays an unknown word, not a room.
+TEST(CommandGrounding, TheRoomARelationPicksOut) {
+  const Agent& a = TheAgent();
+  auto walk = [](const std::string& room) { return TaskValues{{Role::kAction, "walk"}, {Role::kGoal, room}}; };
+  EXPECT_EQ(TopAction(a.Read("be in the room between peggy parker and mallory maroon")), walk("3504"));  // ICRA
+  std::set<std::string> west;
+  const Understanding west_of_dave = a.Read("enter the room to the west of dave 's office");  // ICRA
+  for (const auto& [room, p] : west_of_dave.bx.at(Role::kGoal))
+    if (p > 0.2) west.insert(room);
+  EXPECT_EQ(west, (std::set<std::string>{"3414a", "3418"}));
+  EXPECT_EQ(TopAction(a.Read("go to the room next to the kitchen")).count(Role::kGoal), 0u);  // four rooms
+  const TaskValues table = TopAction(a.Read("can you take the red can that is on the table to walter ward"));
+  EXPECT_EQ(table.at(Role::kAction), "bring");
+  EXPECT_EQ(table.at(Role::kRecipient), "w");
+}
+
 // The farthest room of its kind that way, the corner rooms, the largest and
 // smallest and the tallest of a kind, and where on the map as a property of the room ("in the
 // ... corner" keeps the noun).

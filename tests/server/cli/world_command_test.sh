@@ -39,6 +39,12 @@ initial_line=$(wc -l <"$tmp/data/parsing/lex_initial.txt")
 if err=$("$gda" world --world-dir "$tmp/data" 2>&1); then echo "a broken lex_initial.txt loaded"; exit 1; fi
 grep -q "lex_initial.txt:$initial_line:" <<<"$err" || { echo "no file:line for lex_initial.txt: $err"; exit 1; }
 cp "$src/data/parsing/lex_initial.txt" "$tmp/data/parsing/lex_initial.txt"
+# And those added after the seed training (data/parsing/lex_after_seed.txt).
+echo 'room :- N : location(' >>"$tmp/data/parsing/lex_after_seed.txt"
+after_line=$(wc -l <"$tmp/data/parsing/lex_after_seed.txt")
+if err=$("$gda" world --world-dir "$tmp/data" 2>&1); then echo "a broken lex_after_seed.txt loaded"; exit 1; fi
+grep -q "lex_after_seed.txt:$after_line:" <<<"$err" || { echo "no file:line for lex_after_seed.txt: $err"; exit 1; }
+cp "$src/data/parsing/lex_after_seed.txt" "$tmp/data/parsing/lex_after_seed.txt"
 rm "$tmp/data/ispy32/features/press-haptics.csv"
 if err=$("$gda" world --world-dir "$tmp/data" 2>&1); then echo "16 contexts were accepted"; exit 1; fi
 grep -q "press-haptics.csv: feature file missing" <<<"$err" || { echo "unclear error: $err"; exit 1; }
