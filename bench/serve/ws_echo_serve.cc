@@ -40,12 +40,13 @@ class Echo : public gda::http::WebSocketHandler {
 int main(int argc, char** argv) {
   int threads = 2;
   size_t reply_bytes = 330;  // a served turn's reply, on average, in the real-agent load test
-  for (int i = 1; i + 1 < argc; i += 2) {
+  for (int i = 1; i < argc; i += 2) {
     const std::string flag = argv[i];
-    if (flag == "--threads") threads = std::atoi(argv[i + 1]);
-    else if (flag == "--reply-bytes") reply_bytes = static_cast<size_t>(std::atol(argv[i + 1]));
+    const long value = i + 1 < argc ? std::atol(argv[i + 1]) : 0;
+    if (flag == "--threads" && value >= 1) threads = static_cast<int>(value);
+    else if (flag == "--reply-bytes" && value >= 1) reply_bytes = static_cast<size_t>(value);
     else {
-      std::cerr << "usage: gda_ws_echo_serve [--threads N] [--reply-bytes B]\n";
+      std::cerr << "usage: gda_ws_echo_serve [--threads N] [--reply-bytes B] (N, B positive integers)\n";
       return 2;
     }
   }

@@ -207,7 +207,8 @@ TEST(CommandGrounding, TheRoomARelationPicksOut) {
   for (const auto& [room, p] : west_of_dave.bx.at(Role::kGoal))
     if (p > 0.2) west.insert(room);
   EXPECT_EQ(west, (std::set<std::string>{"3414a", "3418"}));
-  EXPECT_EQ(TopAction(a.Read("go to the room next to the kitchen")).count(Role::kGoal), 0u);  // four rooms
+  // four rooms are next to the kitchen: a walk whose goal the dialog asks for, not the kitchen
+  EXPECT_EQ(TopAction(a.Read("go to the room next to the kitchen")), (TaskValues{{Role::kAction, "walk"}}));
   const TaskValues table = TopAction(a.Read("can you take the red can that is on the table to walter ward"));
   EXPECT_EQ(table.at(Role::kAction), "bring");
   EXPECT_EQ(table.at(Role::kRecipient), "w");
