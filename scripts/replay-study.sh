@@ -2,7 +2,9 @@
 # Replays the 2017-18 studies: imports the ICRA 2019 initialization and three
 # training folds (and the later v2 folds) as phases, then retrains in the
 # paper's order and prints each snapshot's figures on the validation slice
-# (the ICRA workers every retrain held out; none of them was learnt from) and,
+# (the ICRA workers every retrain held out from choosing its parser; the
+# concept models learnt their votes and descriptions too, see gda retrain
+# --validated-concepts) and,
 # for the snapshots learnt from ICRA only, on every first command of the v2 study.
 #
 # usage: scripts/replay-study.sh OUT [STUDY_DIR]
@@ -56,7 +58,7 @@ all=icra-fold0,icra-fold1,icra-fold2
 for p in "${v2[@]}"; do all="$all,$p"; done
 retrain --from "$all" --base "$out/initial" --out "$out/trained-all"
 
-echo "== validation slice: first commands of the ICRA workers held out (share 0.2, seed 1)" >&2
+echo "== validation slice: first commands of the ICRA workers held out (share 0.2, seed 1) from the parser" >&2
 printf '%-20s %9s %8s %8s %8s %8s %8s %11s %8s %9s\n' snapshot commands full walk bring move action "no parse" answers promotable
 # row SNAPSHOT EVAL_JSON: one line of the table
 row() {

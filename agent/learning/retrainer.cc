@@ -505,6 +505,38 @@ Result<std::unique_ptr<dialog::AgentModel>> Retrain(const dialog::AgentModel& ba
   r.validation = Validate(**agent, validation);
   r.promotable = r.validation.NoWorseThan(r.parent);
 
+  // What the returned agent learnt from every worker, in place of the validated agent's counts.
+  auto report_learnt = [&r](const RetrainReport& all) {
+    r.label_votes = all.label_votes;
+    r.descriptions_read = all.descriptions_read;
+    r.described_objects = all.described_objects;
+    r.labelled_predicates = all.labelled_predicates;
+    r.predicates = all.predicates;
+    r.new_words = all.new_words;
+    r.synonyms = all.synonyms;
+  };
+  if (!options.refit && options.concepts_from_every_worker && options.validation_share > 0) {
+    // The validated parser with concept models learnt from every worker (see
+    // RetrainOptions): the validation workers' new words join its lexicon as
+    // the training workers' did.
+    RetrainReport all;
+    perception::ConceptStore all_concepts = base.concepts();
+    all_concepts.set_options(concept_options);
+    parser::ParserModel model;
+    {
+      std::lock_guard<std::mutex> lock((*agent)->parse_mutex());
+      GDA_ASSIGN_OR_RETURN(model, (*agent)->CopyParserModel());
+    }
+    GDA_RETURN_IF_ERROR(LearnConcepts(conversations, world->office(), model.lexicon.get(), &all_concepts, &all,
+                                      options.labels_already_learnt));
+    GDA_RETURN_IF_ERROR(LearnDescriptions(model, conversations, runner, &all_concepts, &all));
+    dialog::AgentConfig config = config_with(all_concepts);
+    auto learnt = dialog::AgentModel::FromParts(world, std::move(model), std::move(all_concepts), config,
+                                                runner.vectors != nullptr);
+    if (!learnt.ok()) return learnt.status();
+    agent = std::move(learnt);
+    report_learnt(all);
+  }
   if (options.refit && options.validation_share > 0) {
     // Every worker's conversations, the chosen number of rounds; not validated.
     RetrainReport all;
@@ -535,13 +567,7 @@ Result<std::unique_ptr<dialog::AgentModel>> Retrain(const dialog::AgentModel& ba
                                                runner.vectors != nullptr);
     if (!refit.ok()) return refit.status();
     agent = std::move(refit);
-    r.label_votes = all.label_votes;
-    r.descriptions_read = all.descriptions_read;
-    r.described_objects = all.described_objects;
-    r.labelled_predicates = all.labelled_predicates;
-    r.predicates = all.predicates;
-    r.new_words = all.new_words;
-    r.synonyms = all.synonyms;
+    report_learnt(all);
   }
   r.lexical_entries_after = static_cast<int>((*agent)->lexicon().entries().size());
   r.seconds = std::chrono::duration<double>(Clock::now() - start).count();

@@ -49,6 +49,14 @@ struct RetrainOptions {
   // Off by default: a refit is never validated, and one perceptron epoch over
   // other data can end far from the model that was.
   bool refit = false;
+  // Without a refit: the returned agent's concept models (votes, synonyms, new
+  // words, descriptions) learnt from every worker, the validated parser kept.
+  // The concept method has no setting chosen on the validation slice, so those
+  // workers' answers are only more evidence: by object group on the ICRA
+  // votes, 80 % of the workers gave AUC 0.640 (sd 0.026 over six draws), all
+  // of them 0.645. The validation figures stay those of the validated agent.
+  // false: the concept models learnt from the training workers only.
+  bool concepts_from_every_worker = true;
   // Phases whose concept votes the base snapshot already holds (its own
   // ancestry): their votes are not counted twice; their dialogs still give
   // parser pairs.

@@ -166,6 +166,9 @@ class RetrainCommand : public Command {
               "share of workers held out to choose the round and gate promotion (0..0.5)");
     flags.Add("seed", &seed_, "seed of the worker split and example order");
     flags.Add("refit", &options_.refit, "retrain on every worker for the chosen rounds (unvalidated); default: keep the validated parser");
+    flags.Add("validated-concepts", &validated_concepts_,
+              "keep the concept models learnt from the training workers only; default: from every worker (the "
+              "concept method has no setting the validation chooses), with the validated parser");
     flags.Add("assemble", &assemble_,
               "when no parse grounds to a pair's task, assemble a form for: none, answers (role answers), all");
     flags.Add("include-pilot", &include_pilot_, "learn from pilot (standalone) assignments too");
@@ -230,6 +233,7 @@ class RetrainCommand : public Command {
           if (p.is_string()) learnt.insert(p.get<std::string>());
     }
     options_.labels_already_learnt = learnt;
+    options_.concepts_from_every_worker = !validated_concepts_;
     if (!vote_target_.empty()) {
       auto target = perception::ParseVoteTarget(vote_target_);
       if (!target.ok()) return Fail(target.status().message());
@@ -332,6 +336,7 @@ class RetrainCommand : public Command {
   int seed_ = 1;
   bool include_pilot_ = false, json_ = false, huge_pages_ = true;
   std::string vote_target_;
+  bool validated_concepts_ = false;
   learning::RetrainOptions options_;
 };
 

@@ -125,6 +125,36 @@ TEST(Retrain, VotesBecomeConceptsAndCarelessSynonymsAreRefused) {
   EXPECT_TRUE(report.rounds.empty()) << "perception only: no parser rounds";
 }
 
+int VotesHeld(const perception::ConceptStore& concepts) {
+  int n = 0;
+  for (const std::string& p : concepts.Predicates())
+    if (const perception::ConceptModel* m = concepts.Find(p))
+      for (const auto& [oidx, v] : m->labels()) n += v.total();
+  return n;
+}
+
+// The validation workers choose the parser; their votes are more evidence for
+// the concept models, whose method they choose nothing of.
+TEST(Retrain, TheConceptModelsLearnFromTheValidationWorkersToo) {
+  Conversations c = SampleConversations();
+  AddRealVotes(&c);
+  RetrainOptions o = QuickOptions();
+  o.parser = false;
+  o.validation_share = 0.5;
+  RetrainReport every, validated;
+  auto all = Retrain(InitialAgent(), TestWorld(), c, o, &every);
+  ASSERT_TRUE(all.ok()) << all.status().message();
+  o.concepts_from_every_worker = false;
+  auto held_out = Retrain(InitialAgent(), TestWorld(), c, o, &validated);
+  ASSERT_TRUE(held_out.ok()) << held_out.status().message();
+  EXPECT_EQ(VotesHeld((*all)->concepts()), 13) << "both workers' votes";
+  EXPECT_EQ(every.label_votes, 13);
+  EXPECT_LT(VotesHeld((*held_out)->concepts()), 13) << "the training workers' only";
+  EXPECT_EQ(VotesHeld((*held_out)->concepts()), validated.label_votes);
+  // The gate's figures are the validated agent's either way.
+  EXPECT_EQ(every.validation.ToJson(), validated.validation.ToJson());
+}
+
 TEST(Retrain, VotesFromPhasesTheBaseLearntAreNotCountedTwice) {
   Conversations c;
   AddRealVotes(&c);
