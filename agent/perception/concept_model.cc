@@ -57,7 +57,7 @@ double Logistic(double x) { return 1.0 / (1.0 + std::exp(-x)); }
 }  // namespace
 
 TrainingSet ConceptModel::MakeTrainingSet(const ContextCache& cache, const std::map<int, LabelVotes>& labels,
-                                          VoteTarget mode) {
+                                          VoteTarget mode, double vote_pseudocount) {
   TrainingSet set;
   if (mode == VoteTarget::kSoftOrRelative) {
     bool positive = false, negative = false;
@@ -89,7 +89,10 @@ TrainingSet ConceptModel::MakeTrainingSet(const ContextCache& cache, const std::
     set.objects.push_back(dense);
     set.y.push_back(votes.Majority());
     set.target.push_back(mode == VoteTarget::kSoft ? margin : votes.Majority());
-    set.weight.push_back(mode == VoteTarget::kMargin ? std::abs(margin) : 1.0);
+    const double n = votes.total();
+    set.weight.push_back(mode == VoteTarget::kMargin ? std::abs(margin)
+                         : mode == VoteTarget::kSoft ? n / (n + vote_pseudocount)
+                                                     : 1.0);
   }
   if (mode == VoteTarget::kRelativeSoft && max_dev > 0)
     for (double& t : set.target) t /= max_dev;
@@ -101,7 +104,7 @@ void ConceptModel::Train(const ContextCache& cache, const ConceptModelOptions& o
   context_names_.clear();
   context_weights_.clear();
   classifier_confidence_.clear();
-  const TrainingSet set = MakeTrainingSet(cache, labels_, options.vote_target);
+  const TrainingSet set = MakeTrainingSet(cache, labels_, options.vote_target, options.vote_pseudocount);
   const int pos = set.positives();
   if (pos == 0 || pos == set.size()) return;
 

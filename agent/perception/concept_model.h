@@ -90,6 +90,14 @@ struct ConceptModelOptions {
   // the training objects' rate of positives; a monotone shift per predicate, so
   // rankings and AUC are unchanged; F1 and kappa change.
   bool prior_threshold = true;
+  // VoteTarget::kSoft: an object's weight is n / (n + vote_pseudocount) for
+  // its n votes, the inverse of its target's variance (the sampling noise of a
+  // margin from n answers, c / n, on top of what the features cannot explain,
+  // s: weight 1 / (s + c / n) ~ n / (n + c / s)), so an object one worker
+  // answered about counts less than one twenty did. 2 as in the labels'
+  // (1 + pos) / (n + 2): not tuned. One vote each (the gold annotations):
+  // uniform, the same models. 0: every object weight 1 (files before it).
+  double vote_pseudocount = 2.0;
 };
 
 // Votes for one object: how many times people said the word applies / does not.
@@ -152,7 +160,7 @@ class ConceptModel {
 
   // The classifiers' view of `labels` on `cache`'s objects under `mode`.
   static TrainingSet MakeTrainingSet(const ContextCache& cache, const std::map<int, LabelVotes>& labels,
-                                     VoteTarget mode);
+                                     VoteTarget mode, double vote_pseudocount = 0);
 
   // State for saving and loading (ConceptStore's file format).
   const std::map<int, double>& classifier_confidence() const { return classifier_confidence_; }

@@ -39,7 +39,7 @@ json OptionsToJson(const ConceptModelOptions& o) {
           {"class_balanced", o.class_balanced},   {"score_scale", o.score_scale},
           {"boost_gain", o.boost_gain},           {"boost_threshold", o.boost_threshold},
           {"ridges", o.ridges},                   {"vote_target", ToString(o.vote_target)},
-          {"prior_threshold", o.prior_threshold}};
+          {"prior_threshold", o.prior_threshold},   {"vote_pseudocount", o.vote_pseudocount}};
 }
 
 // `version` picks the values of absent options: those that file version wrote
@@ -68,6 +68,9 @@ Result<ConceptModelOptions> OptionsFromJson(const json& j, int version) {
   o.combination = *combination;
   o.vote_target = *vote_target;
   o.prior_threshold = j.value("prior_threshold", o.prior_threshold);
+  // Absent in files written before it: every object weighed the same.
+  o.vote_pseudocount = j.value("vote_pseudocount", 0.0);
+  if (!(o.vote_pseudocount >= 0)) return Status::InvalidArgument("option vote_pseudocount must be >= 0");
   if (j.contains("ridges")) o.ridges = j.at("ridges").get<std::vector<double>>();
   o.weight_power = j.value("weight_power", o.weight_power);
   o.ridge = j.value("ridge", o.ridge);

@@ -58,7 +58,7 @@ int Count(const std::map<int, LabelVotes>& votes, int cls) {
 // without a majority of yes votes).
 std::pair<int, int> TrainClasses(const ContextCache& cache, const std::map<int, LabelVotes>& votes,
                                  const ConceptModelOptions& options) {
-  TrainingSet set = ConceptModel::MakeTrainingSet(cache, votes, options.vote_target);
+  TrainingSet set = ConceptModel::MakeTrainingSet(cache, votes, options.vote_target, options.vote_pseudocount);
   return {set.positives(), set.size() - set.positives()};
 }
 

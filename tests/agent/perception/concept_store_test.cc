@@ -141,6 +141,7 @@ TEST(ConceptStore, LoadsVersionTwoFilesWithTheOptionsTheyWereTrainedWith) {
   EXPECT_TRUE(o.ridges.empty());
   EXPECT_EQ(o.vote_target, VoteTarget::kMajority);
   EXPECT_FALSE(o.prior_threshold);
+  EXPECT_EQ(o.vote_pseudocount, 0.0) << "every object weighed the same, as then";
   EXPECT_EQ(loaded->Confidence("yellow", 13), 0.75);  // restored, not retrained
   EXPECT_EQ(loaded->Confidence("yellow", 6), 0.25);
   std::remove(path.c_str());
@@ -155,6 +156,7 @@ TEST(ConceptStore, VersionFiveRoundTripsEveryOption) {
   o.ridges = {0.5, 2.0};
   o.vote_target = VoteTarget::kRelativeSoft;
   o.prior_threshold = false;
+  o.vote_pseudocount = 5.0;
   ConceptStore store(Cache(), o);
   ASSERT_TRUE(store.AddPredicate("squeaky").ok());
   const std::string path = TempPath("v3.json");
@@ -168,6 +170,7 @@ TEST(ConceptStore, VersionFiveRoundTripsEveryOption) {
   EXPECT_EQ(l.ridges, o.ridges);
   EXPECT_EQ(l.vote_target, VoteTarget::kRelativeSoft);
   EXPECT_FALSE(l.prior_threshold);
+  EXPECT_EQ(l.vote_pseudocount, 5.0);
   std::ifstream in(path);
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_NE(text.find("\"version\":5"), std::string::npos);

@@ -34,6 +34,25 @@ TEST(VoteTargets, MajorityMarginSoftAndRelative) {
   EXPECT_DOUBLE_EQ(soft.target[1], -0.5);
   EXPECT_DOUBLE_EQ(soft.target[2], -1.0);
   EXPECT_EQ(soft.weight, maj.weight);
+  // With a pseudocount k, weight n / (n + k): one answer counts less than twenty.
+  TrainingSet weighed = ConceptModel::MakeTrainingSet(*Cache(), votes, VoteTarget::kSoft, 2.0);
+  EXPECT_EQ(weighed.target, soft.target);
+  EXPECT_DOUBLE_EQ(weighed.weight[0], 5.0 / 7.0);
+  EXPECT_DOUBLE_EQ(weighed.weight[1], 4.0 / 6.0);
+  EXPECT_DOUBLE_EQ(weighed.weight[2], 2.0 / 4.0);
+}
+
+// The gold annotations hold one vote per object: the pseudocount weighs every
+// object alike and the models are the same as without it.
+TEST(VoteTargets, OneVoteEachIsUnweighed) {
+  ConceptModelOptions with, without;
+  without.vote_pseudocount = 0;
+  ConceptModel a, b;
+  for (const auto& [oidx, v] : Annotations().votes.at("yellow")) a.SetVotes(oidx, v), b.SetVotes(oidx, v);
+  a.Train(*Cache(), with);
+  b.Train(*Cache(), without);
+  ASSERT_TRUE(a.trained());
+  for (int oidx = 0; oidx < 32; ++oidx) EXPECT_NEAR(a.ClassifierConfidence(oidx), b.ClassifierConfidence(oidx), 1e-12);
 }
 
 // Workers answer "which of these are yellow?" with one object or "none", so a
