@@ -191,8 +191,10 @@ nlohmann::json TaskDialog::TakeTurnRecordBare() {
 
 Understanding TaskDialog::UnderstandText(const std::string& text, std::optional<Role> asked_role, bool command) {
   std::lock_guard<std::mutex> lock(model_->parse_mutex());
-  grounding::Grounder grounder = MakeGrounder();
+  Reading::GroundedFrom from;  // what the grounder asks, for each reading (Replay)
+  grounding::Grounder grounder = MakeGrounder(&from);
   UnderstandingOptions options;
+  options.grounded_from = &from;
   options.k = model_->config().parse_k;
   options.asked_role = asked_role;
   options.command = command;

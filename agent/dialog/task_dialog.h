@@ -82,12 +82,14 @@ class TaskDialog : public Dialog {
   void HandleConceptAnswer(const DialogInput& input);
   void LearnLabel(const std::string& word, int oidx, bool applies);
   Status AddEntries(const std::vector<std::string>& lines);
-  void Reground();  // Replay(), after the concept models changed
+  void Reground();  // Replay(false), after the concept models changed
   // Recomputes the belief from events_, grounding each reading again with the
   // current concept models (which also gives every reading its roles); a
   // reading whose grounder's questions get the same answers as last time keeps
-  // what it has (Reading::grounded_from).
-  void Replay();
+  // what it has (Reading::grounded_from). `events_changed` false: the events
+  // are those the belief was built from, so when no reading would ground
+  // differently the belief is left as it is (the same updates, same order).
+  void Replay(bool events_changed = true);
   // Picks and renders the next question (a concept question or the policy's).
   DialogOutput Next();
   // A concept question to ask before `task_question`, when one serves now.

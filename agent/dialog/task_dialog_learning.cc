@@ -115,10 +115,9 @@ void TaskDialog::HandleConceptAnswer(const DialogInput& input) {
   Reground();
 }
 
-void TaskDialog::Reground() { Replay(); }
+void TaskDialog::Reground() { Replay(/*events_changed=*/false); }
 
-void TaskDialog::Replay() {
-  BeliefState belief = initial_belief_;  // a copy shares its value lists: no sort, no strings copied
+void TaskDialog::Replay(bool events_changed) {
   std::lock_guard<std::mutex> lock(model_->parse_mutex());
   Reading::GroundedFrom from;  // what the grounder asks while it grounds one reading
   grounding::Grounder grounder = MakeGrounder(&from);
@@ -131,6 +130,14 @@ void TaskDialog::Replay() {
       if (concepts_.Confidence(g.asked[i].first, g.asked[i].second) != g.answers[i]) return false;
     return true;
   };
+  // The concept answer changed nothing any reading asked (most do not: a walk,
+  // or another word): the events give the belief held now.
+  if (!events_changed && std::all_of(events_.begin(), events_.end(), [&](const BeliefEvent& e) {
+        return std::all_of(e.readings.begin(), e.readings.end(),
+                           [&](const Reading& r) { return same_as_before(r, e.asked_role); });
+      }))
+    return;
+  BeliefState belief = initial_belief_;  // a copy shares its value lists: no sort, no strings copied
   for (BeliefEvent& e : events_) {
     if (e.kind == BeliefEvent::Kind::kConfirm) {
       belief.Confirm(e.role, e.value);

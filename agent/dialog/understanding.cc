@@ -242,6 +242,7 @@ Understanding Understand(const parser::CkyParser& parser, const grounding::Groun
   parser::ParseResult& pr = **result;
   const semantics::Ontology& ontology = parser.lexicon().ontology();
   for (const parser::Parse& p : pr.parses()) {
+    if (options.grounded_from) *options.grounded_from = Reading::GroundedFrom();
     auto groundings = grounder.Ground(&pr.pool(), p.term);
     if (!groundings.ok() || groundings->empty()) continue;
     Reading r;
@@ -249,6 +250,12 @@ Understanding Understand(const parser::CkyParser& parser, const grounding::Groun
     r.form = pr.FormString(p);
     r.score = p.score;
     KeepGroundings(*groundings, ontology, options.asked_role, &r);
+    if (options.grounded_from) {
+      r.grounded_from = std::move(*options.grounded_from);
+      r.grounded_from.valid = true;
+      r.grounded_from.ontology_size = ontology.size();
+      r.grounded_from.asked_role = options.asked_role;
+    }
     if (u.perceptual_predicates.empty() && u.readings.empty()) {
       std::vector<semantics::ConstId> constants;
       pr.pool().CollectConstants(p.term, &constants);

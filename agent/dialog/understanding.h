@@ -93,6 +93,10 @@ struct UnderstandingOptions {
   // trained parser scores both close, which left the action unsettled.
   bool command = false;
   const std::vector<parser::LexicalEntry>* extra_entries = nullptr;  // words learned in this dialog
+  // Where the grounder records what it asks (a grounder made with this
+  // record): each parse's record becomes its reading's grounded_from, so a
+  // later Replay keeps the reading while the answers stay the same.
+  Reading::GroundedFrom* grounded_from = nullptr;
 };
 
 // Parses and grounds `utterance`. Never fails: an empty or unparseable utterance
