@@ -84,13 +84,17 @@ bool Better(const ValidationFigures& a, const ValidationFigures& b) {
   return a.parsed > b.parsed;
 }
 
-// Better by at least one held-out command's worth (one more full task or
-// action right: 1 / (3 n) of the score). What a retrained parser must show to
-// replace the one it was trained from: among ten rounds, one that wins by a
-// role's F1 wins by chance, and it reads the commands nobody validated (on
-// the ICRA folds round 1 won by 0.0003 and asked v2's walkers more questions).
+// What a retrained parser must show to replace the one it was trained from:
+// a better score, and more held-out items better than worse beyond chance
+// (one-sided sign test, p <= kReplaceP). A whole parser reads every command
+// differently, also those nobody validated; on the ICRA folds a round 1 that
+// won by one command (action 64.2 -> 65.0 %: 2 of 464 items better, none
+// worse, p = 0.25) read v2's walks worse and the test rooms' descriptions
+// worse (*the lab furthest to the right* as next to an eastern room). Before,
+// a win by one command's worth (1 / (3 n) of the score) sufficed.
+constexpr double kReplaceP = 0.05;
 bool ClearlyBetter(const ValidationFigures& a, const ValidationFigures& b) {
-  return a.commands > 0 && a.Score() >= b.Score() + 1.0 / (3.0 * a.commands) - 1e-12;
+  return a.commands > 0 && a.Score() > b.Score() && SignTestP(a, b) <= kReplaceP;
 }
 
 std::set<std::string> Workers(const Conversations& c) {

@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 
 #include "agent/dialog/command_eval.h"
@@ -53,6 +54,19 @@ bool ValidationFigures::NoWorseThan(const ValidationFigures& other) const {
   return true;
 }
 
+double SignTestP(const ValidationFigures& a, const ValidationFigures& b) {
+  if (a.items.size() != b.items.size()) return 1;
+  int better = 0, worse = 0;
+  for (size_t i = 0; i < a.items.size(); ++i) better += a.items[i] > b.items[i], worse += a.items[i] < b.items[i];
+  const int n = better + worse;
+  if (n == 0) return 1;
+  // P(X >= better) for X ~ Binomial(n, 1/2), summed in logs.
+  double p = 0;
+  for (int k = better; k <= n; ++k)
+    p += std::exp(std::lgamma(n + 1.0) - std::lgamma(k + 1.0) - std::lgamma(n - k + 1.0) - n * std::log(2.0));
+  return std::min(1.0, p);
+}
+
 bool IsValidationWorker(const std::string& worker, double share, uint64_t seed) {
   if (share <= 0) return false;
   return static_cast<double>(Fnv1a(worker, seed) % 10000) < share * 10000;
@@ -89,6 +103,14 @@ void ScoreCommands(const parser::Lexicon& lexicon, const parser::Weights& weight
     dialog::Understanding u = dialog::Understand(parser, grounder, *kb, d.commands.front(), options);
     const dialog::TaskValues top = dialog::TopAction(u);
     eval.AddCommand(d.drawn, top, dialog::BeliefArgmax(u), !u.readings.empty());
+    {
+      dialog::RoleCounts roles;
+      roles.Add(d.drawn, top);
+      auto action = top.find(dialog::Role::kAction);
+      out->items.push_back((top == d.drawn ? 1.0 : 0.0) +
+                           (action != top.end() && action->second == d.drawn.at(dialog::Role::kAction) ? 1.0 : 0.0) +
+                           roles.F1());
+    }
     if (spdlog::should_log(spdlog::level::trace)) {  // what a round changed, command by command
       std::string got;
       for (const auto& [role, value] : top) got += std::string(got.empty() ? "" : " ") + dialog::RoleName(role) + "=" + value;
@@ -100,8 +122,9 @@ void ScoreCommands(const parser::Lexicon& lexicon, const parser::Weights& weight
       options.command = false;
       options.asked_role = a.role;
       dialog::Understanding ua = dialog::Understand(parser, grounder, *kb, a.utterance, options);
-      eval.AddAnswer(a.role, truth->second, dialog::TopAnswer(ua, a.role, lexicon.ontology()),
-                     !ua.readings.empty());
+      const std::string answer = dialog::TopAnswer(ua, a.role, lexicon.ontology());
+      eval.AddAnswer(a.role, truth->second, answer, !ua.readings.empty());
+      out->items.push_back(answer == truth->second ? 1.0 : 0.0);
     }
   }
   const dialog::Tally& all = eval.Commands("all");

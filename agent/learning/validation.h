@@ -33,6 +33,10 @@ struct ValidationFigures {
   // misread is a question asked again; first commands alone never see them.
   int answers = 0;
   double answer_accuracy = 0;
+  // Each first command's and each answer's own score, in the order scored (a
+  // command: full task + action + its roles' F1; an answer: 1 when read
+  // right): what a paired test of two parsers on the same slice compares.
+  std::vector<double> items;
   int concept_predicates = 0;  // predicates scored (both classes among the held-out labels)
   double concept_auc = 0.5;    // mean ROC-AUC over them; 0.5 when none
   // What the rounds are chosen by: the mean of full task, action and role F1
@@ -47,6 +51,11 @@ struct ValidationFigures {
   // True when `other` is better or equal on every figure measured in both.
   bool NoWorseThan(const ValidationFigures& other) const;
 };
+
+// One-sided sign test of `a` against `b` on the same items: the chance of at
+// least as many items better in `a` as there are, were better and worse
+// equally likely (ties left out). 1 when no item differs or the items differ.
+double SignTestP(const ValidationFigures& a, const ValidationFigures& b);
 
 // The workers held out: a stable hash of the worker id (not the order of the
 // data) puts about `share` of them in the validation slice.

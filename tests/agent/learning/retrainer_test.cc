@@ -90,13 +90,13 @@ TEST(Retrain, EachRoundsNewWordsAreACandidateOfTheirOwn) {
   const double score =
       report.chosen_new_words_only ? chosen.new_words_validation.Score() : chosen.validation.Score();
   // A round's new words win by any margin; a whole retrained parser must win
-  // by one held-out command's worth (1 / (3 n) of the score).
-  const double margin = 1.0 / (3.0 * report.rounds[0].validation.commands);
+  // with more held-out items better than worse beyond chance (sign test).
   for (size_t i = 1; i < report.rounds.size(); ++i) {
     EXPECT_GT(report.rounds[i].new_words_validation.commands, 0) << "round " << i;
     EXPECT_LE(report.rounds[i].new_words_validation.Score(), score + 1e-12) << "round " << i;
-    EXPECT_LT(report.rounds[i].validation.Score(), score + margin) << "round " << i;
   }
+  if (report.chosen_round > 0 && !report.chosen_new_words_only)
+    EXPECT_LE(SignTestP(chosen.validation, report.rounds[0].validation), 0.05);
   EXPECT_GE(score, report.rounds[0].validation.Score());
   nlohmann::json j = report.ToJson();
   EXPECT_TRUE(j.contains("chosen_new_words_only"));
@@ -166,6 +166,21 @@ TEST(Retrain, VotesFromPhasesTheBaseLearntAreNotCountedTwice) {
   ASSERT_TRUE(trained.ok()) << trained.status().message();
   EXPECT_EQ(report.label_votes, 0);
   EXPECT_FALSE((*trained)->concepts().Has("glossy"));
+}
+
+TEST(ValidationFigures, TheSignTestCountsItemsBetterAndWorseNotTies) {
+  ValidationFigures a, b;
+  a.items = {1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 2};
+  b.items = {0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 2};
+  EXPECT_NEAR(SignTestP(a, b), 1.0 / 1024, 1e-12) << "10 better, none worse, one tie";
+  EXPECT_NEAR(SignTestP(b, a), 1.0, 1e-12);
+  // One command's worth on 25 items that differ: chance.
+  a.items.assign(25, 0), b.items.assign(25, 0);
+  for (int i = 0; i < 13; ++i) a.items[i] = 1;
+  for (int i = 13; i < 25; ++i) b.items[i] = 1;
+  EXPECT_NEAR(SignTestP(a, b), 0.5, 1e-12);
+  b.items.pop_back();
+  EXPECT_EQ(SignTestP(a, b), 1.0) << "not the same items";
 }
 
 TEST(ValidationFigures, WorseOnAnyFigureIsNotPromotable) {
