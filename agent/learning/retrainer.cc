@@ -519,41 +519,48 @@ Result<std::unique_ptr<dialog::AgentModel>> Retrain(const dialog::AgentModel& ba
     r.new_words = all.new_words;
     r.synonyms = all.synonyms;
   };
+  // Concept models from every worker's votes and descriptions, the new words
+  // joining `model`'s lexicon as the training workers' did.
+  auto learn_concepts_from_all = [&](parser::ParserModel& model, perception::ConceptStore* concepts,
+                                     RetrainReport* all) -> Status {
+    *concepts = base.concepts();
+    concepts->set_options(concept_options);
+    GDA_RETURN_IF_ERROR(LearnConcepts(conversations, world->office(), model.lexicon.get(), concepts, all,
+                                      options.labels_already_learnt));
+    return LearnDescriptions(model, conversations, runner, concepts, all);
+  };
+  // The agent returned becomes `model` with `concepts`.
+  auto become = [&](parser::ParserModel model, perception::ConceptStore concepts, const RetrainReport& all) -> Status {
+    dialog::AgentConfig config = config_with(concepts);
+    auto made = dialog::AgentModel::FromParts(world, std::move(model), std::move(concepts), config,
+                                              runner.vectors != nullptr);
+    if (!made.ok()) return made.status();
+    agent = std::move(made);
+    report_learnt(all);
+    return Status::Ok();
+  };
   if (!options.refit && options.concepts_from_every_worker && options.validation_share > 0) {
-    // The validated parser with concept models learnt from every worker (see
-    // RetrainOptions): the validation workers' new words join its lexicon as
-    // the training workers' did.
+    // The validated parser with concept models learnt from every worker (see RetrainOptions).
     RetrainReport all;
     perception::ConceptStore all_concepts = base.concepts();
-    all_concepts.set_options(concept_options);
     parser::ParserModel model;
     {
       std::lock_guard<std::mutex> lock((*agent)->parse_mutex());
       GDA_ASSIGN_OR_RETURN(model, (*agent)->CopyParserModel());
     }
-    GDA_RETURN_IF_ERROR(LearnConcepts(conversations, world->office(), model.lexicon.get(), &all_concepts, &all,
-                                      options.labels_already_learnt));
-    GDA_RETURN_IF_ERROR(LearnDescriptions(model, conversations, runner, &all_concepts, &all));
-    dialog::AgentConfig config = config_with(all_concepts);
-    auto learnt = dialog::AgentModel::FromParts(world, std::move(model), std::move(all_concepts), config,
-                                                runner.vectors != nullptr);
-    if (!learnt.ok()) return learnt.status();
-    agent = std::move(learnt);
-    report_learnt(all);
+    GDA_RETURN_IF_ERROR(learn_concepts_from_all(model, &all_concepts, &all));
+    GDA_RETURN_IF_ERROR(become(std::move(model), std::move(all_concepts), all));
   }
   if (options.refit && options.validation_share > 0) {
     // Every worker's conversations, the chosen number of rounds; not validated.
     RetrainReport all;
     parser::ParserModel final_model;
     perception::ConceptStore final_concepts = base.concepts();
-    final_concepts.set_options(concept_options);
     {
       std::lock_guard<std::mutex> lock(base.parse_mutex());
       GDA_ASSIGN_OR_RETURN(final_model, base.CopyParserModel());
     }
-    GDA_RETURN_IF_ERROR(LearnConcepts(conversations, world->office(), final_model.lexicon.get(), &final_concepts,
-                                      &all, options.labels_already_learnt));
-    GDA_RETURN_IF_ERROR(LearnDescriptions(final_model, conversations, runner, &final_concepts, &all));
+    GDA_RETURN_IF_ERROR(learn_concepts_from_all(final_model, &final_concepts, &all));
     if (options.parser && best_round > 0) {
       runner.concepts = &final_concepts;
       std::vector<RoundFigures> refit_rounds;
@@ -566,12 +573,7 @@ Result<std::unique_ptr<dialog::AgentModel>> Retrain(const dialog::AgentModel& ba
         GDA_ASSIGN_OR_RETURN(final_model, WithNewWords(refit_base, final_model));
       }
     }
-    dialog::AgentConfig config = config_with(final_concepts);
-    auto refit = dialog::AgentModel::FromParts(world, std::move(final_model), std::move(final_concepts), config,
-                                               runner.vectors != nullptr);
-    if (!refit.ok()) return refit.status();
-    agent = std::move(refit);
-    report_learnt(all);
+    GDA_RETURN_IF_ERROR(become(std::move(final_model), std::move(final_concepts), all));
   }
   r.lexical_entries_after = static_cast<int>((*agent)->lexicon().entries().size());
   r.seconds = std::chrono::duration<double>(Clock::now() - start).count();
