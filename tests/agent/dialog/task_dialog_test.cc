@@ -100,6 +100,37 @@ TEST(TaskDialog, ActiveLearningSubDialog) {
   EXPECT_FALSE(d.concepts().Find("yellow")->labels().empty());
 }
 
+// A concept answer grounds again the readings that asked about that word, and
+// only when some did: once "yellow" holds both classes (object 2 yes, 10 no),
+// the patient's belief moves; an answer about a word no reading used leaves the
+// belief as it was, exactly (what replaying every event would give, without
+// the replay).
+TEST(TaskDialog, AConceptAnswerMovesTheBeliefOnlyThroughTheWordsItsReadingsUsed) {
+  TaskDialog d(&SeedAgent(), {kFold0, 11, {}, {}});
+  d.Open();
+  ASSERT_TRUE(d.Respond(Input("bring the yellow can to bob")).ok());
+  ASSERT_TRUE(d.Respond(Input("the yellow can")).ok());
+  DialogOutput out = *d.Respond(Input("object:2"));
+  ASSERT_EQ(out.question.kind, "concept_yes_no") << out.text;
+  ASSERT_EQ(out.question.word, "yellow");
+  const nlohmann::json before = d.belief().ToJson();
+  out = *d.Respond(Input("no"));
+  EXPECT_NE(d.belief().ToJson()["patient"], before["patient"]) << "the readings of 'the yellow can' grounded again";
+
+  TaskDialog walk(&SeedAgent(), {kFold0, 11, {}, {}});
+  walk.Open();
+  ASSERT_TRUE(walk.Respond(Input("go to walter 's office")).ok());
+  out = *walk.Respond(Input("yes"));
+  ASSERT_NE(out.question.kind.find("concept_"), std::string::npos) << out.text;
+  const nlohmann::json walking = walk.belief().ToJson();
+  out = *walk.Respond(Input(out.expects == Expects::kObject ? "object:3" : "yes"));
+  EXPECT_EQ(walk.belief().ToJson(), walking) << "no reading of the walk asked about '" << out.question.word << "'";
+  // Restored from its state, a dialog grounds its readings again: the same belief.
+  auto restored = TaskDialog::Restore(&SeedAgent(), walk.SaveState());
+  ASSERT_TRUE(restored.ok()) << restored.status().message();
+  EXPECT_EQ((*restored)->belief().ToJson(), walking);
+}
+
 // Regression: concept questions came before the agent had tried the command.
 TEST(TaskDialog, OffTopicConceptQuestionsWaitUntilTheTaskIsSettled) {
   TaskDialog d(&SeedAgent(), {kFold0, 11, {}, {}});
