@@ -5,9 +5,10 @@
 // only, the paper's Trained*) rounds alternate a latent-parse search over the
 // induced utterance / denotation pairs with one perceptron epoch (lexicon
 // induction on) over the seed pairs plus the pairs that found a parse; the
-// round kept is the one best on a validation slice held out by worker. The
-// agent returned is the one validated (learnt from the other workers) unless
-// a refit on every worker is asked for.
+// round kept is the one best on a validation slice held out by worker (a
+// whole retrained parser also has to win a sign test there). The agent
+// returned has the validated parser and concept models learnt from every
+// worker, or, with a refit, both learnt from every worker.
 #ifndef GDA_AGENT_LEARNING_RETRAINER_H_
 #define GDA_AGENT_LEARNING_RETRAINER_H_
 
