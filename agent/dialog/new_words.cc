@@ -58,8 +58,13 @@ std::optional<NewWord> FindNewWord(const std::vector<std::string>& unknown, cons
     // nearest to "take", so it is a verb to borrow, not a property to ask about.
     NewWord nw{w, {}};
     bool near_a_concept = false;
+    // A word with no adjective sense that met a concept word only as a verb or
+    // an adverb ("find" and "can", "pass" and "clear") is no property of
+    // things; "wet" and "clean", adjectives too, still count such a meeting.
+    const bool has_adjective_sense = similarity->HasVector(w + "|adj");
     for (const parser::Neighbour& n : similarity->Nearest(w, kNeighboursLookedAt)) {
       if (n.similarity < min_similarity) break;
+      if (!has_adjective_sense && (n.sense == "verb" || n.sense == "adv")) continue;
       if (!IsConceptWord(n.word, lexicon, kb)) continue;
       near_a_concept = true;
       if (relations && relations->Contrasting(w, n.word)) continue;  // a sibling or an antonym

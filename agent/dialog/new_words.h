@@ -1,5 +1,6 @@
 // New words met in a dialog: which unknown word is worth asking about (it is
-// a real word whose nearest known words include a concept word; junk such as
+// a real word whose nearest known words include a concept word, met other than
+// only as a verb or adverb unless the word is also an adjective; junk such as
 // typos, numbers and function words is never asked about), and the lexical
 // entries that make it a synonym of a known concept word or a new concept.
 #ifndef GDA_AGENT_DIALOG_NEW_WORDS_H_

@@ -131,6 +131,20 @@ TEST(TaskDialog, AConceptAnswerMovesTheBeliefOnlyThroughTheWordsItsReadingsUsed)
   EXPECT_EQ((*restored)->belief().ToJson(), walking);
 }
 
+// "pass" met the concept word "clear" only as a verb, and has no adjective
+// sense: a verb to borrow, not a property to ask about. "wet", an adjective,
+// is still asked about.
+TEST(TaskDialog, AVerbThatMetAConceptWordOnlyAsAVerbIsNotAskedAbout) {
+  TaskDialog pass(&SeedAgent(), {kFold0, 11, {}, {}});
+  pass.Open();
+  DialogOutput out = *pass.Respond(Input("pass the yellow can to bob"));
+  EXPECT_EQ(out.text.find("the word 'pass'"), std::string::npos) << out.text;
+  TaskDialog wet(&SeedAgent(), {kFold0, 11, {}, {}});
+  wet.Open();
+  out = *wet.Respond(Input("bring the wet can to bob"));
+  EXPECT_NE(out.text.find("the word 'wet'"), std::string::npos) << out.text;
+}
+
 // Regression: concept questions came before the agent had tried the command.
 TEST(TaskDialog, OffTopicConceptQuestionsWaitUntilTheTaskIsSettled) {
   TaskDialog d(&SeedAgent(), {kFold0, 11, {}, {}});
