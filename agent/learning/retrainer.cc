@@ -94,7 +94,7 @@ bool Better(const ValidationFigures& a, const ValidationFigures& b) {
 // a win by one command's worth (1 / (3 n) of the score) sufficed.
 constexpr double kReplaceP = 0.05;
 bool ClearlyBetter(const ValidationFigures& a, const ValidationFigures& b) {
-  return a.commands > 0 && a.Score() > b.Score() && SignTestP(a, b) <= kReplaceP;
+  return a.commands > 0 && a.Score() > b.Score() && PairedSignTest(a, b).p <= kReplaceP;
 }
 
 std::set<std::string> Workers(const Conversations& c) {
@@ -191,11 +191,7 @@ struct RoundRunner {
       if (validation) {
         if (options->progress) options->progress("validate", round - 1, rounds);
         rf.validation = Score(*model, *validation);
-        for (size_t i = 0; i < rf.validation.items.size() && i < best_figures.items.size(); ++i) {
-          rf.items_better += rf.validation.items[i] > best_figures.items[i];
-          rf.items_worse += rf.validation.items[i] < best_figures.items[i];
-        }
-        rf.sign_test_p = SignTestP(rf.validation, best_figures);
+        rf.against_chosen = PairedSignTest(rf.validation, best_figures);
         // With nobody held out there is nothing to choose by: the last round is kept.
         if (ClearlyBetter(rf.validation, best_figures) || rf.validation.commands == 0) {
           best_figures = rf.validation;
@@ -367,7 +363,10 @@ nlohmann::json RetrainReport::ToJson() const {
                         {"pairs_found", r.pairs_found},
                         {"induced_entries", r.induced_entries},
                         {"validation", r.validation.ToJson()},
-                        {"against_chosen", {{"better", r.items_better}, {"worse", r.items_worse}, {"sign_test_p", r.sign_test_p}}},
+                        {"against_chosen",
+                         {{"better", r.against_chosen.better},
+                          {"worse", r.against_chosen.worse},
+                          {"sign_test_p", r.against_chosen.p}}},
                         {"new_words_validation", r.new_words_validation.ToJson()}});
   nlohmann::json syn = nlohmann::json::array();
   for (const auto& [w, n] : synonyms) syn.push_back({w, n});

@@ -85,8 +85,7 @@ struct RoundFigures {
   ValidationFigures new_words_validation;  // the base parser plus only this round's entries for new words
   // Against the parser chosen before this round: held-out items read better
   // and worse, and the one-sided sign test's p (what replacing it needs).
-  int items_better = 0, items_worse = 0;
-  double sign_test_p = 1;
+  SignTest against_chosen;
 };
 
 struct RetrainReport {

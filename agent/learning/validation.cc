@@ -54,17 +54,18 @@ bool ValidationFigures::NoWorseThan(const ValidationFigures& other) const {
   return true;
 }
 
-double SignTestP(const ValidationFigures& a, const ValidationFigures& b) {
-  if (a.items.size() != b.items.size()) return 1;
-  int better = 0, worse = 0;
-  for (size_t i = 0; i < a.items.size(); ++i) better += a.items[i] > b.items[i], worse += a.items[i] < b.items[i];
-  const int n = better + worse;
-  if (n == 0) return 1;
+SignTest PairedSignTest(const ValidationFigures& a, const ValidationFigures& b) {
+  SignTest t;
+  if (a.items.size() != b.items.size()) return t;
+  for (size_t i = 0; i < a.items.size(); ++i) t.better += a.items[i] > b.items[i], t.worse += a.items[i] < b.items[i];
+  const int n = t.better + t.worse;
+  if (n == 0) return t;
   // P(X >= better) for X ~ Binomial(n, 1/2), summed in logs.
   double p = 0;
-  for (int k = better; k <= n; ++k)
+  for (int k = t.better; k <= n; ++k)
     p += std::exp(std::lgamma(n + 1.0) - std::lgamma(k + 1.0) - std::lgamma(n - k + 1.0) - n * std::log(2.0));
-  return std::min(1.0, p);
+  t.p = std::min(1.0, p);
+  return t;
 }
 
 bool IsValidationWorker(const std::string& worker, double share, uint64_t seed) {

@@ -52,10 +52,15 @@ struct ValidationFigures {
   bool NoWorseThan(const ValidationFigures& other) const;
 };
 
-// One-sided sign test of `a` against `b` on the same items: the chance of at
-// least as many items better in `a` as there are, were better and worse
-// equally likely (ties left out). 1 when no item differs or the items differ.
-double SignTestP(const ValidationFigures& a, const ValidationFigures& b);
+// One-sided sign test of `a` against `b` on the same items: how many read
+// better and worse in `a` (ties left out), and p, the chance of at least that
+// many better were better and worse equally likely. p is 1 when no item
+// differs or the two were not scored on the same items.
+struct SignTest {
+  int better = 0, worse = 0;
+  double p = 1;
+};
+SignTest PairedSignTest(const ValidationFigures& a, const ValidationFigures& b);
 
 // The workers held out: a stable hash of the worker id (not the order of the
 // data) puts about `share` of them in the validation slice.

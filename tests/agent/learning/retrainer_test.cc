@@ -96,7 +96,7 @@ TEST(Retrain, EachRoundsNewWordsAreACandidateOfTheirOwn) {
     EXPECT_LE(report.rounds[i].new_words_validation.Score(), score + 1e-12) << "round " << i;
   }
   if (report.chosen_round > 0 && !report.chosen_new_words_only)
-    EXPECT_LE(SignTestP(chosen.validation, report.rounds[0].validation), 0.05);
+    EXPECT_LE(PairedSignTest(chosen.validation, report.rounds[0].validation).p, 0.05);
   EXPECT_GE(score, report.rounds[0].validation.Score());
   nlohmann::json j = report.ToJson();
   EXPECT_TRUE(j.contains("chosen_new_words_only"));
@@ -172,15 +172,18 @@ TEST(ValidationFigures, TheSignTestCountsItemsBetterAndWorseNotTies) {
   ValidationFigures a, b;
   a.items = {1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 2};
   b.items = {0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 2};
-  EXPECT_NEAR(SignTestP(a, b), 1.0 / 1024, 1e-12) << "10 better, none worse, one tie";
-  EXPECT_NEAR(SignTestP(b, a), 1.0, 1e-12);
+  const SignTest ten = PairedSignTest(a, b);
+  EXPECT_EQ(ten.better, 10);
+  EXPECT_EQ(ten.worse, 0);
+  EXPECT_NEAR(ten.p, 1.0 / 1024, 1e-12) << "10 better, none worse, one tie";
+  EXPECT_NEAR(PairedSignTest(b, a).p, 1.0, 1e-12);
   // One command's worth on 25 items that differ: chance.
   a.items.assign(25, 0), b.items.assign(25, 0);
   for (int i = 0; i < 13; ++i) a.items[i] = 1;
   for (int i = 13; i < 25; ++i) b.items[i] = 1;
-  EXPECT_NEAR(SignTestP(a, b), 0.5, 1e-12);
+  EXPECT_NEAR(PairedSignTest(a, b).p, 0.5, 1e-12);
   b.items.pop_back();
-  EXPECT_EQ(SignTestP(a, b), 1.0) << "not the same items";
+  EXPECT_EQ(PairedSignTest(a, b).p, 1.0) << "not the same items";
 }
 
 TEST(ValidationFigures, WorseOnAnyFigureIsNotPromotable) {
