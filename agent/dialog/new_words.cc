@@ -114,8 +114,9 @@ std::set<std::string> NameWords(const world::Office& office) {
   return words;
 }
 
-std::vector<std::string> NewConceptEntryLines(const std::string& word) {
-  return {word + " :- N : " + word, word + " :- N/N : lambda P:<i,t>.(and(" + word + ", P))"};
+std::vector<std::string> NewConceptEntryLines(const std::string& word, const std::string& concept) {
+  const std::string& c = concept.empty() ? word : concept;
+  return {word + " :- N : " + c, word + " :- N/N : lambda P:<i,t>.(and(" + c + ", P))"};
 }
 
 }  // namespace gda::dialog

@@ -47,8 +47,9 @@ bool IsConceptWord(const std::string& word, const parser::Lexicon& lexicon, cons
 std::vector<std::string> SynonymEntryLines(const std::string& word, const std::string& neighbour,
                                            const parser::Lexicon& lexicon, const grounding::KnowledgeBase& kb);
 
-// Entry lines for a new concept predicate `word`, as a bare noun and as an adjective.
-std::vector<std::string> NewConceptEntryLines(const std::string& word);
+// Entry lines for a new concept predicate `word`, as a bare noun and as an
+// adjective; with `concept`, lines for `word` meaning that predicate instead.
+std::vector<std::string> NewConceptEntryLines(const std::string& word, const std::string& concept = "");
 
 }  // namespace gda::dialog
 

@@ -11,6 +11,7 @@ add_library(gda_learning STATIC
   study_log.cc
   study_session.cc
   validation.cc
+  word_concepts.cc
   word_kinds.cc
 )
 target_link_libraries(gda_learning PUBLIC gda_dialog gda_util nlohmann_json::nlohmann_json spdlog::spdlog Threads::Threads)

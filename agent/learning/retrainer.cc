@@ -370,6 +370,9 @@ nlohmann::json RetrainReport::ToJson() const {
                         {"new_words_validation", r.new_words_validation.ToJson()}});
   nlohmann::json syn = nlohmann::json::array();
   for (const auto& [w, n] : synonyms) syn.push_back({w, n});
+  nlohmann::json concepts_j = nlohmann::json::array();
+  for (const WordConcept& w : word_concepts)
+    concepts_j.push_back({{"word", w.word}, {"induced", w.induced}, {"concept", w.concept}});
   return {{"dialogs", dialogs},
           {"succeeded", succeeded},
           {"workers", workers},
@@ -383,6 +386,7 @@ nlohmann::json RetrainReport::ToJson() const {
           {"predicates", predicates},
           {"new_words", new_words},
           {"synonyms", syn},
+          {"word_concepts", concepts_j},
           {"not_property_words", not_property_words},
           {"lexical_entries", {{"before", lexical_entries_before}, {"after", lexical_entries_after}}},
           {"rounds", rounds_j},
@@ -523,6 +527,7 @@ Result<std::unique_ptr<dialog::AgentModel>> Retrain(const dialog::AgentModel& ba
     r.predicates = all.predicates;
     r.new_words = all.new_words;
     r.synonyms = all.synonyms;
+    r.word_concepts = all.word_concepts;
   };
   // Concept models from every worker's votes and descriptions, the new words
   // joining `model`'s lexicon as the training workers' did.
@@ -532,6 +537,16 @@ Result<std::unique_ptr<dialog::AgentModel>> Retrain(const dialog::AgentModel& ba
     concepts->set_options(concept_options);
     GDA_RETURN_IF_ERROR(LearnConcepts(conversations, world->office(), model.lexicon.get(), concepts, all,
                                       options.labels_already_learnt));
+    if (options.word_concepts) {
+      const std::set<std::string> names = dialog::NameWords(world->office());
+      std::lock_guard<std::mutex> lock(base.parse_mutex());  // the base lexicon is read
+      all->word_concepts = InducedPropertyWords(base.lexicon(), model, *concepts, [&](const std::string& w) {
+        return !names.count(w) && !ClosedClass(w);
+      });
+      if (!all->word_concepts.empty()) {
+        GDA_ASSIGN_OR_RETURN(model, WithWordConcepts(model, &all->word_concepts, concepts));
+      }
+    }
     return LearnDescriptions(model, conversations, runner, concepts, all);
   };
   // The agent returned becomes `model` with `concepts`.

@@ -5,6 +5,7 @@ add_executable(gda_learning_tests
   pair_induction_test.cc
   retrainer_test.cc
   study_log_test.cc
+  word_concepts_test.cc
   word_kinds_test.cc
 )
 target_link_libraries(gda_learning_tests PRIVATE gda_learning GTest::gtest_main)

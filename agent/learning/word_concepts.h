@@ -1,0 +1,59 @@
+// Induced words that name things become concepts of their own. Lexicon
+// induction explains an unknown word of a done delivery ("take the aspirin to
+// walter", oidx_6 delivered) by whichever known property holds of the object,
+// and so learns aspirin :- N : bean, potato :- N : thin, medicine :- NP :
+// a_i(plastic): the word then grounds through a classifier of another word,
+// and every description with it counts for that word (descriptions.h). Such a
+// word becomes a perceptual predicate named after itself, with the entries a
+// concept word gets (dialog::NewConceptEntryLines); the workers' descriptions
+// of the objects they called so give it its meaning, as they do for words the
+// agent asked about. Spelling variants (grey :- gray) keep what induction found.
+#ifndef GDA_AGENT_LEARNING_WORD_CONCEPTS_H_
+#define GDA_AGENT_LEARNING_WORD_CONCEPTS_H_
+
+#include <functional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "agent/parser/parser_model.h"
+#include "agent/perception/concept_store.h"
+#include "agent/util/status.h"
+
+namespace gda::learning {
+
+// True for two spellings of one word: a plural (can / cans, box / boxes), or
+// one letter changed, added or dropped in words of 4 letters or more (grey /
+// gray, printetr / printer). "can" / "cap" are two words.
+bool SpellingVariants(const std::string& a, const std::string& b);
+
+struct WordConcept {
+  std::string word;     // "aspirin"
+  std::string induced;  // the properties induction explained it by: "bean", "object,plastic"
+  std::string concept;  // what it means now: itself, or the concept it spells ("chip" -> "chips")
+};
+
+// The one-word induced entries of `model` for words the `base` lexicon lacks
+// whose meanings name properties of items and nothing else but conjunctions
+// and the item choice a_i (medicine :- N : object and NP : a_i(plastic)).
+// `may_name` filters the words (names of people, closed-class words). A
+// spelling variant of an induced property keeps it (grey :- gray: not
+// listed); a spelling variant of another
+// concept means that concept (chip :- hollow becomes chips); any other word
+// its own concept. Sorted by word.
+std::vector<WordConcept> InducedPropertyWords(const parser::Lexicon& base, const parser::ParserModel& model,
+                                              const perception::ConceptStore& concepts,
+                                              const std::function<bool(const std::string&)>& may_name);
+
+// `model` with each of `words` (InducedPropertyWords) read as its concept: the
+// word's induced entries replaced by NewConceptEntryLines of the concept
+// (aspirin :- N : aspirin; chip :- N : chips); a word that is its own concept
+// becomes an ontology constant of type <i,t> and a predicate of `concepts`
+// (untrained until votes or descriptions come). Words the ontology holds with
+// another type are left as they were and dropped from *words.
+Result<parser::ParserModel> WithWordConcepts(const parser::ParserModel& model, std::vector<WordConcept>* words,
+                                             perception::ConceptStore* concepts);
+
+}  // namespace gda::learning
+
+#endif  // GDA_AGENT_LEARNING_WORD_CONCEPTS_H_

@@ -1,0 +1,111 @@
+#include "agent/learning/word_concepts.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "agent/dialog/command_eval.h"
+#include "agent/dialog/understanding.h"
+#include "tests/agent/learning/learning_fixtures.h"
+
+namespace gda::learning {
+namespace {
+
+TEST(SpellingVariants, PluralsAndOneLetterInLongerWords) {
+  EXPECT_TRUE(SpellingVariants("can", "cans"));
+  EXPECT_TRUE(SpellingVariants("boxes", "box"));
+  EXPECT_TRUE(SpellingVariants("chip", "chips"));
+  EXPECT_TRUE(SpellingVariants("grey", "gray"));
+  EXPECT_TRUE(SpellingVariants("printetr", "printer"));
+  EXPECT_TRUE(SpellingVariants("botle", "bottle"));
+  EXPECT_FALSE(SpellingVariants("can", "cap"));  // short words: two words
+  EXPECT_FALSE(SpellingVariants("aspirin", "bean"));
+  EXPECT_FALSE(SpellingVariants("pill", "pink"));  // two letters
+  EXPECT_FALSE(SpellingVariants("potato", "pot"));
+}
+
+// The Initial parser plus induced entries like those a round learnt from the
+// ICRA workers' deliveries (aspirin :- N : bean for the zinc pill jar).
+parser::ParserModel WithInduced(const std::vector<std::string>& lines) {
+  std::lock_guard<std::mutex> lock(InitialAgent().parse_mutex());
+  auto model = InitialAgent().CopyParserModel();
+  EXPECT_TRUE(model.ok()) << model.status().message();
+  for (const std::string& line : lines) {
+    auto e = model->lexicon->ParseLine(line);
+    EXPECT_TRUE(e.ok()) << line << ": " << e.status().message();
+    e->source = parser::EntrySource::kInduced;
+    model->lexicon->Add(std::move(*e));
+  }
+  return std::move(*model);
+}
+
+const std::vector<std::string> kInduced = {
+    "aspirin :- N : lambda x:i.(thin(x))",
+    "chip :- NP/N : lambda P:<i,t>.(a_i(lambda x:i.(and(P(x), hollow(x)))))",
+    "grey :- NP : a_i(lambda x:i.(gray(x)))",
+    "medicine :- N : lambda x:i.(object(x))",
+    "medicine :- NP : a_i(lambda x:i.(plastic(x)))",
+    "got :- M/PP : lambda x:l.(walk(x))",
+    "can :- N : lambda x:i.(thin(x))",  // a word the base reads already
+    "your :- N : lambda x:i.(thin(x))"};
+
+bool MayName(const std::string& w) { return w != "your"; }
+
+TEST(WordConcepts, WordsInducedAsAPropertyOfThingsAreListedWithWhatTheyMean) {
+  const parser::ParserModel model = WithInduced(kInduced);
+  const std::vector<WordConcept> words =
+      InducedPropertyWords(InitialAgent().lexicon(), model, InitialAgent().concepts(), MayName);
+  ASSERT_EQ(words.size(), 3u) << testing::PrintToString(words.size());
+  EXPECT_EQ(words[0].word, "aspirin");
+  EXPECT_EQ(words[0].induced, "thin");
+  EXPECT_EQ(words[0].concept, "aspirin");
+  EXPECT_EQ(words[1].word, "chip");
+  EXPECT_EQ(words[1].concept, "chips");  // what it spells, not the hollow induction found
+  EXPECT_EQ(words[2].word, "medicine");
+  EXPECT_EQ(words[2].induced, "object,plastic");
+  EXPECT_EQ(words[2].concept, "medicine");
+}
+
+TEST(WordConcepts, AnInducedWordGroundsThroughItsOwnDescriptions) {
+  const parser::ParserModel model = WithInduced(kInduced);
+  perception::ConceptStore concepts = InitialAgent().concepts();
+  std::vector<WordConcept> words = InducedPropertyWords(InitialAgent().lexicon(), model, concepts, MayName);
+  auto rewritten = WithWordConcepts(model, &words, &concepts);
+  ASSERT_TRUE(rewritten.ok()) << rewritten.status().message();
+  ASSERT_EQ(words.size(), 3u);
+  EXPECT_TRUE(concepts.Has("aspirin"));
+  EXPECT_TRUE(concepts.Has("medicine"));
+  EXPECT_FALSE(concepts.Has("chip"));
+  std::vector<std::string> lines;
+  for (size_t i = 0; i < rewritten->lexicon->entries().size(); ++i)
+    if (rewritten->lexicon->entry(i).source == parser::EntrySource::kInduced)
+      lines.push_back(rewritten->lexicon->EntryLine(i));
+  auto has = [&lines](const std::string& l) { return std::find(lines.begin(), lines.end(), l) != lines.end(); };
+  EXPECT_TRUE(has("aspirin :- N : aspirin")) << testing::PrintToString(lines);
+  EXPECT_TRUE(has("chip :- N : chips"));
+  EXPECT_FALSE(has(kInduced[0]));
+  EXPECT_FALSE(has(kInduced[1]));
+  EXPECT_TRUE(has(kInduced[2]));  // grey :- gray: a spelling of what it was explained by
+  EXPECT_TRUE(has(kInduced[5]));  // got: not a property word
+
+  // Three of five workers who described the pepper container called it
+  // aspirin (so this test's descriptions say); the zinc pill jar and the
+  // pringles were described without the word. The Initial agent's concepts
+  // have no labels: 'thin' holds of every object alike.
+  ASSERT_TRUE(concepts.SetDescriptions({{"aspirin", {{25, 3}}}}, std::map<int, int>{{25, 5}, {6, 6}, {13, 8}}).ok());
+  auto agent = dialog::AgentModel::FromParts(TestWorld(), std::move(*rewritten), std::move(concepts),
+                                             InitialAgent().config(), false);
+  ASSERT_TRUE(agent.ok()) << agent.status().message();
+  std::lock_guard<std::mutex> lock((*agent)->parse_mutex());
+  const dialog::AgentModel& m = **agent;
+  grounding::Grounder grounder(&m.kb(), &m.lexicon().ontology(), grounding::GroundingOptions{m.config().items},
+                               [&m](const std::string& p, int o) { return m.concepts().Confidence(p, o); });
+  const dialog::TaskValues task =
+      dialog::TopAction(dialog::Understand(m.parser(), grounder, m.kb(), "bring the aspirin to walter", {}));
+  EXPECT_EQ(task.at(dialog::Role::kAction), "bring");
+  EXPECT_EQ(task.at(dialog::Role::kPatient), "oidx_25");
+  EXPECT_EQ(task.at(dialog::Role::kRecipient), "w");
+}
+
+}  // namespace
+}  // namespace gda::learning
