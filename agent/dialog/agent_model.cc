@@ -190,7 +190,8 @@ Result<std::unique_ptr<AgentModel>> AgentModel::BuildSeed(std::shared_ptr<const 
     // office b" to the conference room). A world without the file has none.
     auto after = ReadFile(parsing + "lex_after_seed.txt");
     if (!after.ok()) return after.status();
-    GDA_RETURN_IF_ERROR(m->lexicon().LoadText(*after, parsing + "lex_after_seed.txt", parser::EntrySource::kSeed));
+    GDA_RETURN_IF_ERROR(
+        m->lexicon().LoadText(*after, parsing + "lex_after_seed.txt", parser::EntrySource::kNotLent));
   }
   // The lexicon gained induced entries; rebuild what depends on it.
   GDA_RETURN_IF_ERROR(m->Finish(options.word_vectors));

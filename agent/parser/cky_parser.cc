@@ -198,7 +198,9 @@ class ChartBuilder {
       const std::vector<size_t>* ids = lex_->EntriesStartingWith(nb.word);
       if (ids == nullptr) continue;
       for (size_t id : *ids) {
-        if (lex_->entry(id).tokens.size() == 1 && !SaysNothing(lex_->entry(id))) lent.push_back(Lent{id, n, nb.similarity});
+        const LexicalEntry& e = lex_->entry(id);
+        if (e.tokens.size() == 1 && e.source != EntrySource::kNotLent && !SaysNothing(e))
+          lent.push_back(Lent{id, n, nb.similarity});
       }
       ++n;
     }

@@ -53,6 +53,7 @@ Status Lexicon::LoadText(std::string_view text, const std::string& source_name, 
     ++line_no;
     std::string_view line = Trim(raw);
     if (line == "# induced") source = EntrySource::kInduced;  // written by ToText()
+    if (line == "# not lent") source = EntrySource::kNotLent;
     if (line.empty() || line[0] == '#') continue;
     Result<LexicalEntry> e = ParseLine(line);
     if (!e.ok()) return Status::AtLine(source_name, line_no, e.status().message());
@@ -112,15 +113,14 @@ std::string Lexicon::EntryLine(const LexicalEntry& e) const {
 
 std::string Lexicon::ToText() const {
   std::string out;
-  bool marked = false;
-  for (size_t pass = 0; pass < 2; ++pass) {
+  constexpr EntrySource kOrder[] = {EntrySource::kSeed, EntrySource::kNotLent, EntrySource::kInduced};
+  for (EntrySource source : kOrder) {
+    bool marked = false;
     for (const LexicalEntry& e : entries_) {
-      bool induced = e.source == EntrySource::kInduced;
-      if (induced != (pass == 1)) continue;
-      if (induced && !marked) {
-        out += "\n# induced\n";
-        marked = true;
-      }
+      if (e.source != source) continue;
+      if (!marked && source != EntrySource::kSeed)
+        out += source == EntrySource::kInduced ? "\n# induced\n" : "\n# not lent\n";
+      marked = true;
       out += EntryLine(e) + "\n";
     }
   }

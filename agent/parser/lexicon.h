@@ -19,7 +19,10 @@
 
 namespace gda::parser {
 
-enum class EntrySource : uint8_t { kSeed, kInduced };
+// kNotLent: hand-written entries read like seed ones but never lent to an
+// unknown word (data/parsing/lex_after_seed.txt: "get :- M/PP/NP" for
+// deliveries made "find" and "exit", which borrow from "get", deliveries).
+enum class EntrySource : uint8_t { kSeed, kInduced, kNotLent };
 
 struct LexicalEntry {
   std::vector<std::string> tokens;  // lowercase surface words
@@ -56,7 +59,8 @@ class Lexicon {
   // The entry's line in file notation; for seed lines, exactly the input line.
   std::string EntryLine(size_t index) const;
   std::string EntryLine(const LexicalEntry& e) const;
-  // All entries' lines; induced ones after a "# induced" marker.
+  // All entries' lines; those never lent after a "# not lent" marker, then
+  // induced ones after a "# induced" marker (LoadText reads both back).
   std::string ToText() const;
   Status Save(const std::string& path) const;
 

@@ -222,5 +222,32 @@ TEST(CkyChart, ItemsCarryTheCanonicalFormsOfTheirMeanings) {
   EXPECT_GT(items, 1000);
 }
 
+// An unknown word borrows its neighbours' entries, but not those marked
+// kNotLent (data/parsing/lex_after_seed.txt): "find", near "get" in the word
+// vectors, read "find dr sybil smalt" as a delivery once get had one.
+TEST(CkyParser, EntriesMarkedNotLentAreNotBorrowed) {
+  Result<WordVectors> vectors = LoadDefaultWordVectors(GDA_TEST_DATA_DIR);
+  ASSERT_TRUE(vectors.ok()) << vectors.status().message();
+  auto shared = std::make_shared<WordVectors>(std::move(*vectors));
+  for (EntrySource source : {EntrySource::kSeed, EntrySource::kNotLent}) {
+    Result<ParserModel> model = ParserModel::LoadSeed(GDA_TEST_DATA_DIR);
+    ASSERT_TRUE(model.ok()) << model.status().message();
+    ASSERT_TRUE(model->lexicon
+                    ->LoadText("get :- M/PP/NP : lambda x:i.(lambda y:p.(bring(x, y)))\n", "after seed", source)
+                    .ok());
+    const size_t get = model->lexicon->entries().size() - 1;
+    SimilarityIndex sim(shared, model->lexicon->BorrowableWords());
+    CkyParser parser(model->lexicon.get(), &model->weights, &sim);
+    Result<std::unique_ptr<ParseResult>> r = parser.Parse("find the can for walter");
+    ASSERT_TRUE(r.ok()) << r.status().message();
+    bool lent = false;
+    (*r)->chart().ForEachItem(0, 1, [&](int32_t id) {
+      const ChartItem& it = (*r)->chart().item(id);
+      lent = lent || (it.rule == Rule::kBorrowed && it.entry == static_cast<int32_t>(get));
+    });
+    EXPECT_EQ(lent, source == EntrySource::kSeed);
+  }
+}
+
 }  // namespace
 }  // namespace gda::parser

@@ -65,6 +65,22 @@ TEST(Lexicon, NamesLendNoEntriesToUnknownWords) {
   EXPECT_LT(words.size(), lex->Words().size());
 }
 
+TEST(Lexicon, EntriesNotLentSurviveSaveAndLoad) {
+  Lexicon lex = EmptyLexicon();
+  ASSERT_TRUE(lex.LoadText("go :- M/PP : lambda x:l.(walk(x))\n", "seed", EntrySource::kSeed).ok());
+  ASSERT_TRUE(lex.LoadText("get :- M/PP/NP : lambda x:i.(lambda y:p.(bring(x, y)))\n", "after", EntrySource::kNotLent).ok());
+  ASSERT_TRUE(lex.LoadText("head :- M/PP : lambda x:l.(walk(x))\n", "round", EntrySource::kInduced).ok());
+  const std::string text = lex.ToText();
+  EXPECT_NE(text.find("\n# not lent\nget :- "), std::string::npos) << text;
+  Lexicon again = EmptyLexicon();
+  ASSERT_TRUE(again.LoadText(text, "lexicon.lex", EntrySource::kSeed).ok());
+  ASSERT_EQ(again.entries().size(), 3u);
+  EXPECT_EQ(again.entry(0).source, EntrySource::kSeed);
+  EXPECT_EQ(again.entry(1).source, EntrySource::kNotLent);
+  EXPECT_EQ(again.entry(2).source, EntrySource::kInduced);
+  EXPECT_EQ(again.ToText(), text);
+}
+
 TEST(Lexicon, ErrorsNameFileAndLine) {
   Lexicon lex = EmptyLexicon();
   Status s = lex.LoadText("# c\nyes :- C : yes\nfoo :- N/ : foo\n", "x.lex", EntrySource::kSeed);
