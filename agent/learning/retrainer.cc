@@ -39,6 +39,7 @@ bool ClosedClass(const std::string& w) {
       "beside", "near", "next", "about", "above", "below", "between", "through", "any", "anywhere", "some",
       "another", "other", "all", "each", "every", "no", "not", "yes", "ok", "okay", "hi", "hello", "please",
       "thanks", "looks", "look", "like", "immediately", "there", "here", "now", "just", "very", "also", "too",
+      "nothing", "something", "anything", "everything",
       "la", "x"};
   return w.size() < 3 || kWords.count(w) > 0;
 }
@@ -224,11 +225,17 @@ struct RoundRunner {
 // Descriptions of the patients of `conversations`' successful dialogs (phases
 // the base already learnt from left out), read with `model`'s parser, added to
 // `concepts` (see descriptions.h).
-Status LearnDescriptions(const parser::ParserModel& model, const Conversations& conversations,
-                         const RoundRunner& runner, perception::ConceptStore* concepts, RetrainReport* report) {
+// The dialogs whose concept evidence is new to the base (not of phases it learnt already).
+std::vector<FinishedDialog> DialogsToLearn(const Conversations& conversations, const RetrainOptions& options) {
   std::vector<FinishedDialog> dialogs;
   for (const FinishedDialog& d : conversations.dialogs)
-    if (!runner.options->labels_already_learnt.count(d.phase)) dialogs.push_back(d);
+    if (!options.labels_already_learnt.count(d.phase)) dialogs.push_back(d);
+  return dialogs;
+}
+
+Status LearnDescriptions(const parser::ParserModel& model, const Conversations& conversations,
+                         const RoundRunner& runner, perception::ConceptStore* concepts, RetrainReport* report) {
+  const std::vector<FinishedDialog> dialogs = DialogsToLearn(conversations, *runner.options);
   auto similarity = runner.Similarity(model);
   DescriptionStats stats;
   auto described = CollectDescriptions(*model.lexicon, model.weights, similarity.get(), runner.world->office(),
@@ -371,8 +378,12 @@ nlohmann::json RetrainReport::ToJson() const {
   nlohmann::json syn = nlohmann::json::array();
   for (const auto& [w, n] : synonyms) syn.push_back({w, n});
   nlohmann::json concepts_j = nlohmann::json::array();
-  for (const WordConcept& w : word_concepts)
-    concepts_j.push_back({{"word", w.word}, {"induced", w.induced}, {"concept", w.concept}});
+  for (const WordConcept& w : word_concepts) {
+    nlohmann::json j = {{"word", w.word}, {"concept", w.concept}};
+    if (!w.induced.empty()) j["induced"] = w.induced;
+    if (w.object >= 0) j["described"] = {{"object", w.object}, {"workers", w.workers}, {"uses", w.uses}};
+    concepts_j.push_back(std::move(j));
+  }
   return {{"dialogs", dialogs},
           {"succeeded", succeeded},
           {"workers", workers},
@@ -540,12 +551,18 @@ Result<std::unique_ptr<dialog::AgentModel>> Retrain(const dialog::AgentModel& ba
     if (options.word_concepts) {
       const std::set<std::string> names = dialog::NameWords(world->office());
       std::lock_guard<std::mutex> lock(base.parse_mutex());  // the base lexicon is read
-      all->word_concepts = InducedPropertyWords(base.lexicon(), model, *concepts, [&](const std::string& w) {
-        return !names.count(w) && !ClosedClass(w);
-      });
+      auto may_name = [&](const std::string& w) { return !names.count(w) && !ClosedClass(w); };
+      all->word_concepts = InducedPropertyWords(base.lexicon(), model, *concepts, may_name);
       if (!all->word_concepts.empty()) {
         GDA_ASSIGN_OR_RETURN(model, WithWordConcepts(model, &all->word_concepts, concepts));
       }
+      // After the induced ones: "pills" spells the concept "pill" became.
+      std::vector<WordConcept> described = DescribedNewWords(
+          InducePairs(DialogsToLearn(conversations, options), nullptr), *model.lexicon, *concepts, may_name);
+      if (!described.empty()) {
+        GDA_ASSIGN_OR_RETURN(model, WithWordConcepts(model, &described, concepts));
+      }
+      all->word_concepts.insert(all->word_concepts.end(), described.begin(), described.end());
     }
     return LearnDescriptions(model, conversations, runner, concepts, all);
   };

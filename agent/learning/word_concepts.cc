@@ -1,9 +1,13 @@
 #include "agent/learning/word_concepts.h"
 
+#include <algorithm>
+#include <cmath>
 #include <map>
 #include <set>
 
 #include "agent/dialog/new_words.h"
+#include "agent/learning/descriptions.h"
+#include "agent/parser/tokenizer.h"
 
 namespace gda::learning {
 
@@ -61,6 +65,78 @@ std::vector<WordConcept> InducedPropertyWords(const parser::Lexicon& base, const
   return out;
 }
 
+namespace {
+
+// P(X >= k) for X ~ Binomial(n, p), summed in logs.
+double UpperTail(int k, int n, double p) {
+  double tail = 0;
+  for (int i = k; i <= n; ++i)
+    tail += std::exp(std::lgamma(n + 1.0) - std::lgamma(i + 1.0) - std::lgamma(n - i + 1.0) + i * std::log(p) +
+                     (n - i) * std::log1p(-p));
+  return std::min(1.0, tail);
+}
+
+bool Locative(const std::string& w) {
+  static const std::set<std::string> kWords = {"on", "in", "at", "from", "near", "by", "under", "beside", "next",
+                                               "behind", "inside", "off", "onto", "into", "to", "for", "over"};
+  return kWords.count(w) > 0;
+}
+
+}  // namespace
+
+std::vector<WordConcept> DescribedNewWords(const std::vector<GroundedPair>& pairs, const parser::Lexicon& lexicon,
+                                           const perception::ConceptStore& concepts,
+                                           const std::function<bool(const std::string&)>& may_name, double max_p) {
+  std::map<std::string, std::map<int, std::set<std::string>>> used;  // word -> object -> workers
+  std::map<int, std::set<std::string>> describers;                    // object -> workers
+  for (const GroundedPair& pair : pairs) {
+    const int oidx = DescribedObject(pair);
+    if (oidx < 0) continue;
+    describers[oidx].insert(pair.worker);
+    for (const std::string& t : parser::Tokenize(pair.utterance)) {
+      if (Locative(t)) break;
+      const bool word = t.size() >= 3 && std::all_of(t.begin(), t.end(), [](char c) { return c >= 'a' && c <= 'z'; });
+      if (word && !lexicon.HasWord(t)) used[t][oidx].insert(pair.worker);
+    }
+  }
+  double all = 0;
+  for (const auto& [oidx, who] : describers) all += static_cast<double>(who.size());
+  const std::vector<std::string> known_words = lexicon.Words();
+  const std::vector<std::string> known_concepts = concepts.Predicates();
+  std::vector<WordConcept> out;
+  for (const auto& [w, objects] : used) {
+    int uses = 0, best = -1, k = 0;
+    for (const auto& [oidx, who] : objects) {
+      uses += static_cast<int>(who.size());
+      if (static_cast<int>(who.size()) > k) best = oidx, k = static_cast<int>(who.size());
+    }
+    if (k < 2 || concepts.Has(w) || !may_name(w)) continue;
+    if (UpperTail(k, uses, describers[best].size() / all) > max_p) continue;
+    std::string concept = w;
+    bool spells_a_word = false;
+    for (const std::string& p : known_concepts)
+      if (SpellingVariants(w, p)) concept = concepts.Canonical(p);
+    for (const std::string& x : known_words) spells_a_word = spells_a_word || SpellingVariants(w, x);
+    if (spells_a_word && concept == w) continue;
+    WordConcept c{w, "", concept};
+    c.object = best, c.workers = k, c.uses = uses;
+    out.push_back(std::move(c));
+  }
+  // Two spellings both new ("pill", "pills"): the one more workers used is the concept.
+  std::vector<const WordConcept*> by_use;
+  for (const WordConcept& c : out) by_use.push_back(&c);
+  std::stable_sort(by_use.begin(), by_use.end(), [](const WordConcept* a, const WordConcept* b) { return a->uses > b->uses; });
+  std::map<std::string, std::string> means;
+  for (size_t i = 0; i < by_use.size(); ++i)
+    for (size_t j = 0; j < i && !means.count(by_use[i]->word); ++j)
+      if (by_use[j]->concept == by_use[j]->word && !means.count(by_use[j]->word) &&
+          SpellingVariants(by_use[i]->word, by_use[j]->word))
+        means[by_use[i]->word] = by_use[j]->word;
+  for (WordConcept& c : out)
+    if (auto it = means.find(c.word); it != means.end() && c.concept == c.word) c.concept = it->second;
+  return out;
+}
+
 Result<parser::ParserModel> WithWordConcepts(const parser::ParserModel& model, std::vector<WordConcept>* words,
                                              perception::ConceptStore* concepts) {
   const parser::Lexicon& from = *model.lexicon;
@@ -69,18 +145,26 @@ Result<parser::ParserModel> WithWordConcepts(const parser::ParserModel& model, s
   auto item_set = ont->types().Parse("<i,t>");
   if (!item_set.ok()) return item_set.status();
   std::set<std::string> become;
-  for (auto it = words->begin(); it != words->end();) {
-    bool ok = true;
-    if (it->concept == it->word) {
-      const std::optional<semantics::ConstId> c = ont->Find(it->word);
-      ok = c ? ont->constant(*c).type == *item_set : ont->Add(it->word, *item_set, false).ok();
-      ok = ok && concepts->AddPredicate(it->word).ok();
-    }
-    if (ok) {
-      become.insert(it->word);
-      ++it;
-    } else {
-      it = words->erase(it);
+  auto is_property = [&](const std::string& name) {
+    const std::optional<semantics::ConstId> c = ont->Find(name);
+    return c && ont->constant(*c).type == *item_set;
+  };
+  // Words that are their own concept first: another word may mean one of them ("pills": "pill").
+  for (const bool own : {true, false}) {
+    for (auto it = words->begin(); it != words->end();) {
+      if ((it->concept == it->word) != own) {
+        ++it;
+        continue;
+      }
+      bool ok = is_property(it->concept);
+      if (own && !ok && !ont->Find(it->word)) ok = ont->Add(it->word, *item_set, false).ok();
+      if (own) ok = ok && concepts->AddPredicate(it->word).ok();
+      if (ok) {
+        become.insert(it->word);
+        ++it;
+      } else {
+        it = words->erase(it);
+      }
     }
   }
   parser::ParserModel out;

@@ -16,6 +16,7 @@
 #include <utility>
 #include <vector>
 
+#include "agent/learning/pair_induction.h"
 #include "agent/parser/parser_model.h"
 #include "agent/perception/concept_store.h"
 #include "agent/util/status.h"
@@ -31,6 +32,9 @@ struct WordConcept {
   std::string word;     // "aspirin"
   std::string induced;  // the properties induction explained it by: "bean", "object,plastic"
   std::string concept;  // what it means now: itself, or the concept it spells ("chip" -> "chips")
+  // DescribedNewWords: the object most of its uses described, the workers who
+  // used it so and every worker's use of it for any object.
+  int object = -1, workers = 0, uses = 0;
 };
 
 // The one-word induced entries of `model` for words the `base` lexicon lacks
@@ -44,6 +48,24 @@ struct WordConcept {
 std::vector<WordConcept> InducedPropertyWords(const parser::Lexicon& base, const parser::ParserModel& model,
                                               const perception::ConceptStore& concepts,
                                               const std::function<bool(const std::string&)>& may_name);
+
+// Words no entry of `lexicon` has that workers used for one object more often
+// than chance allows: "wipes" for the wet ones container in every patient
+// answer of 4 ICRA workers that had it, "pills" in 6 of 6. Read are the
+// utterances of `pairs` that describe an object (DescribedObject: patient
+// answers, delivery and relocation commands of done tasks), up to the first
+// locative preposition ("the can on the table", "the wipes to bob"); a word
+// counts once per worker and object. A word is taken when at least 2 workers
+// used it for its object and the chance of that many of its uses falling on
+// that object, were each use on an object in proportion to how many workers
+// described it, is at most `max_p`. `may_name` filters the words; a spelling
+// of a concept means it ("botle": "bottle"), a spelling of another word of the
+// lexicon is left out (the parser reads it so); of two new spellings ("pill",
+// "pills") the one more workers used is the concept. Sorted by word.
+std::vector<WordConcept> DescribedNewWords(const std::vector<GroundedPair>& pairs, const parser::Lexicon& lexicon,
+                                           const perception::ConceptStore& concepts,
+                                           const std::function<bool(const std::string&)>& may_name,
+                                           double max_p = 0.01);
 
 // `model` with each of `words` (InducedPropertyWords) read as its concept: the
 // word's induced entries replaced by NewConceptEntryLines of the concept

@@ -107,5 +107,37 @@ TEST(WordConcepts, AnInducedWordGroundsThroughItsOwnDescriptions) {
   EXPECT_EQ(task.at(dialog::Role::kRecipient), "w");
 }
 
+// Patient answers of done tasks, as GroundedPairs of InducePairs: every one of
+// the 8 task objects described by 6 workers ("the object"), and then the words.
+std::vector<GroundedPair> DescribedObjects() {
+  std::vector<GroundedPair> pairs;
+  auto answer = [&pairs](const std::string& utterance, int oidx, const std::string& worker) {
+    pairs.push_back({utterance, "NP", dialog::Role::kPatient, "oidx_" + std::to_string(oidx), worker, ""});
+  };
+  for (int oidx : {6, 11, 12, 13, 22, 25, 26, 28})
+    for (int w = 0; w < 6; ++w) answer("the object", oidx, "o" + std::to_string(oidx) + "-" + std::to_string(w));
+  for (int w = 0; w < 3; ++w) answer("the wipes", 12, "wipes" + std::to_string(w));
+  for (int w = 0; w < 5; ++w) answer("some pills", 6, "pills" + std::to_string(w));
+  for (int w = 0; w < 4; ++w) answer("the pill", 6, "pill" + std::to_string(w));
+  for (int w = 0; w < 4; ++w) answer("the can on the table", 25, "table" + std::to_string(w));  // a landmark
+  for (int w = 0; w < 4; ++w) answer("the botle", 22, "botle" + std::to_string(w));  // spells a concept
+  for (int w = 0; w < 4; ++w) answer("the offic", 22, "offic" + std::to_string(w));    // spells a word: read so
+  for (int w = 0; w < 3; ++w) answer("grab it", 11 + w, "grab" + std::to_string(w));  // one object each
+  for (int w = 0; w < 2; ++w) answer("tylenol", 6, "tylenol" + std::to_string(w));  // 2 of many for the jar
+  return pairs;
+}
+
+TEST(WordConcepts, UnknownWordsWorkersUsedForOneObjectBecomeItsConcepts) {
+  const std::vector<WordConcept> words = DescribedNewWords(
+      DescribedObjects(), InitialAgent().lexicon(), InitialAgent().concepts(),
+      [](const std::string& w) { return w != "some"; });  // the retrainer leaves out closed-class words
+  std::vector<std::string> got;
+  for (const WordConcept& w : words) got.push_back(w.word + ":" + w.concept + "@" + std::to_string(w.object));
+  EXPECT_EQ(got, (std::vector<std::string>{"botle:bottle@22", "pill:pills@6", "pills:pills@6", "wipes:wipes@12"}));
+  ASSERT_EQ(words.size(), 4u);
+  EXPECT_EQ(words[3].workers, 3);
+  EXPECT_EQ(words[3].uses, 3);
+}
+
 }  // namespace
 }  // namespace gda::learning
