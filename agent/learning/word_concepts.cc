@@ -157,7 +157,9 @@ Result<parser::ParserModel> WithWordConcepts(const parser::ParserModel& model, s
         continue;
       }
       bool ok = is_property(it->concept);
-      if (own && !ok && !ont->Find(it->word)) ok = ont->Add(it->word, *item_set, false).ok();
+      // A word the term notation cannot name ("lambda") stays unknown.
+      if (own && !ok && !ont->Find(it->word) && semantics::IsValidName(it->word))
+        ok = ont->Add(it->word, *item_set, false).ok();
       if (own) ok = ok && concepts->AddPredicate(it->word).ok();
       if (ok) {
         become.insert(it->word);

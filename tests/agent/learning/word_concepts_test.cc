@@ -139,5 +139,27 @@ TEST(WordConcepts, UnknownWordsWorkersUsedForOneObjectBecomeItsConcepts) {
   EXPECT_EQ(words[3].uses, 3);
 }
 
+// Workers' words become ontology constants: one the term notation reserves is
+// left unknown, and the rest are learnt all the same.
+TEST(WordConcepts, AWordTheTermNotationReservesStaysUnknown) {
+  std::vector<GroundedPair> pairs = DescribedObjects();
+  for (int w = 0; w < 4; ++w)
+    pairs.push_back({"the lambda", "NP", dialog::Role::kPatient, "oidx_28", "lambda" + std::to_string(w), ""});
+  perception::ConceptStore concepts = InitialAgent().concepts();
+  std::vector<WordConcept> words =
+      DescribedNewWords(pairs, InitialAgent().lexicon(), concepts, [](const std::string& w) { return w != "some"; });
+  ASSERT_EQ(words.size(), 5u);
+  std::lock_guard<std::mutex> lock(InitialAgent().parse_mutex());
+  auto model = InitialAgent().CopyParserModel();
+  ASSERT_TRUE(model.ok());
+  auto learnt = WithWordConcepts(*model, &words, &concepts);
+  ASSERT_TRUE(learnt.ok()) << learnt.status().message();
+  EXPECT_EQ(words.size(), 4u);
+  EXPECT_FALSE(concepts.Has("lambda"));
+  EXPECT_FALSE(learnt->lexicon->HasWord("lambda"));
+  EXPECT_TRUE(learnt->lexicon->HasWord("wipes"));
+  EXPECT_TRUE(concepts.Has("pills"));
+}
+
 }  // namespace
 }  // namespace gda::learning
