@@ -150,7 +150,7 @@ struct RoundRunner {
     parser::ParserModel base;  // round 0, for each round's new words alone
     if (validation) {
       best_figures = Score(*model, *validation);
-      figures->push_back({0, 0, 0, best_figures, {}});
+      figures->push_back({0, 0, 0, best_figures, {}, {}});
       GDA_ASSIGN_OR_RETURN(*best, model->Clone());
       GDA_ASSIGN_OR_RETURN(base, model->Clone());
       *best_round = 0;
@@ -186,7 +186,7 @@ struct RoundRunner {
       parser::PerceptronTrainer trainer(&trainer_parser, t);
       auto epoch = trainer.Train(training, &model->weights);
       if (!epoch.ok()) return epoch.status();
-      RoundFigures rf{round, stats.found, static_cast<int>(model->lexicon->entries().size() - entries_before), {}, {}};
+      RoundFigures rf{round, stats.found, static_cast<int>(model->lexicon->entries().size() - entries_before), {}, {}, {}};
       spdlog::info("round {}: {} of {} pairs found a parse, {} assembled ({:.1f} s); {} entries induced", round,
                    stats.found, stats.searched, stats.constructed, stats.seconds, rf.induced_entries);
       if (validation) {

@@ -95,8 +95,9 @@ TEST(Retrain, EachRoundsNewWordsAreACandidateOfTheirOwn) {
     EXPECT_GT(report.rounds[i].new_words_validation.commands, 0) << "round " << i;
     EXPECT_LE(report.rounds[i].new_words_validation.Score(), score + 1e-12) << "round " << i;
   }
-  if (report.chosen_round > 0 && !report.chosen_new_words_only)
+  if (report.chosen_round > 0 && !report.chosen_new_words_only) {
     EXPECT_LE(PairedSignTest(chosen.validation, report.rounds[0].validation).p, 0.05);
+  }
   EXPECT_GE(score, report.rounds[0].validation.Score());
   nlohmann::json j = report.ToJson();
   EXPECT_TRUE(j.contains("chosen_new_words_only"));
