@@ -222,9 +222,6 @@ struct RoundRunner {
   }
 };
 
-// Descriptions of the patients of `conversations`' successful dialogs (phases
-// the base already learnt from left out), read with `model`'s parser, added to
-// `concepts` (see descriptions.h).
 // The dialogs whose concept evidence is new to the base (not of phases it learnt already).
 std::vector<FinishedDialog> DialogsToLearn(const Conversations& conversations, const RetrainOptions& options) {
   std::vector<FinishedDialog> dialogs;
@@ -233,6 +230,9 @@ std::vector<FinishedDialog> DialogsToLearn(const Conversations& conversations, c
   return dialogs;
 }
 
+// Descriptions of the patients of `conversations`' successful dialogs (phases
+// the base already learnt from left out), read with `model`'s parser, added to
+// `concepts` (see descriptions.h).
 Status LearnDescriptions(const parser::ParserModel& model, const Conversations& conversations,
                          const RoundRunner& runner, perception::ConceptStore* concepts, RetrainReport* report) {
   const std::vector<FinishedDialog> dialogs = DialogsToLearn(conversations, *runner.options);

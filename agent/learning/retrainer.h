@@ -59,9 +59,11 @@ struct RetrainOptions {
   // of them 0.645. The validation figures stay those of the validated agent.
   // false: the concept models learnt from the training workers only.
   bool concepts_from_every_worker = true;
-  // With concepts_from_every_worker: an induced word whose every entry means one
-  // property of items (aspirin :- N : bean) becomes a concept of its own, learnt
-  // from the descriptions (word_concepts.h). false: the induced entries as found.
+  // With the concepts learnt from every worker: an induced word whose entries
+  // name only properties of items (aspirin :- N : bean) and an unknown word
+  // workers used for one object beyond chance ("wipes") become concepts of
+  // their own, learnt from the descriptions (word_concepts.h). false: the
+  // induced entries as found, unknown words unknown.
   bool word_concepts = true;
   // Phases whose concept votes the base snapshot already holds (its own
   // ancestry): their votes are not counted twice; their dialogs still give
@@ -100,7 +102,7 @@ struct RetrainReport {
   int descriptions_read = 0, described_objects = 0;  // patients' words in successful dialogs (descriptions.h)
   std::vector<std::string> new_words;                          // new concept predicates
   std::vector<std::pair<std::string, std::string>> synonyms;   // new word -> neighbour
-  // Induced words read as concepts (word_concepts.h): aspirin for bean, chip for chips instead of hollow.
+  // Words read as concepts (word_concepts.h): aspirin for bean, chip for chips instead of hollow, wipes.
   std::vector<WordConcept> word_concepts;
   std::vector<std::string> not_property_words;  // the new agent's (AgentConfig::not_property_words)
   int lexical_entries_before = 0, lexical_entries_after = 0;

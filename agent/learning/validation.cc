@@ -60,12 +60,18 @@ SignTest PairedSignTest(const ValidationFigures& a, const ValidationFigures& b) 
   for (size_t i = 0; i < a.items.size(); ++i) t.better += a.items[i] > b.items[i], t.worse += a.items[i] < b.items[i];
   const int n = t.better + t.worse;
   if (n == 0) return t;
-  // P(X >= better) for X ~ Binomial(n, 1/2), summed in logs.
-  double p = 0;
-  for (int k = t.better; k <= n; ++k)
-    p += std::exp(std::lgamma(n + 1.0) - std::lgamma(k + 1.0) - std::lgamma(n - k + 1.0) - n * std::log(2.0));
-  t.p = std::min(1.0, p);
+  t.p = BinomialUpperTail(t.better, n, 0.5);
   return t;
+}
+
+double BinomialUpperTail(int k, int n, double p) {
+  if (k <= 0 || p >= 1) return 1;
+  if (k > n || p <= 0) return 0;
+  double tail = 0;  // summed in logs
+  for (int i = k; i <= n; ++i)
+    tail += std::exp(std::lgamma(n + 1.0) - std::lgamma(i + 1.0) - std::lgamma(n - i + 1.0) + i * std::log(p) +
+                     (n - i) * std::log1p(-p));
+  return std::min(1.0, tail);
 }
 
 bool IsValidationWorker(const std::string& worker, double share, uint64_t seed) {

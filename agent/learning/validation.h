@@ -62,6 +62,9 @@ struct SignTest {
 };
 SignTest PairedSignTest(const ValidationFigures& a, const ValidationFigures& b);
 
+// P(X >= k) for X ~ Binomial(n, p): 1 for k <= 0, 0 for k > n.
+double BinomialUpperTail(int k, int n, double p);
+
 // The workers held out: a stable hash of the worker id (not the order of the
 // data) puts about `share` of them in the validation slice.
 bool IsValidationWorker(const std::string& worker, double share, uint64_t seed);

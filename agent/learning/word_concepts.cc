@@ -1,12 +1,12 @@
 #include "agent/learning/word_concepts.h"
 
 #include <algorithm>
-#include <cmath>
 #include <map>
 #include <set>
 
 #include "agent/dialog/new_words.h"
 #include "agent/learning/descriptions.h"
+#include "agent/learning/validation.h"
 #include "agent/parser/tokenizer.h"
 
 namespace gda::learning {
@@ -67,15 +67,6 @@ std::vector<WordConcept> InducedPropertyWords(const parser::Lexicon& base, const
 
 namespace {
 
-// P(X >= k) for X ~ Binomial(n, p), summed in logs.
-double UpperTail(int k, int n, double p) {
-  double tail = 0;
-  for (int i = k; i <= n; ++i)
-    tail += std::exp(std::lgamma(n + 1.0) - std::lgamma(i + 1.0) - std::lgamma(n - i + 1.0) + i * std::log(p) +
-                     (n - i) * std::log1p(-p));
-  return std::min(1.0, tail);
-}
-
 bool Locative(const std::string& w) {
   static const std::set<std::string> kWords = {"on", "in", "at", "from", "near", "by", "under", "beside", "next",
                                                "behind", "inside", "off", "onto", "into", "to", "for", "over"};
@@ -111,7 +102,7 @@ std::vector<WordConcept> DescribedNewWords(const std::vector<GroundedPair>& pair
       if (static_cast<int>(who.size()) > k) best = oidx, k = static_cast<int>(who.size());
     }
     if (k < 2 || concepts.Has(w) || !may_name(w)) continue;
-    if (UpperTail(k, uses, describers[best].size() / all) > max_p) continue;
+    if (BinomialUpperTail(k, uses, describers[best].size() / all) > max_p) continue;
     std::string concept = w;
     bool spells_a_word = false;
     for (const std::string& p : known_concepts)
@@ -125,7 +116,8 @@ std::vector<WordConcept> DescribedNewWords(const std::vector<GroundedPair>& pair
   // Two spellings both new ("pill", "pills"): the one more workers used is the concept.
   std::vector<const WordConcept*> by_use;
   for (const WordConcept& c : out) by_use.push_back(&c);
-  std::stable_sort(by_use.begin(), by_use.end(), [](const WordConcept* a, const WordConcept* b) { return a->uses > b->uses; });
+  std::stable_sort(by_use.begin(), by_use.end(),
+                   [](const WordConcept* a, const WordConcept* b) { return a->uses > b->uses; });
   std::map<std::string, std::string> means;
   for (size_t i = 0; i < by_use.size(); ++i)
     for (size_t j = 0; j < i && !means.count(by_use[i]->word); ++j)

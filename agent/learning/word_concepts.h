@@ -42,23 +42,23 @@ struct WordConcept {
 // and the item choice a_i (medicine :- N : object and NP : a_i(plastic)).
 // `may_name` filters the words (names of people, closed-class words). A
 // spelling variant of an induced property keeps it (grey :- gray: not
-// listed); a spelling variant of another
-// concept means that concept (chip :- hollow becomes chips); any other word
-// its own concept. Sorted by word.
+// listed), a spelling variant of another concept means that concept (chip :-
+// hollow becomes chips), any other word is its own concept. Sorted by word.
 std::vector<WordConcept> InducedPropertyWords(const parser::Lexicon& base, const parser::ParserModel& model,
                                               const perception::ConceptStore& concepts,
                                               const std::function<bool(const std::string&)>& may_name);
 
 // Words no entry of `lexicon` has that workers used for one object more often
-// than chance allows: "wipes" for the wet ones container in every patient
-// answer of 4 ICRA workers that had it, "pills" in 6 of 6. Read are the
+// than chance allows: on the ICRA folds "wipes" for the wet ones container (3
+// of the 3 workers who used it), "pills" for the zinc pill jar (5 of 5). Read are the
 // utterances of `pairs` that describe an object (DescribedObject: patient
 // answers, delivery and relocation commands of done tasks), up to the first
 // locative preposition ("the can on the table", "the wipes to bob"); a word
 // counts once per worker and object. A word is taken when at least 2 workers
 // used it for its object and the chance of that many of its uses falling on
 // that object, were each use on an object in proportion to how many workers
-// described it, is at most `max_p`. `may_name` filters the words; a spelling
+// described it, is at most `max_p` (a word for the only object described
+// carries no such evidence). `may_name` filters the words; a spelling
 // of a concept means it ("botle": "bottle"), a spelling of another word of the
 // lexicon is left out (the parser reads it so); of two new spellings ("pill",
 // "pills") the one more workers used is the concept. Sorted by word.

@@ -187,6 +187,15 @@ TEST(ValidationFigures, TheSignTestCountsItemsBetterAndWorseNotTies) {
   EXPECT_EQ(PairedSignTest(a, b).p, 1.0) << "not the same items";
 }
 
+TEST(BinomialUpperTail, IsTheChanceOfAtLeastThatMany) {
+  EXPECT_NEAR(BinomialUpperTail(2, 2, 0.3), 0.09, 1e-12);
+  EXPECT_NEAR(BinomialUpperTail(3, 4, 0.5), 5.0 / 16, 1e-12);
+  EXPECT_DOUBLE_EQ(BinomialUpperTail(0, 5, 0.3), 1.0);
+  EXPECT_DOUBLE_EQ(BinomialUpperTail(6, 5, 0.3), 0.0);
+  EXPECT_DOUBLE_EQ(BinomialUpperTail(5, 5, 1.0), 1.0);  // certain, not NaN
+  EXPECT_DOUBLE_EQ(BinomialUpperTail(1, 5, 0.0), 0.0);
+}
+
 TEST(ValidationFigures, WorseOnAnyFigureIsNotPromotable) {
   ValidationFigures parent, better, worse_task, worse_concepts;
   parent.commands = better.commands = worse_task.commands = worse_concepts.commands = 100;

@@ -139,6 +139,16 @@ TEST(WordConcepts, UnknownWordsWorkersUsedForOneObjectBecomeItsConcepts) {
   EXPECT_EQ(words[3].uses, 3);
 }
 
+// With one object described, every word falls on it: no evidence of what it means.
+TEST(WordConcepts, AWordForTheOnlyObjectDescribedIsNotTaken) {
+  std::vector<GroundedPair> pairs;
+  for (int w = 0; w < 5; ++w)
+    pairs.push_back({"the wipes", "NP", dialog::Role::kPatient, "oidx_12", "w" + std::to_string(w), ""});
+  EXPECT_TRUE(DescribedNewWords(pairs, InitialAgent().lexicon(), InitialAgent().concepts(),
+                                [](const std::string&) { return true; })
+                  .empty());
+}
+
 // Workers' words become ontology constants: one the term notation reserves is
 // left unknown, and the rest are learnt all the same.
 TEST(WordConcepts, AWordTheTermNotationReservesStaysUnknown) {
