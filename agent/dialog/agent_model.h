@@ -18,6 +18,7 @@
 #include "agent/grounding/knowledge_base.h"
 #include "agent/parser/cky_parser.h"
 #include "agent/parser/lexicon.h"
+#include "agent/parser/parse_cache.h"
 #include "agent/parser/parser_model.h"
 #include "agent/parser/similarity_index.h"
 #include "agent/parser/weights.h"
@@ -96,6 +97,10 @@ class AgentModel {
   // Held while parsing and grounding: the parser interns categories and dialogs
   // add new words to the shared ontology and term pool.
   std::mutex& parse_mutex() const { return parse_mutex_; }
+  // The parses of utterances this agent has read (parser/parse_cache.h).
+  parser::ParseCache& parse_cache() const { return parse_cache_; }
+  // Its budget: a cached utterance takes about 1 to 20 KB.
+  static constexpr size_t kParseCacheBytes = 16u << 20;
 
  private:
   AgentModel() = default;
@@ -111,6 +116,7 @@ class AgentModel {
   std::set<std::string> name_words_;
   std::string id_ = "unsaved";
   mutable std::mutex parse_mutex_;
+  mutable parser::ParseCache parse_cache_{kParseCacheBytes};
 };
 
 }  // namespace gda::dialog

@@ -199,6 +199,7 @@ Understanding TaskDialog::UnderstandText(const std::string& text, std::optional<
   options.asked_role = asked_role;
   options.command = command;
   options.extra_entries = &extra_entries_;
+  options.parse_cache = &model_->parse_cache();
   Understanding u = Understand(model_->parser(), grounder, model_->kb(), text, options);
   // Words learnt in this dialog are known now.
   u.unknown_words.erase(std::remove_if(u.unknown_words.begin(), u.unknown_words.end(),

@@ -132,10 +132,9 @@ namespace {
 // The action a command's verb names when the words give it no arguments: a
 // parse of category M/... ("deliver" :- M/PP/NP, "move" :- M/PP) whose body
 // applies an action constant. Empty for anything else.
-std::string BareVerbAction(parser::ParseResult& pr, const parser::Parse& p) {
-  const std::string category = pr.CategoryString(p);
+std::string BareVerbAction(const semantics::TermPool& pool, const parser::CachedParse& p) {
+  const std::string& category = p.category;
   if (category.size() < 2 || category[0] != 'M' || (category[1] != '/' && category[1] != '\\')) return "";
-  const semantics::TermPool& pool = pr.pool();
   semantics::TermId t = p.term;
   while (pool.kind(t) == semantics::TermKind::kLambda) t = pool.body(t);
   if (pool.kind(t) != semantics::TermKind::kApply) return "";
@@ -152,15 +151,16 @@ std::string BareVerbAction(parser::ParseResult& pr, const parser::Parse& p) {
 // The verb alone does not say which of its actions is meant ("move": go, or
 // move something), and its entries' weights were learnt from commands with
 // their arguments, so every action it can mean gets the best one's score.
-void AddBareVerbs(parser::ParseResult& pr, std::vector<Reading>* readings) {
+void AddBareVerbs(const semantics::TermPool& pool, const std::vector<parser::CachedParse>& parses,
+                  std::vector<Reading>* readings) {
   std::set<std::string> seen;
   const size_t first = readings->size();
-  for (const parser::Parse& p : pr.parses()) {
-    const std::string action = BareVerbAction(pr, p);
+  for (const parser::CachedParse& p : parses) {
+    const std::string action = BareVerbAction(pool, p);
     if (action.empty() || !seen.insert(action).second) continue;
     Reading r;
-    r.category = pr.CategoryString(p);
-    r.form = pr.FormString(p);
+    r.category = p.category;
+    r.form = p.form;
     r.score = p.score;
     r.groundings = {{action, 1.0}};
     r.roles[Role::kAction][action] = 1.0;
@@ -170,6 +170,55 @@ void AddBareVerbs(parser::ParseResult& pr, std::vector<Reading>* readings) {
   double best = (*readings)[first].score;
   for (size_t i = first; i < readings->size(); ++i) best = std::max(best, (*readings)[i].score);
   for (size_t i = first; i < readings->size(); ++i) (*readings)[i].score = best;
+}
+
+// The k best parses of some tokens, and the pool their terms are in.
+struct ParsesRead {
+  std::unique_ptr<parser::ParseResult> fresh;             // parsed now: its pool
+  std::shared_ptr<const parser::ParsedUtterance> found;   // the cache's: an overlay of its pool
+  std::unique_ptr<semantics::TermPool> overlay;
+  std::vector<parser::CachedParse> parses;                // best first
+  semantics::TermPool& pool() { return fresh ? fresh->pool() : *overlay; }
+};
+
+// The cache's parses when it has them (and the dialog has learnt no words,
+// whose entries would change them), else parsed now and kept there. Grounding
+// builds terms, so it never runs in a cached pool itself: parsed now, in the
+// parse's pool as without a cache; found, in an overlay of this call's own.
+// False when the parser refuses the tokens.
+bool ReadParses(const parser::CkyParser& parser, const std::vector<std::string>& tokens,
+                const UnderstandingOptions& options, ParsesRead* out) {
+  const semantics::TermPool& lexicon_pool = parser.lexicon().pool();
+  parser::ParseCache* cache =
+      options.extra_entries && !options.extra_entries->empty() ? nullptr : options.parse_cache;
+  std::string key;
+  uint64_t generation = 0;
+  if (cache) {
+    key = parser::ParseCache::Key(tokens, options.k);
+    generation = parser::ParseCache::Generation(lexicon_pool);
+    if ((out->found = cache->Find(key, generation))) {
+      out->overlay = std::make_unique<semantics::TermPool>(out->found->pool.get(), /*expected_terms=*/64);
+      out->parses = out->found->parses;
+      return true;
+    }
+  }
+  parser::ParseOptions popts;
+  popts.k = options.k;
+  popts.extra_entries = options.extra_entries;
+  auto result = parser.ParseTokens(tokens, popts);
+  if (!result.ok()) return false;
+  out->fresh = std::move(*result);
+  parser::ParseResult& pr = *out->fresh;
+  if (cache) {
+    auto kept = parser::CompactParses(pr, lexicon_pool);
+    out->parses = kept->parses;
+    for (size_t i = 0; i < out->parses.size(); ++i) out->parses[i].term = pr.parses()[i].term;
+    cache->Insert(key, std::move(kept), generation);
+    return true;
+  }
+  for (const parser::Parse& p : pr.parses())
+    out->parses.push_back({pr.CategoryString(p), pr.FormString(p), p.score, p.term});
+  return true;
 }
 
 }  // namespace
@@ -234,20 +283,17 @@ Understanding Understand(const parser::CkyParser& parser, const grounding::Groun
         std::find(u.unknown_words.begin(), u.unknown_words.end(), t) == u.unknown_words.end())
       u.unknown_words.push_back(t);
   if (u.tokens.empty()) return u;
-  parser::ParseOptions popts;
-  popts.k = options.k;
-  popts.extra_entries = options.extra_entries;
-  auto result = parser.ParseTokens(u.tokens, popts);
-  if (!result.ok()) return u;
-  parser::ParseResult& pr = **result;
+  ParsesRead parsed;
+  if (!ReadParses(parser, u.tokens, options, &parsed)) return u;
+  semantics::TermPool& pool = parsed.pool();
   const semantics::Ontology& ontology = parser.lexicon().ontology();
-  for (const parser::Parse& p : pr.parses()) {
+  for (const parser::CachedParse& p : parsed.parses) {
     if (options.grounded_from) *options.grounded_from = Reading::GroundedFrom();
-    auto groundings = grounder.Ground(&pr.pool(), p.term);
+    auto groundings = grounder.Ground(&pool, p.term);
     if (!groundings.ok() || groundings->empty()) continue;
     Reading r;
-    r.category = pr.CategoryString(p);
-    r.form = pr.FormString(p);
+    r.category = p.category;
+    r.form = p.form;
     r.score = p.score;
     KeepGroundings(*groundings, ontology, options.asked_role, &r);
     if (options.grounded_from) {
@@ -258,7 +304,7 @@ Understanding Understand(const parser::CkyParser& parser, const grounding::Groun
     }
     if (u.perceptual_predicates.empty() && u.readings.empty()) {
       std::vector<semantics::ConstId> constants;
-      pr.pool().CollectConstants(p.term, &constants);
+      pool.CollectConstants(p.term, &constants);
       for (semantics::ConstId c : constants) {
         const semantics::Constant& k = ontology.constant(c);
         if (ontology.types().ToString(k.type) == "<i,t>" && !kb.IsMapPredicate(c)) u.perceptual_predicates.push_back(k.name);
@@ -270,7 +316,7 @@ Understanding Understand(const parser::CkyParser& parser, const grounding::Groun
     auto is_action = [](const Reading& r) {
       return r.category == "M" && !r.groundings.empty() && !SplitDenotation(r.groundings.front().first).second.empty();
     };
-    if (!std::any_of(u.readings.begin(), u.readings.end(), is_action)) AddBareVerbs(pr, &u.readings);
+    if (!std::any_of(u.readings.begin(), u.readings.end(), is_action)) AddBareVerbs(pool, parsed.parses, &u.readings);
     if (std::any_of(u.readings.begin(), u.readings.end(), is_action))
       u.readings.erase(std::remove_if(u.readings.begin(), u.readings.end(),
                                       [&](const Reading& r) { return r.category != "M"; }),

@@ -14,6 +14,7 @@
 #include "agent/dialog/roles.h"
 #include "agent/grounding/grounder.h"
 #include "agent/parser/cky_parser.h"
+#include "agent/parser/parse_cache.h"
 
 namespace gda::dialog {
 
@@ -97,6 +98,8 @@ struct UnderstandingOptions {
   // record): each parse's record becomes its reading's grounded_from, so a
   // later Replay keeps the reading while the answers stay the same.
   Reading::GroundedFrom* grounded_from = nullptr;
+  // Parses of utterances read before (the agent's; used only without extra_entries).
+  parser::ParseCache* parse_cache = nullptr;
 };
 
 // Parses and grounds `utterance`. Never fails: an empty or unparseable utterance

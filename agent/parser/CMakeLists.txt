@@ -4,6 +4,7 @@ add_library(gda_parser STATIC
   features.cc
   lexicon.cc
   lexicon_inducer.cc
+  parse_cache.cc
   parse_result.cc
   parser_model.cc
   perceptron_trainer.cc

@@ -24,18 +24,19 @@ uint64_t NameHash(const std::string& s) {
 
 TermPool::TermPool(Ontology* ontology) : ontology_(ontology) {}
 
-TermPool::TermPool(const TermPool* base)
+TermPool::TermPool(const TermPool* base, size_t expected_terms)
     : ontology_(base->ontology_),
       base_(base),
       base_size_(static_cast<TermId>(base->size())),
       base_vars_(static_cast<VarId>(base->base_vars_ + base->var_names_.size())),
       fresh_counter_(base->fresh_counter_) {
   // A parse interns hundreds to thousands of terms: grow once, not by rehashes.
-  nodes_.reserve(1024);
-  kids_.reserve(2048);
-  index_.reserve(1024);
-  apply_memo_.reserve(1024);
-  canonical_memo_.reserve(512);
+  if (expected_terms == 0) return;
+  nodes_.reserve(expected_terms);
+  kids_.reserve(2 * expected_terms);
+  index_.reserve(expected_terms);
+  apply_memo_.reserve(expected_terms);
+  canonical_memo_.reserve(expected_terms / 2);
 }
 
 const TermNode& TermPool::node(TermId t) const {
@@ -228,27 +229,45 @@ int TermPool::TreeSize(TermId t) const {
   return s;
 }
 
+size_t TermPool::LocalBytes() const {
+  size_t bytes = sizeof(*this) + nodes_.capacity() * sizeof(TermNode) + kids_.capacity() * sizeof(TermId) +
+                 fvs_.capacity() * sizeof(uint32_t) + var_hashes_.capacity() * sizeof(uint64_t);
+  // A hash map entry: the pair, a node pointer and a bucket.
+  bytes += (index_.size() + apply_memo_.size() + canonical_memo_.size()) * 32;
+  for (const std::string& v : var_names_) bytes += sizeof(std::string) + v.capacity() + 48;
+  return bytes;
+}
+
 TermId TermPool::Import(const TermPool& from, TermId t) {
   std::unordered_map<TermId, TermId> memo;
   return ImportAt(from, t, &memo);
 }
 
 TermId TermPool::ImportAt(const TermPool& from, TermId t, std::unordered_map<TermId, TermId>* memo) {
+  // Two overlays of one base (a parse's pool into a cache's) share its terms
+  // and variables as they are: only what `from` built itself is copied.
+  const bool same_base = base_ != nullptr && from.base_ == base_;
+  if (same_base && t < std::min(base_size_, from.base_size_)) return t;
+  auto var = [&](VarId v) { return same_base && v < std::min(base_vars_, from.base_vars_) ? v : InternVar(from.VarName(v)); };
   auto it = memo->find(t);
   if (it != memo->end()) return it->second;
   const TermNode& n = from.node(t);
   TermId r = kNoTerm;
   switch (n.kind) {
     case TermKind::kConstant: {
+      if (&from.ontology() == ontology_) {
+        r = Const(n.sym);
+        break;
+      }
       auto c = ontology_->Find(from.ontology().constant(n.sym).name);
       r = c ? Const(*c) : kNoTerm;
       break;
     }
     case TermKind::kVariable:
-      r = Var(InternVar(from.VarName(n.sym)), n.type);
+      r = Var(var(n.sym), n.type);
       break;
     case TermKind::kLambda:
-      r = Lambda(InternVar(from.VarName(n.sym)), n.aux, ImportAt(from, from.child(t, 0), memo));
+      r = Lambda(var(n.sym), n.aux, ImportAt(from, from.child(t, 0), memo));
       break;
     case TermKind::kApply:
     case TermKind::kAnd: {

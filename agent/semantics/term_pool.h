@@ -40,8 +40,9 @@ struct TermNode {
 class TermPool {
  public:
   explicit TermPool(Ontology* ontology);
-  // An overlay on `base`, which must outlive it and stay unchanged meanwhile.
-  explicit TermPool(const TermPool* base);
+  // An overlay on `base`, which must outlive it and stay unchanged meanwhile;
+  // room for about `expected_terms` made up front (a parse's: a thousand).
+  explicit TermPool(const TermPool* base, size_t expected_terms = 1024);
   TermPool(const TermPool&) = delete;
   TermPool& operator=(const TermPool&) = delete;
 
@@ -62,6 +63,8 @@ class TermPool {
   bool IsClosed(TermId t) const { return node(t).fv_count == 0; }
   std::vector<VarId> FreeVars(TermId t) const;
   size_t size() const { return base_size_ + nodes_.size(); }
+  // About the memory this pool holds beyond its base (for caches' budgets).
+  size_t LocalBytes() const;
 
   // ---- variables
   VarId InternVar(std::string_view name);

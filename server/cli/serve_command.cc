@@ -43,6 +43,9 @@ class ServeCommand : public Command {
     flags.Add("admin-token", &options_.admin_token, "bearer token of the admin API /admin/api/ (env GDA_ADMIN_TOKEN); empty: off");
     flags.Add("snapshots-dir", &snapshots_dir_, "agent snapshots, one folder per id (default DATA_DIR/snapshots)");
     flags.Add("word-vectors", &word_vectors_, "let unknown words borrow the entries of similar words");
+    flags.Add("parse-cache-mb", &parse_cache_mb_,
+              "MiB per agent for the parses of utterances read before (workers repeat answers: 77 % of the studies' "
+              "texts had been typed before); 0: parse every utterance");
     flags.Add("pilot", &pilot_,
               "allow the standalone pilot mode (no MTurk parameters; shows a completion code); off by default: "
               "pilot rows are kept apart, out of phase progress and gda export unless --include-pilot");
@@ -99,8 +102,10 @@ class ServeCommand : public Command {
     // The agents that phases name: "seed" (the Initial agent, built now so the
     // first worker does not wait) and snapshots under --snapshots-dir.
     auto shared_world = std::make_shared<const gda::world::World>(std::move(*world));
+    if (parse_cache_mb_ < 0) return Fail(Status::InvalidArgument("--parse-cache-mb must be 0 or more"));
     hit::AgentRegistry registry(shared_world,
-                                snapshots_dir_.empty() ? options_.data_dir + "/snapshots" : snapshots_dir_, word_vectors_);
+                                snapshots_dir_.empty() ? options_.data_dir + "/snapshots" : snapshots_dir_, word_vectors_,
+                                static_cast<size_t>(parse_cache_mb_ * 1048576.0));
     if (Status s = registry.Preload("seed"); !s.ok()) return Fail(s);
     hit::AgentProvider agents = [&registry](const std::string& id) { return registry.Get(id); };
     options_.agent_ready = true;
@@ -172,6 +177,7 @@ class ServeCommand : public Command {
   std::string ws_origins_ = "https://www.mturk.com,https://workersandbox.mturk.com";
   int max_connections_ = 0, max_connections_per_address_ = 256, ws_pending_mb_ = 64;
   bool word_vectors_ = true;
+  double parse_cache_mb_ = 16;
   std::string snapshots_dir_;
   std::string hit_text_;
   WorldFlags world_;

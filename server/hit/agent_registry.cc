@@ -6,13 +6,18 @@
 
 namespace gda::hit {
 
-AgentRegistry::AgentRegistry(std::shared_ptr<const world::World> world, std::string snapshots_dir, bool word_vectors)
-    : world_(std::move(world)), snapshots_dir_(std::move(snapshots_dir)), word_vectors_(word_vectors) {}
+AgentRegistry::AgentRegistry(std::shared_ptr<const world::World> world, std::string snapshots_dir, bool word_vectors,
+                             size_t parse_cache_bytes)
+    : world_(std::move(world)),
+      snapshots_dir_(std::move(snapshots_dir)),
+      word_vectors_(word_vectors),
+      parse_cache_bytes_(parse_cache_bytes) {}
 
 Result<std::unique_ptr<dialog::DialogAgent>> AgentRegistry::LoadAgent(const std::string& id) const {
   if (id == "seed") {
     auto model = dialog::AgentModel::BuildSeed(world_, dialog::SeedOptions::WithVectors(word_vectors_));
     if (!model.ok()) return model.status();
+    (*model)->parse_cache().Resize(parse_cache_bytes_);
     return std::make_unique<dialog::DialogAgent>(std::move(*model), id);
   }
   // Ids name folders under the snapshots directory; nothing else is reachable.
@@ -20,6 +25,7 @@ Result<std::unique_ptr<dialog::DialogAgent>> AgentRegistry::LoadAgent(const std:
     return Status::InvalidArgument("snapshot id '" + id + "' is not a folder name");
   auto model = dialog::AgentModel::Load(snapshots_dir_ + "/" + id, world_, word_vectors_);
   if (!model.ok()) return model.status();
+  (*model)->parse_cache().Resize(parse_cache_bytes_);
   return std::make_unique<dialog::DialogAgent>(std::move(*model), id);
 }
 

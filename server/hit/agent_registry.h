@@ -17,7 +17,9 @@ namespace gda::hit {
 
 class AgentRegistry {
  public:
-  AgentRegistry(std::shared_ptr<const world::World> world, std::string snapshots_dir, bool word_vectors = true);
+  // `parse_cache_bytes`: each agent's cache of parsed utterances (AgentModel::parse_cache).
+  AgentRegistry(std::shared_ptr<const world::World> world, std::string snapshots_dir, bool word_vectors = true,
+                size_t parse_cache_bytes = dialog::AgentModel::kParseCacheBytes);
 
   // The agent for `snapshot_id`, loading it on first use; nullptr (logged) when
   // it cannot be loaded.
@@ -31,6 +33,7 @@ class AgentRegistry {
   std::shared_ptr<const world::World> world_;
   std::string snapshots_dir_;
   bool word_vectors_;
+  size_t parse_cache_bytes_;
   std::mutex mu_;
   std::map<std::string, std::unique_ptr<dialog::DialogAgent>> agents_;
   std::set<std::string> failed_;
