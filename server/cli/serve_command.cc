@@ -97,12 +97,13 @@ class ServeCommand : public Command {
     options_.http.max_connections_per_address = static_cast<size_t>(max_connections_per_address_);
     options_.http.max_pending_message_bytes = static_cast<size_t>(ws_pending_mb_) << 20;
 
+    if (!(parse_cache_mb_ >= 0 && parse_cache_mb_ <= 65536))
+      return Fail(Status::InvalidArgument("--parse-cache-mb must be 0 to 65536"));
     if (Status s = EnsureAPhase(); !s.ok()) return Fail(s);
 
     // The agents that phases name: "seed" (the Initial agent, built now so the
     // first worker does not wait) and snapshots under --snapshots-dir.
     auto shared_world = std::make_shared<const gda::world::World>(std::move(*world));
-    if (parse_cache_mb_ < 0) return Fail(Status::InvalidArgument("--parse-cache-mb must be 0 or more"));
     hit::AgentRegistry registry(shared_world,
                                 snapshots_dir_.empty() ? options_.data_dir + "/snapshots" : snapshots_dir_, word_vectors_,
                                 static_cast<size_t>(parse_cache_mb_ * 1048576.0));
