@@ -27,7 +27,9 @@ std::string ParseCache::Key(const std::vector<std::string>& tokens, int k) {
 }
 
 uint64_t ParseCache::Generation(const semantics::TermPool& lexicon_pool) {
-  return (static_cast<uint64_t>(lexicon_pool.size()) << 24) | (lexicon_pool.ontology().size() & 0xffffff);
+  // Terms, variables and constants are only ever added: their counts say whether anything was.
+  return (static_cast<uint64_t>(lexicon_pool.size()) << 40) ^ (static_cast<uint64_t>(lexicon_pool.var_count()) << 20) ^
+         lexicon_pool.ontology().size();
 }
 
 void ParseCache::ClearIfStale(uint64_t generation) {

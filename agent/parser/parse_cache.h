@@ -56,8 +56,8 @@ class ParseCache {
   // The key of tokens parsed for the k best: what a parse depends on besides the agent.
   static std::string Key(const std::vector<std::string>& tokens, int k);
 
-  // The entry for `key`, or null; `generation` is the lexicon pool's and the
-  // ontology's size now (Generation): a change empties the cache first.
+  // The entry for `key`, or null; `generation` is what the lexicon pool and
+  // the ontology hold now (Generation): a change empties the cache first.
   std::shared_ptr<const ParsedUtterance> Find(const std::string& key, uint64_t generation);
   // Keeps `value` (not a truncated one), dropping the least recently used past max_bytes.
   void Insert(const std::string& key, std::shared_ptr<const ParsedUtterance> value, uint64_t generation);
