@@ -109,6 +109,7 @@ class ServeCommand : public Command {
                                 static_cast<size_t>(parse_cache_mb_ * 1048576.0));
     if (Status s = registry.Preload("seed"); !s.ok()) return Fail(s);
     hit::AgentProvider agents = [&registry](const std::string& id) { return registry.Get(id); };
+    options_.collect_metrics = [&registry](http::Metrics& m) { registry.CollectMetrics(m); };
     options_.agent_ready = true;
 
     // Block the stop signals before any thread starts so that only sigwait sees them.

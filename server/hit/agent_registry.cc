@@ -29,6 +29,22 @@ Result<std::unique_ptr<dialog::DialogAgent>> AgentRegistry::LoadAgent(const std:
   return std::make_unique<dialog::DialogAgent>(std::move(*model), id);
 }
 
+void AgentRegistry::CollectMetrics(http::Metrics& metrics) {
+  metrics.Describe("gda_parse_cache_hits_total", "counter", "utterances whose parses an agent had read before");
+  metrics.Describe("gda_parse_cache_misses_total", "counter", "utterances an agent parsed (and kept, unless cut short)");
+  metrics.Describe("gda_parse_cache_bytes", "gauge", "memory the parse cache holds (--parse-cache-mb)");
+  metrics.Describe("gda_parse_cache_entries", "gauge", "utterances in the parse cache");
+  std::lock_guard<std::mutex> lock(mu_);
+  for (const auto& [id, agent] : agents_) {
+    const parser::ParseCache& cache = agent->model().parse_cache();
+    const std::string label = "agent=\"" + id + "\"";
+    metrics.Set("gda_parse_cache_hits_total", static_cast<double>(cache.hits()), label);
+    metrics.Set("gda_parse_cache_misses_total", static_cast<double>(cache.misses()), label);
+    metrics.Set("gda_parse_cache_bytes", static_cast<double>(cache.bytes()), label);
+    metrics.Set("gda_parse_cache_entries", static_cast<double>(cache.size()), label);
+  }
+}
+
 Status AgentRegistry::Preload(const std::string& id) {
   std::lock_guard<std::mutex> lock(mu_);
   if (agents_.count(id)) return Status::Ok();

@@ -12,6 +12,7 @@
 
 #include "agent/dialog/dialog_agent.h"
 #include "agent/world/world.h"
+#include "server/http/metrics.h"
 
 namespace gda::hit {
 
@@ -26,6 +27,8 @@ class AgentRegistry {
   const dialog::Agent* Get(const std::string& snapshot_id);
   // Loads `snapshot_id` now; the error says why it cannot be.
   Status Preload(const std::string& snapshot_id);
+  // Each loaded agent's parse cache: hits, misses, bytes and entries, labelled agent="ID".
+  void CollectMetrics(http::Metrics& metrics);
 
  private:
   Result<std::unique_ptr<dialog::DialogAgent>> LoadAgent(const std::string& snapshot_id) const;

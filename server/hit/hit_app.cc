@@ -49,6 +49,7 @@ Result<std::unique_ptr<HitApp>> HitApp::Start(HitAppOptions options, const world
   GDA_RETURN_IF_ERROR((*db)->Exec("PRAGMA cache_size=-32768;"));
   app->store_ = std::make_unique<store::StoreWriter>(std::move(*db));
   app->service_ = std::make_shared<HitService>(world, *app->store_, app->metrics_, std::move(agents), options.hit);
+  if (options.collect_metrics) app->metrics_.AddCollector(options.collect_metrics);
   app->admin_ = std::make_unique<AdminApi>(*app->store_, options.admin_token, options.hit.secret, options.hit.work_rule);
   app->thumbnails_ = std::make_unique<http::Thumbnails>("/objects/", world.paths().data_dir + "/ispy32/images");
   // The page may be framed only by MTurk's worker and sandbox sites (the

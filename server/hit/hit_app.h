@@ -7,6 +7,7 @@
 #ifndef GDA_SERVER_HIT_HIT_APP_H_
 #define GDA_SERVER_HIT_HIT_APP_H_
 
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -37,6 +38,8 @@ struct HitAppOptions {
   // admin token.
   std::string metrics_address;
   bool agent_ready = false;       // what /healthz reports
+  // Sets figures kept outside the service (the agents' parse caches) at each /metrics.
+  std::function<void(http::Metrics&)> collect_metrics;
 };
 
 class HitApp {

@@ -58,7 +58,18 @@ double Metrics::Quantile(const std::string& name, double q) const {
   return b.back();
 }
 
+void Metrics::AddCollector(std::function<void(Metrics&)> collect) {
+  std::lock_guard<std::mutex> lock(mu_);
+  collectors_.push_back(std::move(collect));
+}
+
 std::string Metrics::Render() const {
+  std::vector<std::function<void(Metrics&)>> collectors;
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    collectors = collectors_;
+  }
+  for (const auto& collect : collectors) collect(const_cast<Metrics&>(*this));
   std::lock_guard<std::mutex> lock(mu_);
   std::ostringstream out;
   auto header = [&](const std::string& name) {

@@ -5,6 +5,7 @@
 #ifndef GDA_SERVER_HTTP_METRICS_H_
 #define GDA_SERVER_HTTP_METRICS_H_
 
+#include <functional>
 #include <map>
 #include <mutex>
 #include <string>
@@ -24,6 +25,9 @@ class Metrics {
   double Value(const std::string& name, const std::string& labels = "") const;
   // The quantile q (0..1) estimated from a histogram's buckets (upper bound), for reports.
   double Quantile(const std::string& name, double q) const;
+  // `collect` runs at each Render, before it reads the values: for figures
+  // that live elsewhere (an agent's parse cache), set from where they are.
+  void AddCollector(std::function<void(Metrics&)> collect);
   std::string Render() const;
 
  private:
@@ -35,6 +39,7 @@ class Metrics {
   static const std::vector<double>& Buckets();
 
   mutable std::mutex mu_;
+  std::vector<std::function<void(Metrics&)>> collectors_;  // set before serving, then only read
   std::map<std::string, std::pair<std::string, std::string>> meta_;  // name -> (type, help)
   std::map<std::string, std::map<std::string, double>> values_;      // name -> labels -> value
   std::map<std::string, Histogram> histograms_;

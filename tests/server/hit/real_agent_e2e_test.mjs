@@ -18,7 +18,7 @@ const [gda] = process.argv.slice(2);
 const dataDir = mkdtempSync(join(tmpdir(), 'gda-real-e2e-'));
 const sql = (q) => execFileSync('sqlite3', [join(dataDir, 'gda.sqlite3'), q]).toString().trim();
 
-const startServer = () => startServerProcess(gda, ['serve', '--port', '0', '--data-dir', dataDir]);
+const startServer = () => startServerProcess(gda, ['serve', '--port', '0', '--data-dir', dataDir, '--admin-token', 'T0KEN']);
 
 async function connect(host) {
   const c = await Client.connect(`ws://${host}/ws`);
@@ -85,6 +85,12 @@ try {
   const repeated = sql(`SELECT ${q('kind')} || ':' || ${q('word')} || ':' || COALESCE(${q('oidx')}, -1) AS k ` +
     `FROM turns WHERE ${q('kind')} LIKE 'concept%' GROUP BY k HAVING COUNT(DISTINCT dialog) > 1`);
   assert.equal(repeated, '', `concept questions asked again in a later dialog: ${repeated}`);
+  // The agent's parse cache shows on /metrics: what it parsed since the restart is kept.
+  const metrics = await (await fetch(`http://${server.host}/metrics`, { headers: { authorization: 'Bearer T0KEN' } })).text();
+  const figure = (name) => Number((metrics.match(new RegExp(`^${name}\\{agent="seed"\\} (\\d+)$`, 'm')) || [])[1]);
+  assert.ok(figure('gda_parse_cache_misses_total') >= 1, metrics);
+  assert.ok(figure('gda_parse_cache_entries') >= 1 && figure('gda_parse_cache_bytes') > 0, metrics);
+  assert.ok(figure('gda_parse_cache_hits_total') >= 0, metrics);
   c.close();
   console.log(`ok: whole HIT with the real agent, ${sql('SELECT COUNT(*) FROM turns')} turns stored, ` +
     `${sql('SELECT COUNT(*) FROM concept_labels')} concept labels, SIGKILL + restart survived`);

@@ -31,6 +31,16 @@ TEST(Metrics, RendersPrometheusText) {
   EXPECT_DOUBLE_EQ(m.Quantile("gda_turn_latency_seconds", 0.99), 0.005);
 }
 
+TEST(Metrics, CollectorsSetTheirFiguresAtEachRender) {
+  Metrics m;
+  int hits = 0;
+  m.AddCollector([&hits](Metrics& out) { out.Set("gda_parse_cache_hits_total", hits, "agent=\"seed\""); });
+  hits = 3;
+  EXPECT_NE(m.Render().find("gda_parse_cache_hits_total{agent=\"seed\"} 3\n"), std::string::npos);
+  hits = 5;  // read again, not remembered
+  EXPECT_NE(m.Render().find("gda_parse_cache_hits_total{agent=\"seed\"} 5\n"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace gda::http
 
