@@ -21,8 +21,9 @@ std::shared_ptr<const ParsedUtterance> CompactParses(ParseResult& pr, const sema
 }
 
 std::string ParseCache::Key(const std::vector<std::string>& tokens, int k) {
+  // Each token after its length: no text a worker types can spell another's tokens.
   std::string key = std::to_string(k);
-  for (const std::string& t : tokens) key.append(1, '\x1f').append(t);
+  for (const std::string& t : tokens) key.append(1, ' ').append(std::to_string(t.size())).append(1, ':').append(t);
   return key;
 }
 

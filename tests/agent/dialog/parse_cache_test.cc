@@ -84,6 +84,15 @@ TEST(ParseCache, ADialogThatLearntAWordParsesAfresh) {
   EXPECT_EQ(cache.misses(), 1u);
 }
 
+TEST(ParseCache, NoTokensSpellAnotherUtterancesKey) {
+  using parser::ParseCache;
+  EXPECT_NE(ParseCache::Key({"a b"}, 5), ParseCache::Key({"a", "b"}, 5));
+  EXPECT_NE(ParseCache::Key({"a\x1f" "b"}, 5), ParseCache::Key({"a", "b"}, 5));
+  EXPECT_NE(ParseCache::Key({"1:a"}, 5), ParseCache::Key({"a"}, 5));
+  EXPECT_NE(ParseCache::Key({"yes"}, 5), ParseCache::Key({"yes"}, 10));  // k best: another parse
+  EXPECT_EQ(ParseCache::Key({"go", "to", "3504"}, 5), ParseCache::Key({"go", "to", "3504"}, 5));
+}
+
 TEST(ParseCache, AGrownLexiconPoolEmptiesIt) {
   parser::ParseCache cache(16u << 20);
   auto value = std::make_shared<parser::ParsedUtterance>();
