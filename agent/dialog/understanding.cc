@@ -188,14 +188,13 @@ struct ParsesRead {
 // False when the parser refuses the tokens.
 bool ReadParses(const parser::CkyParser& parser, const std::vector<std::string>& tokens,
                 const UnderstandingOptions& options, ParsesRead* out) {
-  const semantics::TermPool& lexicon_pool = parser.lexicon().pool();
   parser::ParseCache* cache =
       options.extra_entries && !options.extra_entries->empty() ? nullptr : options.parse_cache;
   std::string key;
   uint64_t generation = 0;
   if (cache) {
     key = parser::ParseCache::Key(tokens, options.k);
-    generation = parser::ParseCache::Generation(lexicon_pool);
+    generation = parser::ParseCache::Generation(parser.lexicon());
     if ((out->found = cache->Find(key, generation))) {
       out->overlay = std::make_unique<semantics::TermPool>(out->found->pool.get(), /*expected_terms=*/64);
       out->parses = out->found->parses;
@@ -210,7 +209,7 @@ bool ReadParses(const parser::CkyParser& parser, const std::vector<std::string>&
   out->fresh = std::move(*result);
   parser::ParseResult& pr = *out->fresh;
   if (cache) {
-    auto kept = parser::CompactParses(pr, lexicon_pool);
+    auto kept = parser::CompactParses(pr);
     out->parses = kept->parses;
     for (size_t i = 0; i < out->parses.size(); ++i) out->parses[i].term = pr.parses()[i].term;
     cache->Insert(key, std::move(kept), generation);

@@ -2,9 +2,9 @@
 
 namespace gda::parser {
 
-std::shared_ptr<const ParsedUtterance> CompactParses(ParseResult& pr, const semantics::TermPool& lexicon_pool) {
+std::shared_ptr<const ParsedUtterance> CompactParses(ParseResult& pr) {
   auto out = std::make_shared<ParsedUtterance>();
-  out->pool = std::make_unique<semantics::TermPool>(&lexicon_pool, /*expected_terms=*/0);
+  out->pool = std::make_unique<semantics::TermPool>(&pr.pool().ontology());
   out->truncated = pr.truncated();
   size_t text = 0;
   for (const Parse& p : pr.parses()) {
@@ -27,10 +27,8 @@ std::string ParseCache::Key(const std::vector<std::string>& tokens, int k) {
   return key;
 }
 
-uint64_t ParseCache::Generation(const semantics::TermPool& lexicon_pool) {
-  // Terms, variables and constants are only ever added: their counts say whether anything was.
-  return (static_cast<uint64_t>(lexicon_pool.size()) << 40) ^ (static_cast<uint64_t>(lexicon_pool.var_count()) << 20) ^
-         lexicon_pool.ontology().size();
+uint64_t ParseCache::Generation(const Lexicon& lexicon) {
+  return lexicon.entries().size();  // entries are only ever added
 }
 
 void ParseCache::ClearIfStale(uint64_t generation) {

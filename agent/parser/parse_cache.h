@@ -3,13 +3,14 @@
 // 19,831 texts the studies' workers typed, 77 % had been typed before (after
 // the original's processing) — "yes", "no", "none", a name, a room. A parse is
 // a function of the tokens, the lexicon and the weights, all fixed in a served
-// agent; entries are dropped when the lexicon's term pool or ontology grows
-// (a dialog that learns a word adds its entry's terms there, and a cached pool
-// is an overlay whose ids continue the base's).
+// agent (a dialog's new words are entries of its own, and its utterances are
+// not cached); entries are dropped if the lexicon gains an entry.
 //
 // ParsedUtterance is what the cache keeps: each parse's category and form as
 // text, its score, and its term in a pool of its own holding only those terms
-// (no chart). Understanding grounds a found one in an overlay of that pool:
+// (no chart, no base: a dialog that learns a word adds terms to the lexicon's
+// pool, whose overlays' ids would then collide; constants keep their ids, the
+// ontology only grows). Understanding grounds a found one in an overlay of that pool:
 // the same terms, so the same readings as when it was parsed (terms are
 // compared by structure; tests/agent/dialog/parse_cache_test.cc). A search
 // the work bound or the deadline cut short is not kept. Thread-safe; entries
@@ -25,6 +26,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "agent/parser/lexicon.h"
 #include "agent/parser/parse_result.h"
 #include "agent/semantics/term_pool.h"
 
@@ -38,16 +40,15 @@ struct CachedParse {
 };
 
 struct ParsedUtterance {
-  // An overlay on the lexicon's pool: the parses' terms and nothing else.
+  // The parses' terms and nothing else, over the lexicon's ontology.
   std::unique_ptr<semantics::TermPool> pool;
   std::vector<CachedParse> parses;
   bool truncated = false;  // the work bound or the deadline cut the search: never cached
   size_t bytes = 0;        // about what it holds in memory
 };
 
-// The parses of `pr` (its parses(), best first) in a ParsedUtterance whose pool
-// is an overlay on `lexicon_pool`, the pool pr's own overlays.
-std::shared_ptr<const ParsedUtterance> CompactParses(ParseResult& pr, const semantics::TermPool& lexicon_pool);
+// The parses of `pr` (its parses(), best first) in a ParsedUtterance.
+std::shared_ptr<const ParsedUtterance> CompactParses(ParseResult& pr);
 
 class ParseCache {
  public:
@@ -56,13 +57,13 @@ class ParseCache {
   // The key of tokens parsed for the k best: what a parse depends on besides the agent.
   static std::string Key(const std::vector<std::string>& tokens, int k);
 
-  // The entry for `key`, or null; `generation` is what the lexicon pool and
-  // the ontology hold now (Generation): a change empties the cache first.
+  // The entry for `key`, or null; `generation` is the lexicon's now
+  // (Generation): a change empties the cache first.
   std::shared_ptr<const ParsedUtterance> Find(const std::string& key, uint64_t generation);
   // Keeps `value` (not a truncated one), dropping the least recently used past max_bytes.
   void Insert(const std::string& key, std::shared_ptr<const ParsedUtterance> value, uint64_t generation);
 
-  static uint64_t Generation(const semantics::TermPool& lexicon_pool);
+  static uint64_t Generation(const Lexicon& lexicon);
 
   // A new budget (0: keep nothing), dropping the least recently used past it.
   void Resize(size_t max_bytes);

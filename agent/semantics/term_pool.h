@@ -63,7 +63,6 @@ class TermPool {
   bool IsClosed(TermId t) const { return node(t).fv_count == 0; }
   std::vector<VarId> FreeVars(TermId t) const;
   size_t size() const { return base_size_ + nodes_.size(); }
-  size_t var_count() const { return static_cast<size_t>(base_vars_) + var_names_.size(); }
   // About the memory this pool holds beyond its base (for caches' budgets).
   size_t LocalBytes() const;
 

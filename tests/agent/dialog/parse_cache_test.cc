@@ -93,7 +93,21 @@ TEST(ParseCache, NoTokensSpellAnotherUtterancesKey) {
   EXPECT_EQ(ParseCache::Key({"go", "to", "3504"}, 5), ParseCache::Key({"go", "to", "3504"}, 5));
 }
 
-TEST(ParseCache, AGrownLexiconPoolEmptiesIt) {
+TEST(ParseCache, WhatAnotherDialogAddsToTheSharedPoolLeavesTheCacheRight) {
+  parser::ParseCache cache(16u << 20);
+  const std::string text = "bring the coke can to bob";
+  Read(text, &cache);
+  // A dialog that learns a word adds its entry's terms to the lexicon's pool.
+  const size_t before = SeedAgent().lexicon().pool().size();
+  auto entry = SeedAgent().lexicon().ParseLine("blorp :- N : lambda x:i.(and(can(x), yellow(x), heavy(x), empty(x)))");
+  ASSERT_TRUE(entry.ok()) << entry.status().message();
+  ASSERT_GT(SeedAgent().lexicon().pool().size(), before);
+  const Understanding again = Read(text, &cache);
+  EXPECT_EQ(cache.hits(), 1u);
+  ExpectSame(Read(text, nullptr), again, text);
+}
+
+TEST(ParseCache, ALexiconThatGainsAnEntryEmptiesIt) {
   parser::ParseCache cache(16u << 20);
   auto value = std::make_shared<parser::ParsedUtterance>();
   value->bytes = 100;
