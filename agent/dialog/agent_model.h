@@ -99,7 +99,7 @@ class AgentModel {
   std::mutex& parse_mutex() const { return parse_mutex_; }
   // The parses of utterances this agent has read (parser/parse_cache.h).
   parser::ParseCache& parse_cache() const { return parse_cache_; }
-  // Its budget: a cached utterance takes about 1 to 20 KB.
+  // Its budget: about 3,000 utterances (a loadtest's 548 real commands and answers held 2.8 MB, 5 KB each).
   static constexpr size_t kParseCacheBytes = 16u << 20;
 
  private:

@@ -244,18 +244,13 @@ TermId TermPool::Import(const TermPool& from, TermId t) {
 }
 
 TermId TermPool::ImportAt(const TermPool& from, TermId t, std::unordered_map<TermId, TermId>* memo) {
-  // Two overlays of one base (a parse's pool into a cache's) share its terms
-  // and variables as they are: only what `from` built itself is copied.
-  const bool same_base = base_ != nullptr && from.base_ == base_;
-  if (same_base && t < std::min(base_size_, from.base_size_)) return t;
-  auto var = [&](VarId v) { return same_base && v < std::min(base_vars_, from.base_vars_) ? v : InternVar(from.VarName(v)); };
   auto it = memo->find(t);
   if (it != memo->end()) return it->second;
   const TermNode& n = from.node(t);
   TermId r = kNoTerm;
   switch (n.kind) {
     case TermKind::kConstant: {
-      if (&from.ontology() == ontology_) {
+      if (&from.ontology() == ontology_) {  // one ontology (a parse's pool into a cache's): the same ids
         r = Const(n.sym);
         break;
       }
@@ -264,10 +259,10 @@ TermId TermPool::ImportAt(const TermPool& from, TermId t, std::unordered_map<Ter
       break;
     }
     case TermKind::kVariable:
-      r = Var(var(n.sym), n.type);
+      r = Var(InternVar(from.VarName(n.sym)), n.type);
       break;
     case TermKind::kLambda:
-      r = Lambda(var(n.sym), n.aux, ImportAt(from, from.child(t, 0), memo));
+      r = Lambda(InternVar(from.VarName(n.sym)), n.aux, ImportAt(from, from.child(t, 0), memo));
       break;
     case TermKind::kApply:
     case TermKind::kAnd: {

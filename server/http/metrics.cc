@@ -72,6 +72,7 @@ std::string Metrics::Render() const {
   for (const auto& collect : collectors) collect(const_cast<Metrics&>(*this));
   std::lock_guard<std::mutex> lock(mu_);
   std::ostringstream out;
+  out.precision(15);  // a count past a million in full, not as 1.23457e+06
   auto header = [&](const std::string& name) {
     auto m = meta_.find(name);
     if (m == meta_.end()) return;

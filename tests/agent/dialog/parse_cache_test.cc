@@ -67,7 +67,7 @@ TEST(ParseCache, AnUtteranceReadAgainIsUnderstoodFromTheCacheAsWhenParsed) {
 
 TEST(ParseCache, TheSameWordsAnsweringAQuestionAreGroundedForThatQuestion) {
   parser::ParseCache cache(16u << 20);
-  const Understanding command = Read("bob", &cache);
+  Read("bob", &cache);  // as a command
   const Understanding recipient = Read("bob", &cache, Role::kRecipient);
   EXPECT_EQ(cache.hits(), 1u);  // one parse, grounded twice
   ExpectSame(Read("bob", nullptr, Role::kRecipient), recipient, "bob");

@@ -29,6 +29,8 @@ TEST(Metrics, RendersPrometheusText) {
   EXPECT_NE(text.find("# TYPE gda_turns_total counter\ngda_turns_total 1\n"), std::string::npos);
   EXPECT_NE(text.find("gda_turn_latency_seconds_bucket{le=\"0.005\"} 1"), std::string::npos);
   EXPECT_DOUBLE_EQ(m.Quantile("gda_turn_latency_seconds", 0.99), 0.005);
+  m.Set("gda_parse_cache_bytes", 16777216);
+  EXPECT_NE(m.Render().find("gda_parse_cache_bytes 16777216\n"), std::string::npos);
 }
 
 TEST(Metrics, CollectorsSetTheirFiguresAtEachRender) {
