@@ -1,9 +1,10 @@
 // The store's part of a turn alone: one transaction as InsertTurn makes it
 // (a 1.5 KB turn row, the dialog row's update, three concept labels every
 // third turn) on the real schema, 2,000 open dialogs, with the writer's
-// checkpoint every 1,000 WAL frames. BM_TurnTransaction/0 opens the database
-// with SQLite's default VFS, /1 with the store's (wal_write_buffer.h), so the
-// two can be set side by side. Counter: process CPU per transaction.
+// checkpoint every 1,000 WAL frames. BM_TurnTransaction/0/1 opens the database
+// with SQLite's default VFS, /1/1 with the store's (wal_write_buffer.h), so the
+// two can be set side by side; /1/0 leaves the dialog row's update out, to show
+// what it costs. Counter: process CPU per transaction.
 // usage: gda_bench_store_turn [--benchmark_filter=...]
 #include <benchmark/benchmark.h>
 #include <sqlite3.h>
@@ -93,9 +94,12 @@ void BM_TurnTransaction(benchmark::State& state) {
     sqlite3_bind_text(turn, 4, record.data(), static_cast<int>(record.size()), SQLITE_STATIC);
     run(turn);
     const int64_t id = sqlite3_last_insert_rowid(db);
-    sqlite3_bind_int64(dialog, 1, ++turns[d]);
-    sqlite3_bind_int64(dialog, 2, d + 1);
-    run(dialog);
+    ++turns[d];
+    if (state.range(1)) {
+      sqlite3_bind_int64(dialog, 1, turns[d]);
+      sqlite3_bind_int64(dialog, 2, d + 1);
+      run(dialog);
+    }
     for (int l = 0; n % 3 == 0 && l < 3; ++l) {
       sqlite3_bind_int64(label, 1, id);
       sqlite3_bind_int64(label, 2, l);
@@ -110,7 +114,7 @@ void BM_TurnTransaction(benchmark::State& state) {
   for (sqlite3_stmt* st : {begin, commit, turn, dialog, label}) sqlite3_finalize(st);
   sqlite3_close(db);
 }
-BENCHMARK(BM_TurnTransaction)->Arg(0)->Arg(1)->Iterations(30000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_TurnTransaction)->Args({0, 1})->Args({1, 1})->Args({1, 0})->Iterations(30000)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

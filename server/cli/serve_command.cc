@@ -99,7 +99,8 @@ class ServeCommand : public Command {
 
     if (!(parse_cache_mb_ >= 0 && parse_cache_mb_ <= 65536))
       return Fail(Status::InvalidArgument("--parse-cache-mb must be 0 to 65536"));
-    if (Status s = EnsureAPhase(); !s.ok()) return Fail(s);
+    auto open_conditions = EnsureAPhase();
+    if (!open_conditions.ok()) return Fail(open_conditions.status());
 
     // The agents that phases name: "seed" (the Initial agent, built now so the
     // first worker does not wait) and snapshots under --snapshots-dir.
@@ -108,6 +109,14 @@ class ServeCommand : public Command {
                                 snapshots_dir_.empty() ? options_.data_dir + "/snapshots" : snapshots_dir_, word_vectors_,
                                 static_cast<size_t>(parse_cache_mb_ * 1048576.0));
     if (Status s = registry.Preload("seed"); !s.ok()) return Fail(s);
+    // Every open phase's agents now: a snapshot that cannot load (a file
+    // changed since it was written, a torn copy) stops the start here, where
+    // the operator sees it, not at the first worker assigned to it.
+    for (const auto& [phase, condition] : *open_conditions)
+      if (Status s = registry.Preload(condition.snapshot); !s.ok())
+        return Fail(Status::Corruption("phase " + phase + ", condition " + condition.name + ": agent snapshot " +
+                                       condition.snapshot + " cannot be loaded: " + s.message() +
+                                       " (restore it, or close the phase: gda phase close " + phase + ")"));
     hit::AgentProvider agents = [&registry](const std::string& id) { return registry.Get(id); };
     options_.collect_metrics = [&registry](http::Metrics& m) { registry.CollectMetrics(m); };
     options_.agent_ready = true;
@@ -140,7 +149,8 @@ class ServeCommand : public Command {
   // A fresh data directory gets one open phase, "default" (the paper's HIT on
   // the training split with the Initial agent), so that `gda serve` hosts
   // dialogs out of the box; a database that has phases is left as it is.
-  Status EnsureAPhase() {
+  // Returns each open phase's conditions (phase name, condition).
+  Result<std::vector<std::pair<std::string, store::AgentCondition>>> EnsureAPhase() {
     std::error_code ec;
     std::filesystem::create_directories(options_.data_dir, ec);
     const std::string path = std::filesystem::absolute(options_.data_dir + "/gda.sqlite3").lexically_normal().string();
@@ -153,7 +163,11 @@ class ServeCommand : public Command {
     GDA_RETURN_IF_ERROR(store::ApplyMigrations(**db, *migrations));
     auto phases = store::ListPhases(**db);
     if (!phases.ok()) return phases.status();
-    if (!phases->empty()) return Status::Ok();
+    std::vector<std::pair<std::string, store::AgentCondition>> open;
+    for (const store::PhaseRow& p : *phases)
+      for (const store::AgentCondition& c : p.conditions)
+        if (p.status == "open" && p.shape != "init") open.emplace_back(p.name, c);
+    if (!phases->empty()) return open;
     store::PhaseRow phase;
     phase.name = "default";
     phase.nearby = {10, 3, 27, 7, 18, 2, 20, 17};
@@ -161,7 +175,7 @@ class ServeCommand : public Command {
     GDA_RETURN_IF_ERROR(store::InsertPhase(**db, phase));
     GDA_RETURN_IF_ERROR(store::SetPhaseStatus(**db, "default", "open"));
     spdlog::info("no phases yet: opened phase 'default' (paper HIT, train split, Initial agent); see gda phase --help");
-    return Status::Ok();
+    return open;
   }
 
   static int Fail(const Status& s) {

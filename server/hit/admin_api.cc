@@ -16,8 +16,9 @@ using nlohmann::json;
 
 using Kind = AdminError::Kind;
 
-AdminApi::AdminApi(store::Store& store, std::string token, std::string secret, WorkRule rule)
-    : store_(store), token_(std::move(token)), secret_(std::move(secret)), rule_(rule) {}
+AdminApi::AdminApi(store::Store& store, std::string token, std::string secret, WorkRule rule, AgentCheck agent_loads)
+    : store_(store), token_(std::move(token)), secret_(std::move(secret)), rule_(rule),
+      agent_loads_(std::move(agent_loads)) {}
 
 std::vector<AdminApi::Route> AdminApi::Routes() {
   auto guard = [this](auto body) -> http::HttpHandler {
@@ -119,6 +120,23 @@ AdminResult AdminApi::SetStatus(const http::HttpRequest& req, const std::string&
   json body = json::parse(req.body, nullptr, false);
   std::string name = body.is_object() ? body.value("name", "") : "";
   if (name.empty()) return {AdminError{Kind::kBadRequest, "body must be {\"name\": PHASE}"}, nullptr};
+  if (status == "open" && agent_loads_) {
+    std::optional<store::PhaseRow> phase;
+    Status found = store_.Run([&](store::Database& db) -> Status {
+      auto p = store::FindPhase(db, name);
+      if (!p.ok()) return p.status();
+      phase = std::move(*p);
+      return Status::Ok();
+    });
+    if (!found.ok()) return {FromStatus(found), nullptr};
+    if (phase && phase->shape != "init")
+      for (const store::AgentCondition& c : phase->conditions)
+        if (!agent_loads_(c.snapshot))
+          return {AdminError{Kind::kConflict, "condition '" + c.name + "': agent snapshot " + c.snapshot +
+                                                  " cannot be loaded (the server log says why); the phase stays " +
+                                                  phase->status},
+                  nullptr};
+  }
   Status s = store_.Run([&](store::Database& db) { return store::SetPhaseStatus(db, name, status); });
   if (!s.ok()) return {FromStatus(s), nullptr};
   return {std::nullopt, json({{"name", name}, {"status", status}})};

@@ -7,6 +7,7 @@
 #ifndef GDA_SERVER_HIT_ADMIN_API_H_
 #define GDA_SERVER_HIT_ADMIN_API_H_
 
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -34,8 +35,12 @@ struct AdminResult {
 
 class AdminApi {
  public:
-  // `rule` is what verify reports each task against (the service's rule).
-  AdminApi(store::Store& store, std::string token, std::string secret, WorkRule rule);
+  // Whether the agent a snapshot id names can be loaded (and is, for the first worker).
+  using AgentCheck = std::function<bool(const std::string& snapshot_id)>;
+  // `rule` is what verify reports each task against (the service's rule);
+  // `agent_loads`, when set, is asked for every condition of a phase before it
+  // opens: a phase whose agent cannot load is refused (409), not opened to workers.
+  AdminApi(store::Store& store, std::string token, std::string secret, WorkRule rule, AgentCheck agent_loads = {});
   // GET/POST /admin/api/phases, POST /admin/api/phases/open|close and GET
   // /admin/api/verify, each behind the token check: what Register installs,
   // and what the tests call without a socket.
@@ -67,6 +72,7 @@ class AdminApi {
   store::Store& store_;
   std::string token_, secret_;
   WorkRule rule_;
+  AgentCheck agent_loads_;
   AddressRateLimiter wrong_tokens_{1.0 / 6, 10};  // wrong attempts per address
 };
 

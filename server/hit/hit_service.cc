@@ -182,12 +182,13 @@ HandlerResult HitService::Dispatch(const ConnPtr& conn, const std::string& text)
     return ClientError{C::kBadMessage, "a message is a JSON object with a string \"type\""};
   const std::string type = msg["type"];
   const MessageType* entry = nullptr;
-  std::string names;
-  for (const MessageType& t : MessageTypes()) {
+  for (const MessageType& t : MessageTypes())
     if (type == t.type) entry = &t;
-    names += std::string(names.empty() ? "" : ", ") + t.type;
+  if (!entry) {
+    std::string names;  // only for the error: every message passes here
+    for (const MessageType& t : MessageTypes()) names += std::string(names.empty() ? "" : ", ") + t.type;
+    return ClientError{C::kUnknownType, "unknown message type \"" + type + "\"; expected one of " + names};
   }
-  if (!entry) return ClientError{C::kUnknownType, "unknown message type \"" + type + "\"; expected one of " + names};
   if (entry->when == MessageType::When::kAnyTime) {
     conn->Send(R"({"type":"pong"})");
     return std::nullopt;

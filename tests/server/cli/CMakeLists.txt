@@ -7,6 +7,8 @@ add_test(NAME cli.world_summary COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/world_comman
 add_test(NAME cli.serve_healthz COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/serve_healthz_test.sh $<TARGET_FILE:gda>)
 set_tests_properties(cli.world_summary PROPERTIES LABELS unit)
 set_tests_properties(cli.serve_healthz PROPERTIES LABELS e2e TIMEOUT 60)
+add_test(NAME cli.serve_broken_snapshot COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/serve_broken_snapshot_test.sh $<TARGET_FILE:gda>)
+set_tests_properties(cli.serve_broken_snapshot PROPERTIES LABELS e2e TIMEOUT 120)
 add_test(NAME cli.eval_parser COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/eval_parser_command_test.sh $<TARGET_FILE:gda>)
 set_tests_properties(cli.eval_parser PROPERTIES LABELS unit TIMEOUT 60)
 add_test(NAME cli.similar COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/similar_command_test.sh $<TARGET_FILE:gda>)

@@ -35,8 +35,8 @@ class AdminApiTest : public ::testing::Test {
     writer_ = std::make_unique<store::StoreWriter>(std::move(*db));
     store_ = std::make_unique<testing::FaultyStore>(*writer_);
   }
-  void Make(const std::string& token) {
-    api_ = std::make_unique<AdminApi>(*store_, token, "secret-secret-secret", WorkRule{});
+  void Make(const std::string& token, AdminApi::AgentCheck agent_loads = {}) {
+    api_ = std::make_unique<AdminApi>(*store_, token, "secret-secret-secret", WorkRule{}, std::move(agent_loads));
     for (AdminApi::Route& r : api_->Routes()) routes_[r.method + " " + r.path] = r.handler;
   }
   http::HttpResponse Call(const std::string& method, const std::string& path, const std::string& body = "",
@@ -124,6 +124,37 @@ TEST_F(AdminApiTest, PhaseCallsAnswerWithTheirStatuses) {
       EXPECT_TRUE(p.contains("progress"));
     }
   EXPECT_TRUE(found);
+}
+
+// A phase whose agent cannot be loaded (its snapshot's files changed, say) is
+// not opened to workers, who would each meet "the agent is not ready".
+TEST_F(AdminApiTest, APhaseWhoseAgentCannotLoadIsNotOpened) {
+  std::vector<std::string> asked;
+  Make("tok", [&asked](const std::string& id) {
+    asked.push_back(id);
+    return id != "broken";
+  });
+  ASSERT_EQ(Call("POST", "/admin/api/phases",
+                 R"({"name":"p1","shape":"paper","split":"train","conditions":[{"name":"a","snapshot":"seed"},)"
+                 R"({"name":"b","snapshot":"broken"}]})")
+                .status,
+            201);
+  http::HttpResponse refused = Call("POST", "/admin/api/phases/open", R"({"name":"p1"})");
+  EXPECT_EQ(refused.status, 409);
+  EXPECT_NE(json::parse(refused.body)["error"].get<std::string>().find("condition 'b': agent snapshot broken"),
+            std::string::npos)
+      << refused.body;
+  EXPECT_EQ(asked, (std::vector<std::string>{"seed", "broken"}));
+  for (const json& p : json::parse(Call("GET", "/admin/api/phases").body))
+    if (p["name"] == "p1") {
+      EXPECT_EQ(p["status"], "created");
+    }
+  // A phase of loadable agents opens.
+  ASSERT_EQ(Call("POST", "/admin/api/phases",
+                 R"({"name":"p2","shape":"paper","split":"train","conditions":[{"name":"a","snapshot":"seed"}]})")
+                .status,
+            201);
+  EXPECT_EQ(Call("POST", "/admin/api/phases/open", R"({"name":"p2"})").status, 200);
 }
 
 TEST_F(AdminApiTest, VerifyChecksTheCodeAgainstItsAssignment) {
