@@ -63,13 +63,13 @@ void Metrics::AddCollector(std::function<void(Metrics&)> collect) {
   collectors_.push_back(std::move(collect));
 }
 
-std::string Metrics::Render() const {
+std::string Metrics::Render() {
   std::vector<std::function<void(Metrics&)>> collectors;
   {
     std::lock_guard<std::mutex> lock(mu_);
     collectors = collectors_;
   }
-  for (const auto& collect : collectors) collect(const_cast<Metrics&>(*this));
+  for (const auto& collect : collectors) collect(*this);
   std::lock_guard<std::mutex> lock(mu_);
   std::ostringstream out;
   out.precision(15);  // a count past a million in full, not as 1.23457e+06

@@ -28,7 +28,8 @@ class Metrics {
   // `collect` runs at each Render, before it reads the values: for figures
   // that live elsewhere (an agent's parse cache), set from where they are.
   void AddCollector(std::function<void(Metrics&)> collect);
-  std::string Render() const;
+  // Not const: the collectors set their figures first.
+  std::string Render();
 
  private:
   struct Histogram {
