@@ -10,6 +10,8 @@
 #include "server/cli/command.h"
 #include "server/cli/commands.h"
 #include "server/cli/store_flags.h"
+#include "server/cli/world_flags.h"
+#include "agent/dialog/agent_model.h"
 #include "server/store/phase_tables.h"
 
 namespace gda::cli {
@@ -35,6 +37,7 @@ class PhaseCommand : public Command {
     flags.Add("json", &json_, "list: print JSON");
     flags.Add("force", &force_, "serve a snapshot that its retraining marked not promotable (worse than its parent)");
     store_.Define(flags);
+    world_.Define(flags);  // a snapshot folder is loaded against this world before it is admitted
   }
 
   int Run() override {
@@ -80,13 +83,21 @@ class PhaseCommand : public Command {
 
  private:
   // A condition's snapshot: "seed", an id under DATA_DIR/snapshots, or a
-  // snapshot folder (gda retrain --out), which is checked, refused when its
-  // retraining marked it not promotable (unless --force), and copied to
-  // DATA_DIR/snapshots/<id>. Returns the id the phase records.
-  Result<std::string> AdmitSnapshot(const std::string& value) const {
+  // snapshot folder (gda retrain --out), which is refused when its retraining
+  // marked it not promotable (unless --force) or when it does not load as
+  // `gda serve` will load it, and is copied to DATA_DIR/snapshots/<id>.
+  // Returns the id the phase records.
+  Result<std::string> AdmitSnapshot(const std::string& value) {
     namespace fs = std::filesystem;
     std::error_code ec;
-    if (value == "seed" || !fs::is_directory(value, ec)) return value;
+    if (value == "seed") return value;
+    if (!fs::is_directory(value, ec)) {
+      // An id already installed; anything else is a typo, not a phase that fails its first worker.
+      if (fs::exists(fs::path(store_.data_dir) / "snapshots" / value / "manifest.json", ec)) return value;
+      return Status::InvalidArgument("'" + value + "' is not a snapshot folder, nor a snapshot id installed under " +
+                                     store_.data_dir + "/snapshots (use seed, a folder from gda retrain --out, or " +
+                                     "gda snapshot seed --out DIR)");
+    }
     std::ifstream in(value + "/manifest.json");
     nlohmann::json manifest = nlohmann::json::parse(in, nullptr, false);
     if (manifest.is_discarded() || !manifest.is_object() || !manifest.contains("id") || !manifest["id"].is_string())
@@ -98,6 +109,13 @@ class PhaseCommand : public Command {
                                         "parent's (see manifest.json retrain.validation); pass --force to serve it");
     const fs::path dest = fs::path(store_.data_dir) / "snapshots" / id;
     if (fs::exists(dest / "manifest.json", ec)) return id;  // content-addressed: already there
+    if (!world_loaded_) {
+      auto w = world_.Load();
+      if (!w.ok()) return w.status();
+      world_loaded_ = std::make_shared<const gda::world::World>(std::move(*w));
+    }
+    auto agent = dialog::AgentModel::Load(value, world_loaded_, /*word_vectors=*/false);
+    if (!agent.ok()) return Status::InvalidArgument(value + ": cannot be served: " + agent.status().message());
     fs::create_directories(dest.parent_path(), ec);
     const fs::path tmp = dest.string() + ".tmp";
     fs::remove_all(tmp, ec);
@@ -131,6 +149,8 @@ class PhaseCommand : public Command {
   }
 
   std::string action_, name_, snapshot_ = "seed", nearby_ = "10,3,27,7,18,2,20,17";
+  WorldFlags world_;
+  std::shared_ptr<const gda::world::World> world_loaded_;
   std::vector<std::string> conditions_;
   bool force_ = false;
   bool allow_repeat_ = false, json_ = false;

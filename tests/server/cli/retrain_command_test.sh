@@ -36,7 +36,7 @@ id=$(python3 -c "import json;print(json.load(open('$tmp/s1/manifest.json'))['id'
 cp -r "$tmp/s1" "$tmp/bad"
 python3 - "$tmp/bad/manifest.json" <<'PY'
 import json, sys
-m = json.load(open(sys.argv[1])); m["promotable"] = False; m["id"] = m["id"][:-1] + ("0" if m["id"][-1] != "0" else "1")
+m = json.load(open(sys.argv[1])); m["promotable"] = False
 json.dump(m, open(sys.argv[1], "w"))
 PY
 if "$gda" phase create p2 --shape paper --split test --condition trained="$tmp/bad" --data-dir "$tmp/d" 2>"$tmp/err"; then

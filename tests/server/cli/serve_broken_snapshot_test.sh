@@ -1,14 +1,30 @@
 #!/usr/bin/env bash
-# `gda serve` loads every open phase's agents at start: a stored snapshot whose
-# files no longer match its manifest stops the start with what is wrong and
-# where (phase, condition, file), instead of failing the first worker sent to
-# it; with that phase closed the service starts.
+# A broken snapshot is refused where the operator is, never served to a worker:
+# `gda phase create` refuses a folder that does not load and a snapshot id
+# that is not installed (a typo); `gda serve` loads every open phase's agents at
+# start, and a stored snapshot whose files no longer match its manifest stops
+# the start with what is wrong and where (phase, condition, file); with that
+# phase closed the service starts.
 set -euo pipefail
 gda="$1"
 tmp=$(mktemp -d)
 pid=
 trap '[ -n "$pid" ] && kill $pid 2>/dev/null; rm -rf "$tmp"' EXIT
 "$gda" snapshot seed --out "$tmp/s1" >/dev/null 2>&1
+# A typo for an id, and a folder with a file changed since it was written.
+if "$gda" phase create p0 --condition trained=s1-typo --data-dir "$tmp/d" 2>"$tmp/err"; then
+  echo "a snapshot id that is not installed was admitted"; exit 1
+fi
+grep -q "'s1-typo' is not a snapshot folder, nor a snapshot id installed under" "$tmp/err" ||
+  { echo "unclear refusal: $(cat "$tmp/err")"; exit 1; }
+cp -r "$tmp/s1" "$tmp/changed"
+echo " " >>"$tmp/changed/config.json"
+if "$gda" phase create p0 --condition trained="$tmp/changed" --data-dir "$tmp/d" 2>"$tmp/err"; then
+  echo "a changed snapshot folder was admitted"; exit 1
+fi
+grep -q "changed: cannot be served: .*do not match the manifest's content id" "$tmp/err" ||
+  { echo "unclear refusal: $(cat "$tmp/err")"; exit 1; }
+[ "$("$gda" phase list --data-dir "$tmp/d" | grep -c '^p0')" = 0 ] || { echo "a refused phase was recorded"; exit 1; }
 "$gda" phase create p1 --shape paper --split test --condition trained="$tmp/s1" --data-dir "$tmp/d" >/dev/null
 "$gda" phase open p1 --data-dir "$tmp/d" >/dev/null
 id=$(python3 -c "import json;print(json.load(open('$tmp/s1/manifest.json'))['id'])")
