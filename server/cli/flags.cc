@@ -74,8 +74,13 @@ Status FlagSet::Set(Flag& flag, const std::string& text) {
 Status FlagSet::ApplyConfig(const std::string& path) {
   std::ifstream in(path);
   if (!in) return Status::IoError(path + ": cannot open config file");
-  nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
-  if (j.is_discarded() || !j.is_object()) return Status::InvalidArgument(path + ": config must be a JSON object");
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {  // cut off, or edited by hand: say where
+    return Status::InvalidArgument(path + ": not valid JSON: " + e.what());
+  }
+  if (!j.is_object()) return Status::InvalidArgument(path + ": config must be a JSON object");
   for (auto it = j.begin(); it != j.end(); ++it) {
     Flag* flag = Find(it.key());
     if (!flag || flag->name == "config") return Status::InvalidArgument(path + ": unknown flag '" + it.key() + "'");

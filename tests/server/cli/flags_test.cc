@@ -69,6 +69,21 @@ TEST(Flags, ConfigFileWithUnknownKeyIsRefused) {
   EXPECT_NE(s.message().find("unknown flag 'prot'"), std::string::npos) << s.message();
 }
 
+// A config cut off (or mistyped by hand) says it is not JSON and where, not
+// that it is "not an object"; an array is valid JSON but no config.
+TEST(Flags, ConfigFileThatIsNotJsonSaysWhere) {
+  std::string path = (std::filesystem::temp_directory_path() / "gda_flags_cut.json").string();
+  std::ofstream(path) << R"({"port": 7000, "name": )";
+  Values v;
+  FlagSet flags = Define(v);
+  Status s = flags.Parse({"--config", path});
+  EXPECT_NE(s.message().find("gda_flags_cut.json: not valid JSON: "), std::string::npos) << s.message();
+  EXPECT_NE(s.message().find("line 1, column 24"), std::string::npos) << s.message();
+  std::ofstream(path, std::ios::trunc) << "[7000]";
+  FlagSet again = Define(v);
+  EXPECT_NE(again.Parse({"--config", path}).message().find("config must be a JSON object"), std::string::npos);
+}
+
 TEST(Flags, HelpListsEveryFlagWithItsDefault) {
   Values v;
   FlagSet flags = Define(v);
