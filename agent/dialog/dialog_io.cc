@@ -1,5 +1,7 @@
 #include "agent/dialog/dialog_io.h"
 
+#include <limits>
+
 namespace gda::dialog {
 namespace {
 
@@ -71,6 +73,12 @@ Result<DialogInput> InputFromJson(const nlohmann::json& j) {
   } else if (in.kind == InputKind::kObject) {
     auto o = j.find("oidx");
     if (o == j.end() || !o->is_number_integer()) return Status::InvalidArgument("an object input needs an integer 'oidx'");
+    // Checked as sent: get<int>() would wrap 2^32 + 6 into object 6.
+    const bool fits = o->is_number_unsigned()
+                          ? o->get<uint64_t>() <= static_cast<uint64_t>(std::numeric_limits<int>::max())
+                          : o->get<int64_t>() >= std::numeric_limits<int>::min() &&
+                                o->get<int64_t>() <= std::numeric_limits<int>::max();
+    if (!fits) return Status::InvalidArgument("'oidx' " + o->dump() + " is no object index");
     in.oidx = o->get<int>();
   } else if (in.kind == InputKind::kChoice) {
     auto c = j.find("choice");

@@ -247,10 +247,14 @@ HandlerResult HitService::SayLocked(const ConnPtr& conn, const std::shared_ptr<L
   if (d->status != "open") return ClientError{C::kOutOfOrder, "this task's dialog is over; send next"};
   if (!msg.contains("turn") || !msg["turn"].is_number_integer())
     return ClientError{C::kBadMessage, "say needs an integer \"turn\" (the turn this input makes)"};
-  const int turn = msg["turn"];
-  if (turn != d->turns)
-    return ClientError{C::kOutOfOrder, "this input would be turn " + std::to_string(turn) + " but the dialog is at turn " +
+  // Compared as sent: read as an int, 2^32 + n would pass as turn n.
+  const int64_t sent = msg["turn"].is_number_unsigned() && msg["turn"].get<uint64_t>() > INT64_MAX
+                           ? INT64_MAX
+                           : msg["turn"].get<int64_t>();
+  if (sent != d->turns)
+    return ClientError{C::kOutOfOrder, "this input would be turn " + std::to_string(sent) + " but the dialog is at turn " +
                      std::to_string(d->turns) + "; the state message has the conversation so far"};
+  const int turn = d->turns;
   auto input = dialog::InputFromJson(msg.value("input", Json()));
   if (!input.ok()) return FromStatus(input.status(), StatusSource::kInput);
   if (input->kind == dialog::InputKind::kText && input->text.empty())

@@ -23,8 +23,8 @@ Status Check(const Json& j, HitText& out) {
                                std::to_string(kVersion));
   const Json& limits = j.value("limits", Json());
   for (const char* key : {"max_input_chars", "max_comment_chars"}) {
-    if (!limits.is_object() || !limits.contains(key) || !limits[key].is_number_integer() || limits[key].get<int>() < 1 ||
-        limits[key].get<int>() > 10000)
+    if (!limits.is_object() || !limits.contains(key) || !limits[key].is_number_integer() || limits[key] < 1 ||
+        limits[key] > 10000)  // compared as written: get<int>() would wrap 2^32 + 5 into 5
       return Status::Corruption(std::string("limits.") + key + " must be an integer in 1..10000");
   }
   out.max_input_chars = limits["max_input_chars"].get<int>();

@@ -24,6 +24,12 @@ TEST(DialogIo, MalformedInputSaysWhatIsWrong) {
             "unknown input kind 'dance' (expected text, yes, no, object, none or choice)");
   EXPECT_EQ(InputFromJson({{"kind", "object"}, {"oidx", "three"}}).status().message(),
             "an object input needs an integer 'oidx'");
+  // Beyond an int it is refused, not wrapped onto another object (2^32 + 6 read as 6).
+  EXPECT_EQ(InputFromJson(nlohmann::json::parse(R"({"kind": "object", "oidx": 4294967302})")).status().message(),
+            "'oidx' 4294967302 is no object index");
+  EXPECT_FALSE(InputFromJson(nlohmann::json::parse(R"({"kind": "object", "oidx": 18446744073709551615})")).ok());
+  EXPECT_FALSE(InputFromJson(nlohmann::json::parse(R"({"kind": "object", "oidx": -4294967290})")).ok());
+  EXPECT_EQ(InputFromJson(nlohmann::json::parse(R"({"kind": "object", "oidx": 6})"))->oidx, 6);
   EXPECT_EQ(InputFromJson({{"kind", "text"}}).status().message(), "a text input needs a string 'text'");
 }
 

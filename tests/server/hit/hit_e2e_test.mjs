@@ -93,6 +93,9 @@ try {
   // out of order: a turn from the future; an input of the wrong kind; hello twice
   c.send({ type: 'say', turn: 7, input: { kind: 'yes' } });
   assert.match((await c.next('error')).message, /turn 7 .* turn 2/);
+  // 2^32 + 2 is no turn 2 (read as an int it wrapped onto the right turn)
+  c.send('{"type":"say","turn":4294967298,"input":{"kind":"yes"}}');
+  assert.match((await c.next('error')).message, /turn 4294967298 .* turn 2/);
   c.send({ type: 'say', turn: 2, input: { kind: 'choice', choice: 'b' } });
   assert.equal((await c.next('error')).code, 'bad_input');
   c.send(hello('A1'));
