@@ -10,12 +10,17 @@
 #include "agent/semantics/term_writer.h"
 
 namespace {
+// ParseLine interns what each input names into the base, so the base grows
+// with every input read; a fresh one every 10,000 inputs keeps a long run's
+// memory bounded (an hour's run otherwise passes -rss_limit_mb on the growth).
 gda::parser::Lexicon* Base() {
-  static auto* lex = [] {
+  static std::unique_ptr<gda::parser::Lexicon> lex;
+  static int reads = 0;
+  if (!lex || ++reads % 10000 == 0) {
     auto ont = gda::semantics::Ontology::Load(GDA_SOURCE_DIR "/data/parsing/ont.lex");
-    return new gda::parser::Lexicon(std::move(*ont));
-  }();
-  return lex;
+    lex = std::make_unique<gda::parser::Lexicon>(std::move(*ont));
+  }
+  return lex.get();
 }
 }  // namespace
 

@@ -53,7 +53,7 @@ class ChartBuilder {
  public:
   ChartBuilder(Lexicon* lex, const Weights& w, const SimilarityIndex* sim, const ParseOptions& opt,
                ParseResult* out, Chart* chart, TermPool* pool)
-      : lex_(lex), cats_(lex->categories()), w_(w), sim_(sim), opt_(opt), out_(out), chart_(*chart),
+      : lex_(lex), cats_(lex->categories()), w_(w), sim_(sim), opt_(opt), chart_(*chart),
         pool_(*pool), tokens_(out->tokens()), n_(static_cast<int>(tokens_.size())) {
     start_ = std::chrono::steady_clock::now();
     n_cat_ = cats_.Atomic("N");
@@ -527,7 +527,6 @@ class ChartBuilder {
   const Weights& w_;
   const SimilarityIndex* sim_;
   const ParseOptions& opt_;
-  ParseResult* out_;
   Chart& chart_;
   TermPool& pool_;
   const std::vector<std::string>& tokens_;
