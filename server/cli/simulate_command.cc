@@ -51,6 +51,9 @@ class SimulateCommand : public Command {
     flags.Add("worker-model", &worker_model_,
               "how the simulated workers answer: a gda calibrate-workers file, or oracle (truthful, never quits); "
               "default WORLD_DIR/workers/calibrated.json");
+    flags.Add("wrong-noes", &wrong_noes_,
+              "the first N confirmations of a right value in each dialog are answered no, then truthfully: "
+              "no slip may leave a dialog without a way to the task");
     agent_.Define(flags);
   }
   int Run() override {
@@ -70,6 +73,10 @@ class SimulateCommand : public Command {
       for (int i = 0; i < workers_; ++i)
         sample.push_back((*commands)[std::uniform_int_distribution<size_t>(0, commands->size() - 1)(rng)]);
       *commands = std::move(sample);
+    }
+    if (wrong_noes_ < 0) {
+      std::cerr << "gda simulate: --wrong-noes must be 0 or more\n";
+      return 2;
     }
     if (repeats_ < 1) {
       std::cerr << "gda simulate: --repeats must be at least 1\n";
@@ -95,8 +102,9 @@ class SimulateCommand : public Command {
     auto model = agent_.Load();
     if (!model.ok()) return 1;
     auto start = std::chrono::steady_clock::now();
-    sim::SimulationReport report =
-        sim::Simulate(**model, *commands, {*nearby, static_cast<uint64_t>(seed_), workers ? &*workers : nullptr});
+    sim::SimulationOptions options{*nearby, static_cast<uint64_t>(seed_), workers ? &*workers : nullptr};
+    options.wrong_noes = wrong_noes_;
+    sim::SimulationReport report = sim::Simulate(**model, *commands, options);
     double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     spdlog::info("{} dialogs in {:.2f} s", report.dialogs.size(), seconds);
     if (!transcripts_.empty()) {
@@ -115,6 +123,7 @@ class SimulateCommand : public Command {
   int workers_ = 0;
   int repeats_ = 1;
   int seed_ = 1;
+  int wrong_noes_ = 0;
   std::string nearby_ = "10,3,27,7,18,2,20,17";
   bool json_ = false;
   std::string transcripts_;

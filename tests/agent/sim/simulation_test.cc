@@ -71,6 +71,18 @@ TEST(Simulation, OneWrongNoPerDialogIsNoDeadEnd) {
   EXPECT_GT(denied, 50) << "most dialogs exercised a wrong no";
 }
 
+// Three slips in one dialog (every one of its first three right confirmations
+// denied) still leave a way to the task: the value comes back by name or list.
+TEST(Simulation, ThreeWrongNoesPerDialogAreNoDeadEnd) {
+  SimulationOptions options;
+  options.wrong_noes = 3;
+  SimulationReport r = Simulate(dialog::SeedAgent(), Commands(), options);
+  for (const DialogOutcome& d : r.dialogs) {
+    EXPECT_TRUE(d.success) << d.transcript;
+    EXPECT_FALSE(d.gave_up) << d.transcript;
+  }
+}
+
 TEST(Simulation, MalformedCommandsFileNamesTheLine) {
   const std::string path = testing::TempDir() + "/bad_commands.jsonl";
   std::ofstream(path) << "{\"task\": {\"action\": \"walk\", \"goal\": \"3402\"}, \"command\": \"go\"}\n{\"task\": 3}\n";
