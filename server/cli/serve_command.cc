@@ -119,6 +119,7 @@ class ServeCommand : public Command {
                                        " (restore it, or close the phase: gda phase close " + phase + ")"));
     hit::AgentProvider agents = [&registry](const std::string& id) { return registry.Get(id); };
     options_.collect_metrics = [&registry](http::Metrics& m) { registry.CollectMetrics(m); };
+    options_.load_agent = [&registry](const std::string& id) { return registry.Preload(id); };
     options_.agent_ready = true;
 
     // Block the stop signals before any thread starts so that only sigwait sees them.

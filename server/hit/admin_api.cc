@@ -131,9 +131,9 @@ AdminResult AdminApi::SetStatus(const http::HttpRequest& req, const std::string&
     if (!found.ok()) return {FromStatus(found), nullptr};
     if (phase && phase->shape != "init")
       for (const store::AgentCondition& c : phase->conditions)
-        if (!agent_loads_(c.snapshot))
+        if (Status loads = agent_loads_(c.snapshot); !loads.ok())
           return {AdminError{Kind::kConflict, "condition '" + c.name + "': agent snapshot " + c.snapshot +
-                                                  " cannot be loaded (the server log says why); the phase stays " +
+                                                  " cannot be served: " + loads.message() + "; the phase stays " +
                                                   phase->status},
                   nullptr};
   }

@@ -35,8 +35,8 @@ struct AdminResult {
 
 class AdminApi {
  public:
-  // Whether the agent a snapshot id names can be loaded (and is, for the first worker).
-  using AgentCheck = std::function<bool(const std::string& snapshot_id)>;
+  // Loads the agent a snapshot id names (for the first worker), or says why it cannot.
+  using AgentCheck = std::function<Status(const std::string& snapshot_id)>;
   // `rule` is what verify reports each task against (the service's rule);
   // `agent_loads`, when set, is asked for every condition of a phase before it
   // opens: a phase whose agent cannot load is refused (409), not opened to workers.

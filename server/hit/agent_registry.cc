@@ -51,6 +51,7 @@ Status AgentRegistry::Preload(const std::string& id) {
   auto agent = LoadAgent(id);
   if (!agent.ok()) return agent.status();
   agents_[id] = std::move(*agent);
+  failed_.erase(id);  // repaired since a worker's Get failed on it
   return Status::Ok();
 }
 

@@ -25,7 +25,8 @@ class AgentRegistry {
   // The agent for `snapshot_id`, loading it on first use; nullptr (logged) when
   // it cannot be loaded.
   const dialog::Agent* Get(const std::string& snapshot_id);
-  // Loads `snapshot_id` now; the error says why it cannot be.
+  // Loads `snapshot_id` now (also after Get failed on it: the files may have
+  // been put right since); the error says why it cannot be.
   Status Preload(const std::string& snapshot_id);
   // Each loaded agent's parse cache: hits, misses, bytes and entries, labelled agent="ID".
   void CollectMetrics(http::Metrics& metrics);

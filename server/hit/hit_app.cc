@@ -48,8 +48,11 @@ Result<std::unique_ptr<HitApp>> HitApp::Start(HitAppOptions options, const world
   // default 2 MB they are read back from the WAL turn after turn).
   GDA_RETURN_IF_ERROR((*db)->Exec("PRAGMA cache_size=-32768;"));
   app->store_ = std::make_unique<store::StoreWriter>(std::move(*db));
-  AdminApi::AgentCheck agent_loads;
-  if (agents) agent_loads = [agents](const std::string& id) { return agents(id) != nullptr; };
+  AdminApi::AgentCheck agent_loads = options.load_agent;
+  if (!agent_loads && agents)
+    agent_loads = [agents](const std::string& id) {
+      return agents(id) ? Status::Ok() : Status::Unsupported("it cannot be loaded (the server log says why)");
+    };
   app->service_ = std::make_shared<HitService>(world, *app->store_, app->metrics_, std::move(agents), options.hit);
   if (options.collect_metrics) app->metrics_.AddCollector(options.collect_metrics);
   app->admin_ = std::make_unique<AdminApi>(*app->store_, options.admin_token, options.hit.secret, options.hit.work_rule,

@@ -40,6 +40,9 @@ struct HitAppOptions {
   bool agent_ready = false;       // what /healthz reports
   // Sets figures kept outside the service (the agents' parse caches) at each /metrics.
   std::function<void(http::Metrics&)> collect_metrics;
+  // Loads a snapshot's agent now, or says why it cannot: the admin API asks it
+  // before it opens a phase. Unset: the agent provider's answer (loaded or not).
+  std::function<Status(const std::string& snapshot_id)> load_agent;
 };
 
 class HitApp {

@@ -4,7 +4,8 @@
 # that is not installed (a typo); `gda serve` loads every open phase's agents at
 # start, and a stored snapshot whose files no longer match its manifest stops
 # the start with what is wrong and where (phase, condition, file); with that
-# phase closed the service starts.
+# phase closed the service starts, its admin API will not open the phase (409,
+# saying why) until the snapshot is put right, and then does.
 set -euo pipefail
 gda="$1"
 tmp=$(mktemp -d)
@@ -50,4 +51,19 @@ grep -q "phase p1, condition trained: agent snapshot $id cannot be loaded: .*do 
 grep -q "gda phase close p1" "$tmp/log" || { echo "no way out named:"; cat "$tmp/log"; exit 1; }
 "$gda" phase close p1 --data-dir "$tmp/d" >/dev/null
 [ "$(serve)" = listening ] || { echo "did not start with the phase closed:"; cat "$tmp/log"; exit 1; }
+# Running, the admin API will not open it (409, saying why); put right, it opens.
+"$gda" serve --port 0 --data-dir "$tmp/d" --admin-token tok >"$tmp/log" 2>&1 &
+pid=$!
+for _ in $(seq 100); do grep -q "listening on" "$tmp/log" && break; sleep 0.1; done
+port=$(grep -o '127.0.0.1:[0-9]*' "$tmp/log" | head -1 | cut -d: -f2)
+open_p1() {
+  curl -s -o "$tmp/body" -w '%{http_code}' -H 'Authorization: Bearer tok' -d '{"name":"p1"}' \
+    "http://127.0.0.1:$port/admin/api/phases/open"
+}
+[ "$(open_p1)" = 409 ] || { echo "a phase whose agent cannot load was opened: $(cat "$tmp/body")"; exit 1; }
+grep -q "condition 'trained': agent snapshot $id cannot be served: .*do not match the manifest" "$tmp/body" ||
+  { echo "unclear 409: $(cat "$tmp/body")"; exit 1; }
+sed -i '0,/ "version"/s/ "version"/"version"/' "$snap/concepts.json"
+[ "$(open_p1)" = 200 ] || { echo "the repaired phase did not open: $(cat "$tmp/body")"; exit 1; }
+kill -TERM $pid; wait $pid || true; pid=
 echo ok

@@ -130,9 +130,11 @@ TEST_F(AdminApiTest, PhaseCallsAnswerWithTheirStatuses) {
 // not opened to workers, who would each meet "the agent is not ready".
 TEST_F(AdminApiTest, APhaseWhoseAgentCannotLoadIsNotOpened) {
   std::vector<std::string> asked;
-  Make("tok", [&asked](const std::string& id) {
+  bool repaired = false;
+  Make("tok", [&asked, &repaired](const std::string& id) {
     asked.push_back(id);
-    return id != "broken";
+    return id == "broken" && !repaired ? Status::Corruption("broken: files do not match the manifest's content id")
+                                       : Status::Ok();
   });
   ASSERT_EQ(Call("POST", "/admin/api/phases",
                  R"({"name":"p1","shape":"paper","split":"train","conditions":[{"name":"a","snapshot":"seed"},)"
@@ -141,7 +143,7 @@ TEST_F(AdminApiTest, APhaseWhoseAgentCannotLoadIsNotOpened) {
             201);
   http::HttpResponse refused = Call("POST", "/admin/api/phases/open", R"({"name":"p1"})");
   EXPECT_EQ(refused.status, 409);
-  EXPECT_NE(json::parse(refused.body)["error"].get<std::string>().find("condition 'b': agent snapshot broken"),
+  EXPECT_NE(json::parse(refused.body)["error"].get<std::string>().find("condition 'b': agent snapshot broken cannot be served: broken: files do not match"),
             std::string::npos)
       << refused.body;
   EXPECT_EQ(asked, (std::vector<std::string>{"seed", "broken"}));
@@ -149,12 +151,9 @@ TEST_F(AdminApiTest, APhaseWhoseAgentCannotLoadIsNotOpened) {
     if (p["name"] == "p1") {
       EXPECT_EQ(p["status"], "created");
     }
-  // A phase of loadable agents opens.
-  ASSERT_EQ(Call("POST", "/admin/api/phases",
-                 R"({"name":"p2","shape":"paper","split":"train","conditions":[{"name":"a","snapshot":"seed"}]})")
-                .status,
-            201);
-  EXPECT_EQ(Call("POST", "/admin/api/phases/open", R"({"name":"p2"})").status, 200);
+  // The snapshot put right, the same call opens it (asked again, not remembered).
+  repaired = true;
+  EXPECT_EQ(Call("POST", "/admin/api/phases/open", R"({"name":"p1"})").status, 200);
 }
 
 TEST_F(AdminApiTest, VerifyChecksTheCodeAgainstItsAssignment) {
