@@ -6,12 +6,12 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "agent/dialog/agent_model.h"
 #include "agent/util/strings.h"
 #include "server/cli/command.h"
 #include "server/cli/commands.h"
 #include "server/cli/store_flags.h"
 #include "server/cli/world_flags.h"
-#include "agent/dialog/agent_model.h"
 #include "server/store/phase_tables.h"
 
 namespace gda::cli {
