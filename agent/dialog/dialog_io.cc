@@ -52,6 +52,16 @@ nlohmann::json ToJson(const DialogOutput& out) {
   return j;
 }
 
+std::optional<int> IntIfFits(const nlohmann::json& j) {
+  constexpr int64_t kMin = std::numeric_limits<int>::min(), kMax = std::numeric_limits<int>::max();
+  if (j.is_number_unsigned()) {
+    if (j.get<uint64_t>() > static_cast<uint64_t>(kMax)) return std::nullopt;
+  } else if (!j.is_number_integer() || j.get<int64_t>() < kMin || j.get<int64_t>() > kMax) {
+    return std::nullopt;
+  }
+  return j.get<int>();
+}
+
 Result<DialogInput> InputFromJson(const nlohmann::json& j) {
   if (!j.is_object()) return Status::InvalidArgument("input must be a JSON object");
   auto kind_it = j.find("kind");
@@ -73,13 +83,9 @@ Result<DialogInput> InputFromJson(const nlohmann::json& j) {
   } else if (in.kind == InputKind::kObject) {
     auto o = j.find("oidx");
     if (o == j.end() || !o->is_number_integer()) return Status::InvalidArgument("an object input needs an integer 'oidx'");
-    // Checked as sent: get<int>() would wrap 2^32 + 6 into object 6.
-    const bool fits = o->is_number_unsigned()
-                          ? o->get<uint64_t>() <= static_cast<uint64_t>(std::numeric_limits<int>::max())
-                          : o->get<int64_t>() >= std::numeric_limits<int>::min() &&
-                                o->get<int64_t>() <= std::numeric_limits<int>::max();
-    if (!fits) return Status::InvalidArgument("'oidx' " + o->dump() + " is no object index");
-    in.oidx = o->get<int>();
+    std::optional<int> oidx = IntIfFits(*o);
+    if (!oidx) return Status::InvalidArgument("'oidx' " + o->dump() + " is no object index");
+    in.oidx = *oidx;
   } else if (in.kind == InputKind::kChoice) {
     auto c = j.find("choice");
     if (c == j.end() || !c->is_string()) return Status::InvalidArgument("a choice input needs a string 'choice'");

@@ -68,6 +68,9 @@ nlohmann::json ToJson(const DialogOutput& output);
 // Reads {"kind": "text"|"yes"|"no"|"object"|"none"|"choice", "text"?, "oidx"?, "choice"?};
 // a malformed input gives InvalidArgument saying which field is wrong.
 Result<DialogInput> InputFromJson(const nlohmann::json& j);
+// An integer JSON value as an int when it is one as sent; nullopt for anything
+// else, also an integer beyond int (get<int>() would wrap 2^32 + 6 into 6).
+std::optional<int> IntIfFits(const nlohmann::json& j);
 Result<DialogOutput> OutputFromJson(const nlohmann::json& j);
 
 }  // namespace gda::dialog

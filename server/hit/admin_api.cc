@@ -16,9 +16,9 @@ using nlohmann::json;
 
 using Kind = AdminError::Kind;
 
-AdminApi::AdminApi(store::Store& store, std::string token, std::string secret, WorkRule rule, AgentCheck agent_loads)
+AdminApi::AdminApi(store::Store& store, std::string token, std::string secret, WorkRule rule, AgentLoader load_agent)
     : store_(store), token_(std::move(token)), secret_(std::move(secret)), rule_(rule),
-      agent_loads_(std::move(agent_loads)) {}
+      load_agent_(std::move(load_agent)) {}
 
 std::vector<AdminApi::Route> AdminApi::Routes() {
   auto guard = [this](auto body) -> http::HttpHandler {
@@ -120,7 +120,7 @@ AdminResult AdminApi::SetStatus(const http::HttpRequest& req, const std::string&
   json body = json::parse(req.body, nullptr, false);
   std::string name = body.is_object() ? body.value("name", "") : "";
   if (name.empty()) return {AdminError{Kind::kBadRequest, "body must be {\"name\": PHASE}"}, nullptr};
-  if (status == "open" && agent_loads_) {
+  if (status == "open" && load_agent_) {
     std::optional<store::PhaseRow> phase;
     Status found = store_.Run([&](store::Database& db) -> Status {
       auto p = store::FindPhase(db, name);
@@ -131,7 +131,7 @@ AdminResult AdminApi::SetStatus(const http::HttpRequest& req, const std::string&
     if (!found.ok()) return {FromStatus(found), nullptr};
     if (phase && phase->shape != "init")
       for (const store::AgentCondition& c : phase->conditions)
-        if (Status loads = agent_loads_(c.snapshot); !loads.ok())
+        if (Status loads = load_agent_(c.snapshot); !loads.ok())
           return {AdminError{Kind::kConflict, "condition '" + c.name + "': agent snapshot " + c.snapshot +
                                                   " cannot be served: " + loads.message() + "; the phase stays " +
                                                   phase->status},

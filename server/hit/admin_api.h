@@ -36,11 +36,11 @@ struct AdminResult {
 class AdminApi {
  public:
   // Loads the agent a snapshot id names (for the first worker), or says why it cannot.
-  using AgentCheck = std::function<Status(const std::string& snapshot_id)>;
+  using AgentLoader = std::function<Status(const std::string& snapshot_id)>;
   // `rule` is what verify reports each task against (the service's rule);
-  // `agent_loads`, when set, is asked for every condition of a phase before it
+  // `load_agent`, when set, is asked for every condition of a phase before it
   // opens: a phase whose agent cannot load is refused (409), not opened to workers.
-  AdminApi(store::Store& store, std::string token, std::string secret, WorkRule rule, AgentCheck agent_loads = {});
+  AdminApi(store::Store& store, std::string token, std::string secret, WorkRule rule, AgentLoader load_agent = {});
   // GET/POST /admin/api/phases, POST /admin/api/phases/open|close and GET
   // /admin/api/verify, each behind the token check: what Register installs,
   // and what the tests call without a socket.
@@ -72,7 +72,7 @@ class AdminApi {
   store::Store& store_;
   std::string token_, secret_;
   WorkRule rule_;
-  AgentCheck agent_loads_;
+  AgentLoader load_agent_;
   AddressRateLimiter wrong_tokens_{1.0 / 6, 10};  // wrong attempts per address
 };
 

@@ -48,15 +48,15 @@ Result<std::unique_ptr<HitApp>> HitApp::Start(HitAppOptions options, const world
   // default 2 MB they are read back from the WAL turn after turn).
   GDA_RETURN_IF_ERROR((*db)->Exec("PRAGMA cache_size=-32768;"));
   app->store_ = std::make_unique<store::StoreWriter>(std::move(*db));
-  AdminApi::AgentCheck agent_loads = options.load_agent;
-  if (!agent_loads && agents)
-    agent_loads = [agents](const std::string& id) {
+  AdminApi::AgentLoader load_agent = options.load_agent;
+  if (!load_agent && agents)
+    load_agent = [agents](const std::string& id) {
       return agents(id) ? Status::Ok() : Status::Unsupported("it cannot be loaded (the server log says why)");
     };
   app->service_ = std::make_shared<HitService>(world, *app->store_, app->metrics_, std::move(agents), options.hit);
   if (options.collect_metrics) app->metrics_.AddCollector(options.collect_metrics);
   app->admin_ = std::make_unique<AdminApi>(*app->store_, options.admin_token, options.hit.secret, options.hit.work_rule,
-                                           std::move(agent_loads));
+                                           std::move(load_agent));
   app->thumbnails_ = std::make_unique<http::Thumbnails>("/objects/", world.paths().data_dir + "/ispy32/images");
   // The page may be framed only by MTurk's worker and sandbox sites (the
   // ExternalQuestion iframe) and itself, and post only to them.

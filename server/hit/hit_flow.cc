@@ -247,12 +247,10 @@ HandlerResult HitService::SayLocked(const ConnPtr& conn, const std::shared_ptr<L
   if (d->status != "open") return ClientError{C::kOutOfOrder, "this task's dialog is over; send next"};
   if (!msg.contains("turn") || !msg["turn"].is_number_integer())
     return ClientError{C::kBadMessage, "say needs an integer \"turn\" (the turn this input makes)"};
-  // Compared as sent: read as an int, 2^32 + n would pass as turn n.
-  const int64_t sent = msg["turn"].is_number_unsigned() && msg["turn"].get<uint64_t>() > INT64_MAX
-                           ? INT64_MAX
-                           : msg["turn"].get<int64_t>();
+  // As sent: read with get<int>(), 2^32 + n would pass as turn n.
+  const std::optional<int> sent = dialog::IntIfFits(msg["turn"]);
   if (sent != d->turns)
-    return ClientError{C::kOutOfOrder, "this input would be turn " + std::to_string(sent) + " but the dialog is at turn " +
+    return ClientError{C::kOutOfOrder, "this input would be turn " + msg["turn"].dump() + " but the dialog is at turn " +
                      std::to_string(d->turns) + "; the state message has the conversation so far"};
   const int turn = d->turns;
   auto input = dialog::InputFromJson(msg.value("input", Json()));

@@ -3,6 +3,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "agent/dialog/dialog_io.h"
 #include "agent/world/world.h"
 #include "server/store/hit_tables.h"
 
@@ -18,13 +19,13 @@ Status Check(const Json& j, HitText& out) {
   if (!j.is_object()) return Status::Corruption("not a JSON object");
   if (j.value("format", "") != "gda-hit-text") return Status::Corruption("\"format\" must be \"gda-hit-text\"");
   if (!j.contains("version") || !j["version"].is_number_integer()) return Status::Corruption("no integer \"version\"");
-  if (j["version"].get<int>() > kVersion)
-    return Status::Unsupported("version " + std::to_string(j["version"].get<int>()) + " is newer than this server's " +
+  if (std::optional<int> v = dialog::IntIfFits(j["version"]); !v || *v > kVersion)
+    return Status::Unsupported("version " + j["version"].dump() + " is newer than this server's " +
                                std::to_string(kVersion));
   const Json& limits = j.value("limits", Json());
   for (const char* key : {"max_input_chars", "max_comment_chars"}) {
-    if (!limits.is_object() || !limits.contains(key) || !limits[key].is_number_integer() || limits[key] < 1 ||
-        limits[key] > 10000)  // compared as written: get<int>() would wrap 2^32 + 5 into 5
+    const std::optional<int> n = limits.is_object() && limits.contains(key) ? dialog::IntIfFits(limits[key]) : std::nullopt;
+    if (!n || *n < 1 || *n > 10000)
       return Status::Corruption(std::string("limits.") + key + " must be an integer in 1..10000");
   }
   out.max_input_chars = limits["max_input_chars"].get<int>();

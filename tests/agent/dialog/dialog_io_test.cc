@@ -30,6 +30,11 @@ TEST(DialogIo, MalformedInputSaysWhatIsWrong) {
   EXPECT_FALSE(InputFromJson(nlohmann::json::parse(R"({"kind": "object", "oidx": 18446744073709551615})")).ok());
   EXPECT_FALSE(InputFromJson(nlohmann::json::parse(R"({"kind": "object", "oidx": -4294967290})")).ok());
   EXPECT_EQ(InputFromJson(nlohmann::json::parse(R"({"kind": "object", "oidx": 6})"))->oidx, 6);
+  EXPECT_EQ(IntIfFits(nlohmann::json::parse("-2147483648")), -2147483648ll);
+  EXPECT_EQ(IntIfFits(nlohmann::json::parse("2147483647")), 2147483647);
+  EXPECT_EQ(IntIfFits(nlohmann::json::parse("2147483648")), std::nullopt);
+  EXPECT_EQ(IntIfFits(nlohmann::json::parse("3.0")), std::nullopt);
+  EXPECT_EQ(IntIfFits(nlohmann::json::parse("\"3\"")), std::nullopt);
   EXPECT_EQ(InputFromJson({{"kind", "text"}}).status().message(), "a text input needs a string 'text'");
 }
 

@@ -35,8 +35,8 @@ class AdminApiTest : public ::testing::Test {
     writer_ = std::make_unique<store::StoreWriter>(std::move(*db));
     store_ = std::make_unique<testing::FaultyStore>(*writer_);
   }
-  void Make(const std::string& token, AdminApi::AgentCheck agent_loads = {}) {
-    api_ = std::make_unique<AdminApi>(*store_, token, "secret-secret-secret", WorkRule{}, std::move(agent_loads));
+  void Make(const std::string& token, AdminApi::AgentLoader load_agent = {}) {
+    api_ = std::make_unique<AdminApi>(*store_, token, "secret-secret-secret", WorkRule{}, std::move(load_agent));
     for (AdminApi::Route& r : api_->Routes()) routes_[r.method + " " + r.path] = r.handler;
   }
   http::HttpResponse Call(const std::string& method, const std::string& path, const std::string& body = "",

@@ -37,6 +37,13 @@ TEST(HitText, BrokenFilesAreRefusedNamingTheFile) {
   j = good;
   j["limits"]["max_input_chars"] = "500";
   EXPECT_NE(refused(j.dump()).find("x.json: limits.max_input_chars"), std::string::npos);
+  // Beyond an int, as written: 2^32 + 500 is no 500, and 2^32 + 1 no version 1.
+  j = good;
+  j["limits"]["max_input_chars"] = 4294967796ll;
+  EXPECT_NE(refused(j.dump()).find("x.json: limits.max_input_chars"), std::string::npos);
+  j = good;
+  j["version"] = 4294967297ll;
+  EXPECT_NE(refused(j.dump()).find("version 4294967297 is newer"), std::string::npos);
   j = good;
   j["survey"]["items"][0]["key"] = "easy";
   EXPECT_NE(refused(j.dump()).find("survey.items[0].key must be \"tasks_easy\""), std::string::npos);
