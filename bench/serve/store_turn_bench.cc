@@ -4,7 +4,10 @@
 // checkpoint every 1,000 WAL frames. BM_TurnTransaction/0/1 opens the database
 // with SQLite's default VFS, /1/1 with the store's (wal_write_buffer.h), so the
 // two can be set side by side; /1/0 leaves the dialog row's update out, to show
-// what it costs. Counter: process CPU per transaction.
+// what it costs. The third argument is the turns a transaction holds: /1/1/1 is
+// the server's one transaction a turn, /1/1/16..256 what a store that gathers
+// many sessions' turns into one transaction would pay a turn. Counter: process
+// CPU per turn.
 // usage: gda_bench_store_turn [--benchmark_filter=...]
 #include <benchmark/benchmark.h>
 #include <sqlite3.h>
@@ -87,7 +90,8 @@ void BM_TurnTransaction(benchmark::State& state) {
   };
   for (auto _ : state) {
     const int d = static_cast<int>(rng() % kDialogs);
-    run(begin);
+    const int64_t batch = state.range(2);
+    if (n % batch == 0) run(begin);
     sqlite3_bind_int64(turn, 1, d + 1);
     sqlite3_bind_int64(turn, 2, turns[d]);
     sqlite3_bind_text(turn, 3, output.data(), static_cast<int>(output.size()), SQLITE_STATIC);
@@ -105,16 +109,18 @@ void BM_TurnTransaction(benchmark::State& state) {
       sqlite3_bind_int64(label, 2, l);
       run(label);
     }
-    if (sqlite3_step(commit) != SQLITE_DONE) return state.SkipWithError("commit failed");
-    sqlite3_reset(commit);
-    if (frames >= 1000) sqlite3_wal_checkpoint_v2(db, nullptr, SQLITE_CHECKPOINT_PASSIVE, nullptr, nullptr);
+    if ((n + 1) % batch == 0) {
+      if (sqlite3_step(commit) != SQLITE_DONE) return state.SkipWithError("commit failed");
+      sqlite3_reset(commit);
+    }
+    if ((n + 1) % batch == 0 && frames >= 1000) sqlite3_wal_checkpoint_v2(db, nullptr, SQLITE_CHECKPOINT_PASSIVE, nullptr, nullptr);
     ++n;
   }
   state.counters["cpu_us_per_turn"] = (CpuSeconds() - cpu0) * 1e6 / std::max<int64_t>(1, n);
   for (sqlite3_stmt* st : {begin, commit, turn, dialog, label}) sqlite3_finalize(st);
   sqlite3_close(db);
 }
-BENCHMARK(BM_TurnTransaction)->Args({0, 1})->Args({1, 1})->Args({1, 0})->Iterations(30000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_TurnTransaction)->Args({0, 1, 1})->Args({1, 1, 1})->Args({1, 0, 1})->Args({1, 1, 16})->Args({1, 1, 64})->Args({1, 1, 256})->Iterations(30720)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

@@ -46,13 +46,34 @@ void AgentRegistry::CollectMetrics(http::Metrics& metrics) {
 }
 
 Status AgentRegistry::Preload(const std::string& id) {
-  std::lock_guard<std::mutex> lock(mu_);
-  if (agents_.count(id)) return Status::Ok();
-  auto agent = LoadAgent(id);
-  if (!agent.ok()) return agent.status();
-  agents_[id] = std::move(*agent);
-  failed_.erase(id);  // repaired since a worker's Get failed on it
-  return Status::Ok();
+  std::promise<Status> loaded;
+  std::shared_future<Status> running;
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    if (agents_.count(id)) return Status::Ok();
+    if (auto it = loading_.find(id); it != loading_.end()) running = it->second;
+    else loading_.emplace(id, loaded.get_future().share());
+  }
+  if (running.valid()) return running.get();  // another caller is loading it
+  // Without the lock: other agents' Gets go on. No exception may skip the
+  // promise below, or every caller waiting on this load would wait forever.
+  Result<std::unique_ptr<dialog::DialogAgent>> agent = Status::IoError("not loaded");
+  try {
+    agent = LoadAgent(id);
+  } catch (const std::exception& e) {
+    agent = Status::IoError(std::string("loading threw: ") + e.what());
+  }
+  const Status status = agent.ok() ? Status::Ok() : agent.status();
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    if (agent.ok()) {
+      agents_[id] = std::move(*agent);
+      failed_.erase(id);  // repaired since a worker's Get failed on it
+    }
+    loading_.erase(id);
+  }
+  loaded.set_value(status);
+  return status;
 }
 
 const dialog::Agent* AgentRegistry::Get(const std::string& id) {

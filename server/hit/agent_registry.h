@@ -1,9 +1,13 @@
 // AgentRegistry loads the agents that phases name, once each, and keeps them
 // for the life of the server: "seed" is the Initial agent built from data/,
-// any other id is the snapshot folder <snapshots_dir>/<id>. Thread-safe.
+// any other id is the snapshot folder <snapshots_dir>/<id>. Thread-safe: a
+// load (seconds) runs without the registry's lock, so workers whose agent is
+// loaded are not held up while the admin API opens a phase with a new one;
+// callers that want an agent being loaded wait for that one load.
 #ifndef GDA_SERVER_HIT_AGENT_REGISTRY_H_
 #define GDA_SERVER_HIT_AGENT_REGISTRY_H_
 
+#include <future>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -41,6 +45,7 @@ class AgentRegistry {
   std::mutex mu_;
   std::map<std::string, std::unique_ptr<dialog::DialogAgent>> agents_;
   std::set<std::string> failed_;
+  std::map<std::string, std::shared_future<Status>> loading_;  // loads running now, by id
 };
 
 }  // namespace gda::hit

@@ -1,7 +1,8 @@
 # Unit tests of server/hit, the fake-agent server the integration tests drive,
 # and the integration tests themselves (node + ws against real processes).
 add_executable(gda_hit_tests completion_code_test.cc hit_plan_test.cc secret_test.cc address_rate_limiter_test.cc work_check_test.cc client_error_test.cc
-               admin_api_test.cc hit_service_test.cc hit_text_test.cc)
+               admin_api_test.cc hit_service_test.cc hit_text_test.cc
+               agent_registry_test.cc)
 target_link_libraries(gda_hit_tests PRIVATE gda_hit GTest::gtest_main)
 gtest_discover_tests(gda_hit_tests PROPERTIES LABELS unit)
 
