@@ -97,9 +97,40 @@ class GroundingRun {
         total += w;
       }
     }
+    if (out.size() > 1) total = PreferFarthest(pool_.body(pred), v, &out);
     for (auto& [atom, w] : out) w /= total;
     if (pool_.IsClosed(pred)) select_memo_[pred] = out;
     return out;
+  }
+
+  // How much more a choice weighs the room farthest the way a half names.
+  static constexpr double kFarthestWeight = 3;
+
+  // Reweighs the candidates of a choice whose description says a half of the
+  // map of its variable `v` (a conjunct east(v)): those farthest that way
+  // weigh kFarthestWeight times more. Returns the new total weight.
+  double PreferFarthest(TermId body, VarId v, AtomDist* out) {
+    std::vector<TermId> conjuncts = {body};
+    for (size_t i = 0; i < conjuncts.size(); ++i) {
+      const TermId c = conjuncts[i];
+      if (pool_.kind(c) == TermKind::kAnd) {
+        for (uint32_t k = 0; k < pool_.child_count(c); ++k) conjuncts.push_back(pool_.child(c, k));
+        continue;
+      }
+      if (pool_.kind(c) != TermKind::kApply || pool_.child_count(c) != 2) continue;
+      const TermId head = pool_.child(c, 0), arg = pool_.child(c, 1);
+      if (pool_.kind(head) != TermKind::kConstant || pool_.kind(arg) != TermKind::kVariable ||
+          pool_.node(arg).sym != v)
+        continue;
+      for (auto [half, farthest] : g_.farthest_) {
+        if (pool_.node(head).sym != half) continue;
+        for (auto& [atom, w] : *out)
+          if (g_.kb_->Holds(farthest, atom)) w *= kFarthestWeight;
+      }
+    }
+    double total = 0;
+    for (const auto& [atom, w] : *out) total += w;
+    return total;
   }
 
   AtomDist Entity(TermId t) {
@@ -225,6 +256,10 @@ Grounder::Grounder(const KnowledgeBase* kb, const semantics::Ontology* ontology,
     : kb_(kb), ontology_(ontology), options_(std::move(options)), concepts_(std::move(concepts)) {
   for (int oidx : options_.items)
     if (auto c = ontology_->Find("oidx_" + std::to_string(oidx))) item_atoms_.push_back(*c);
+  for (const char* half : {"north", "south", "east", "west"}) {
+    auto h = ontology_->Find(half), f = ontology_->Find(std::string(half) + "ernmost");
+    if (h && f) farthest_.push_back({*h, *f});
+  }
 }
 
 Result<std::vector<Grounding>> Grounder::Ground(semantics::TermPool* pool, TermId term) const {

@@ -3,7 +3,11 @@
 // perceptual predicates (over items) ask the concept models, `and` multiplies
 // confidences, a_i/a_l select among the atoms of their type in proportion to
 // how well each fits, and abstractions range over every atom of their type
-// (items over the objects a task may involve). The Grounder borrows the
+// (items over the objects a task may involve). A choice among several rooms
+// that a half of the map narrows ("the lab on the right": east holds of three
+// labs) prefers the one farthest that way (easternmost), as a listener reads a
+// relative "right": the map predicates' own superlatives, where the world has
+// them (data/office/static_facts.txt). The Grounder borrows the
 // knowledge base and the concept source; it is safe to share between threads
 // when the concept source is.
 #ifndef GDA_AGENT_GROUNDING_GROUNDER_H_
@@ -53,6 +57,8 @@ class Grounder {
   GroundingOptions options_;
   ConceptConfidence concepts_;
   std::vector<semantics::ConstId> item_atoms_;  // the constants oidx_N of options_.items
+  // (north, northernmost), (east, easternmost), ...: the halves whose superlative the ontology has.
+  std::vector<std::pair<semantics::ConstId, semantics::ConstId>> farthest_;
 };
 
 }  // namespace gda::grounding

@@ -226,13 +226,15 @@ TEST(CommandGrounding, TheFarthestRoomOfItsKindAndTheCorners) {
   EXPECT_EQ(TopAction(a.Read("go to the lab in the top right corner")), walk("3436"));
   EXPECT_EQ(TopAction(a.Read("go to the corner pod room")), walk("3518"));  // v2
   EXPECT_EQ(TopAction(a.Read("go to the pod in the bottom right corner")), walk("3518"));
-  EXPECT_EQ(TopAction(a.Read("go to the lab on the east side")), (TaskValues{{Role::kAction, "walk"}}));  // three labs
-  // "eastern" is the east half too: the three eastern labs, not all four.
+  // The east half holds three labs; "the lab on the east side" prefers the one farthest east.
+  EXPECT_EQ(TopAction(a.Read("go to the lab on the east side")), walk("3436"));
+  // "eastern" is the east half too: the three eastern labs, not all four, the farthest first.
   std::set<std::string> eastern;
   const Understanding eastern_lab = a.Read("go to the eastern lab");  // (a temporary would die before the loop)
   for (const auto& [room, p] : eastern_lab.bx.at(Role::kGoal))
-    if (p > 0.2) eastern.insert(room);
+    if (p > 0.1) eastern.insert(room);
   EXPECT_EQ(eastern, (std::set<std::string>{"3414", "3414b", "3436"}));
+  EXPECT_EQ(TopAction(eastern_lab), walk("3436"));
   EXPECT_EQ(TopAction(a.Read("Go to the large lounge.")), walk("3406"));  // v2
   EXPECT_EQ(TopAction(a.Read("go to the small lab")), walk("3414"));
   EXPECT_EQ(TopAction(a.Read("go to the big pod")), walk("3410"));

@@ -56,6 +56,22 @@ TEST_F(GrounderTest, AmbiguitySpreadsOverEveryFittingRoom) {
   EXPECT_EQ(lounges, (std::map<std::string, double>{{"3406", 0.5}, {"3514", 0.5}}));
 }
 
+TEST_F(GrounderTest, AHalfOfTheMapPrefersTheRoomFarthestThatWay) {
+  // "the lab on the right": east holds of 3414, 3414b and 3436; the long lab
+  // down the right edge is the one a listener picks, the others stay possible.
+  auto right = All("walk(a_l(lambda x:l.(and(lab(x), east(x)))))");
+  EXPECT_EQ(Top("walk(a_l(lambda x:l.(and(lab(x), east(x)))))"), "walk(3436)");
+  EXPECT_NEAR(right["walk(3436)"], 0.6, 1e-12);
+  EXPECT_NEAR(right["walk(3414)"], 0.2, 1e-12);
+  // "the top right lab": farthest both ways.
+  EXPECT_NEAR(All("a_l(lambda x:l.(and(north(x), and(east(x), lab(x)))))")["3436"], 0.9, 1e-12);
+  // "the pod at the top": the two top pods are as far north as each other, so it stays a tie.
+  EXPECT_EQ(All("a_l(lambda x:l.(and(pod(x), north(x))))"),
+            (std::map<std::string, double>{{"3408", 0.5}, {"3424", 0.5}}));
+  // A yes/no about a room is a fact, not a choice: unchanged.
+  EXPECT_EQ(All("east(3414)"), (std::map<std::string, double>{{"true", 1.0}}));
+}
+
 TEST_F(GrounderTest, ConfidencesAreNormalised) {
   double total = 0;
   for (const Grounding& g : Ground("move(a_i(lambda x:i.(can(x))), a_l(lambda y:l.(pod(y))), a_l(lambda z:l.(lounge(z))))"))
