@@ -84,6 +84,15 @@ nlohmann::json ActionJson(const std::optional<world::Task>& action) {
 
 }  // namespace
 
+nlohmann::json TranscriptJson(const std::vector<TranscriptTurn>& turns) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const TranscriptTurn& t : turns)
+    out.push_back({{"turn", t.turn},
+                   {"input", nlohmann::json::parse(t.input, nullptr, /*allow_exceptions=*/false)},
+                   {"output", nlohmann::json::parse(t.output, nullptr, /*allow_exceptions=*/false)}});
+  return out;
+}
+
 Status HitService::EnsureDialog(Live& live, const store::Store::Job& first, std::optional<Status>* first_status) {
   store::DialogRow* d = live.current();
   if (!d || live.phase.shape == "init" || live.dialog || d->status == "done" || d->status == "exited")
@@ -126,7 +135,8 @@ Status HitService::EnsureDialog(Live& live, const store::Store::Job& first, std:
     d->state_text = std::move(w.state_text);
     d->state = nullptr;
     d->state_turn = 0;
-    live.transcript = nlohmann::json::array({{{"turn", 0}, {"input", nullptr}, {"output", w.output}}});
+    live.transcript = {{0, "null", w.output.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace)}};
+    live.last_output = std::move(w.output);
     live.dialog = std::move(dlg);
     return Status::Ok();
   }
@@ -135,16 +145,16 @@ Status HitService::EnsureDialog(Live& live, const store::Store::Job& first, std:
   // The turns after the snapshot, replayed from their stored inputs; each must
   // give the output stored with it, or the restore is not exact and refused.
   int next = d->state_turn + 1;
-  for (const nlohmann::json& t : live.transcript) {
-    const int n = t.value("turn", -1);
+  for (const TranscriptTurn& t : live.transcript) {
+    const int n = t.turn;
     if (n <= d->state_turn) continue;
     const std::string where = "dialog " + std::to_string(d->id) + " turn " + std::to_string(n);
     if (n != next) return Status::Corruption(where + ": stored turns are not consecutive");
-    auto input = dialog::InputFromJson(t.value("input", nlohmann::json()));
+    auto input = dialog::InputFromJson(nlohmann::json::parse(t.input, nullptr, /*allow_exceptions=*/false));
     if (!input.ok()) return Status::Corruption(where + ": stored input: " + input.status().message());
     auto out = (*restored)->Respond(*input);
     if (!out.ok()) return Status::Corruption(where + ": replay refused the input: " + out.status().message());
-    if (dialog::ToJson(*out) != t.value("output", nlohmann::json()))
+    if (dialog::ToJson(*out) != nlohmann::json::parse(t.output, nullptr, /*allow_exceptions=*/false))
       return Status::Corruption(where + ": replay gave another output than the one stored");
     ++next;
   }
@@ -186,7 +196,7 @@ nlohmann::json HitService::StateMessage(const Live& live) const {
             {"shape", live.phase.shape},
             {"task_index", live.row.task_index},
             {"tasks", tasks},
-            {"transcript", d ? live.transcript : Json::array()},
+            {"transcript", d ? TranscriptJson(live.transcript) : Json::array()},
             {"agent_ready", init || live.agent != nullptr},
             {"max_turns", live.phase.max_turns},
             {"user_turns", l.user_turns()},
@@ -214,7 +224,7 @@ HandlerResult HitService::HandleBegin(const ConnPtr& conn, const std::shared_ptr
   const int index_before = live->row.task_index;
   live->row.stage = "tasks";
   live->row.task_index = 0;
-  live->transcript = Json::array();
+  live->transcript.clear();
   std::optional<Status> stored_with_opening;
   Status e = EnsureDialog(*live, begin, &stored_with_opening);
   Status s = stored_with_opening ? *stored_with_opening : store_.Run(begin);
@@ -288,6 +298,8 @@ HandlerResult HitService::SayLocked(const ConnPtr& conn, const std::shared_ptr<L
   // (TaskDialog): moved out, not built a second time; the store keeps them in
   // their own columns and never in the record (turn_record.h).
   w->input = TakeMember(&w->record, "input", [&] { return dialog::ToJson(*input); });
+  // Dumped once: the store keeps this text and the transcript holds it.
+  w->input_text = w->input.dump(-1, ' ', false, Json::error_handler_t::replace);
   w->output = TakeMember(&w->record, "output", [&] { return dialog::ToJson(*out); });
   // Dumped once: the store keeps this text and the reply carries it.
   w->output_text = w->output.dump(-1, ' ', false, Json::error_handler_t::replace);
@@ -344,13 +356,13 @@ void HitService::FinishTurn(Live& live, store::TurnWrite& w, std::chrono::steady
   reply.append(R"(,"task_status":")").append(cur->status).append("\"}");
   SendToLive(live, reply);
   if (std::optional<DialogTally>* tally = live.tally_of(w.dialog); tally && *tally) {
-    const Json* previous = live.transcript.empty() ? nullptr : &live.transcript.back();
-    if (previous && previous->value("turn", -1) == w.turn - 1)
-      (*tally)->Add(w.turn, w.input, (*previous)["output"], w.output, w.record, notes->text_understood);
+    if (!live.transcript.empty() && live.transcript.back().turn == w.turn - 1)
+      (*tally)->Add(w.turn, w.input, live.last_output, w.output, w.record, notes->text_understood);
     else
       tally->reset();  // the transcript does not hold the turn before: the survey reads the turns back
   }
-  live.transcript.push_back({{"turn", w.turn}, {"input", std::move(w.input)}, {"output", std::move(w.output)}});
+  live.transcript.push_back({w.turn, std::move(w.input_text), std::move(w.output_text)});
+  live.last_output = std::move(w.output);
   metrics_.Increment("gda_turns_total");
   metrics_.Observe("gda_turn_latency_seconds", MsBetween(t0, options_.clock()) / 1000.0);
 }
@@ -409,7 +421,8 @@ Status HitService::Advance(Live& live, const std::string& finished_status) {
   const std::string stage_before = live.row.stage;
   const int index_before = live.row.task_index;
   std::unique_ptr<dialog::Dialog> dialog_before = std::move(live.dialog);
-  Json transcript_before = std::move(live.transcript);
+  std::vector<TranscriptTurn> transcript_before = std::move(live.transcript);
+  Json last_output_before = std::move(live.last_output);
   d->status = finished_status;
   if (!state.empty()) {
     d->state_text = state;
@@ -418,7 +431,7 @@ Status HitService::Advance(Live& live, const std::string& finished_status) {
   }
   live.row.stage = stage;
   if (stage == "tasks") live.row.task_index = next;
-  live.transcript = Json::array();
+  live.transcript.clear();
   std::optional<Status> stored_with_opening;
   Status e = EnsureDialog(live, move_on, &stored_with_opening);
   // No opening stored (none to open, or the agent could not start it): the move alone.
@@ -429,6 +442,7 @@ Status HitService::Advance(Live& live, const std::string& finished_status) {
     live.row.task_index = index_before;
     live.dialog = std::move(dialog_before);
     live.transcript = std::move(transcript_before);
+    live.last_output = std::move(last_output_before);
     return s;
   }
   return e.code() == StatusCode::kUnsupported ? Status::Ok() : e;

@@ -426,9 +426,11 @@ HandlerResult HitService::LoadLive(const ConnPtr& conn, Live& live, const Json& 
     return std::nullopt;
   }
   if (refusal_code) return ClientError{*refusal_code, refusal};
-  live.transcript = Json::array();
+  live.transcript.clear();
   for (const store::TurnRow& t : turns)
-    live.transcript.push_back({{"turn", t.turn}, {"input", t.input}, {"output", t.output}});
+    live.transcript.push_back({t.turn, t.input.dump(-1, ' ', false, Json::error_handler_t::replace),
+                               t.output.dump(-1, ' ', false, Json::error_handler_t::replace)});
+  live.last_output = turns.empty() ? Json() : turns.back().output;
   // The work check's tallies: a dialog with no turns yet, and the current one from its turns just read.
   live.tallies.assign(live.dialogs.size(), std::nullopt);
   for (size_t i = 0; i < live.dialogs.size(); ++i)

@@ -29,6 +29,18 @@ struct StateFacts {
   std::vector<std::string> concept_questions;  // dialog::ConceptQuestionsAsked
 };
 
+// One turn of the current task as the page is shown it, kept as the JSON text
+// the agent's reply carried (a tree per turn for every live session was memory
+// the allocator walked and, destroyed with each task, 2 % of a served turn).
+struct TranscriptTurn {
+  int turn = 0;
+  std::string input;   // JSON text; "null" for the opening
+  std::string output;  // JSON text
+};
+
+// The transcript as the state message carries it: [{turn, input, output}].
+nlohmann::json TranscriptJson(const std::vector<TranscriptTurn>& turns);
+
 // What a turn hands to FinishTurn besides what it stores.
 struct TurnNotes {
   std::optional<StateFacts> facts;      // of the state the turn stores, when it stores one
@@ -46,7 +58,8 @@ struct HitService::Live {
   std::vector<std::string> asked_of_worker;
   const dialog::Agent* agent = nullptr;    // null: agent not ready
   std::unique_ptr<dialog::Dialog> dialog;  // the current task's, once started or restored
-  nlohmann::json transcript = nlohmann::json::array();  // current task: [{turn, input, output}]
+  std::vector<TranscriptTurn> transcript;  // current task's turns
+  nlohmann::json last_output;  // transcript.back()'s output, for the work check's tally of the next turn
   bool busy = false;
   std::shared_ptr<http::WebSocketConnection> conn;  // the live connection, if any
   int64_t session_id = 0;

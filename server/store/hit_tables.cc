@@ -209,7 +209,8 @@ Status InsertTurn(Database& db, const TurnWrite& t) {
   st->Bind(1, t.dialog).Bind(2, static_cast<int64_t>(t.turn));
   if (t.session > 0) st->Bind(3, t.session);
   else st->BindNull(3);
-  BindJson(*st, 4, t.input);
+  if (!t.input_text.empty() && t.input_text != "null") st->Bind(4, t.input_text);
+  else BindJson(*st, 4, t.input);
   thread_local std::string record, output;  // the writer thread's buffers, reused turn after turn
   WriteStoredRecord(t.record, t.stored_belief, t.stored_understanding, &record);
   if (!t.output.is_null()) WriteStoredOutput(t.output, &output);

@@ -64,6 +64,7 @@ struct TurnWrite {
   int turn = 0;
   int64_t session = 0;
   nlohmann::json input;  // null for the opening
+  std::string input_text;  // `input` as JSON text when the caller has it already (stored instead)
   nlohmann::json output, record;
   // The record's "belief" as stored text (WriteStoredBelief), when the caller
   // wrote it from the belief itself; `record` then lacks it.
