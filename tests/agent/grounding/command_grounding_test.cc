@@ -130,6 +130,10 @@ TEST(CommandGrounding, WhereARoomIsAsWorkersSayIt) {
   EXPECT_EQ(TopAction(a.Read("go to the lounge located beside richard rogue 's office")), walk("3514"));
   EXPECT_EQ(TopAction(a.Read("go to the pod near the printer")), (TaskValues{{Role::kAction, "walk"}}));  // two pods
   EXPECT_EQ(TopAction(a.Read("go to office m")), walk("3502"));
+  // the letter before "office", or after "marked" / "labeled", as the map shows it
+  EXPECT_EQ(TopAction(a.Read("go to the N office")), walk("3404"));
+  EXPECT_EQ(TopAction(a.Read("go to the office marked N")), walk("3404"));
+  EXPECT_EQ(TopAction(a.Read("go to the office labeled S")), walk("3430"));
   EXPECT_EQ(TopAction(a.Read("Robot should be in Dr. Heidi Hughes's office.")), walk("3402"));
   EXPECT_EQ(TopAction(a.Read("Go inside Dr. Sybil Smalt's office")), walk("3430"));
   EXPECT_EQ(TopAction(a.Read("goto David \"Dave\" Daniel's office")), walk("3420"));
@@ -145,6 +149,7 @@ TEST(CommandGrounding, WhereARoomIsFromAnother) {
   auto walk = [](const std::string& room) { return TaskValues{{Role::kAction, "walk"}, {Role::kGoal, room}}; };
   EXPECT_EQ(TopAction(a.Read("Go to the office to the right of Dr. Sybil Smalt's office.")), walk("3432"));  // v2
   EXPECT_EQ(TopAction(a.Read("go to the lab above the kitchen")), walk("3414"));
+  EXPECT_EQ(TopAction(a.Read("go to the lab north of the kitchen")), walk("3414"));  // not the north half's 3436
   EXPECT_EQ(TopAction(a.Read("go to the pod to the right of the lounge")), walk("3410"));
   EXPECT_EQ(TopAction(a.Read("go to the office to the west of dave 's office")), walk("3418"));
   EXPECT_EQ(TopAction(a.Read("go to the pod which is next to the lounge")), walk("3410"));
