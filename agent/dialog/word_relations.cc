@@ -173,11 +173,21 @@ const WordRelations* WordRelations::Default() {
 
 bool WordRelations::Contrasting(const std::string& a, const std::string& b) const {
   if (a == b) return false;
-  try {
-    return ContrastingIn(a, b);
-  } catch (const std::exception&) {  // a damaged WordNet line (std::stoul): no relation
-    return false;
+  const std::string key = a + '\t' + b;
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    if (auto it = answers_.find(key); it != answers_.end()) return it->second;
   }
+  bool contrasting = false;
+  try {
+    contrasting = ContrastingIn(a, b);  // outside the lock: other pairs need not wait for the files
+  } catch (const std::exception&) {  // a damaged WordNet line (std::stoul): no relation
+    contrasting = false;
+  }
+  std::lock_guard<std::mutex> lock(mu_);
+  if (answers_.size() >= kMaxRemembered) answers_.clear();
+  answers_.emplace(key, contrasting);
+  return contrasting;
 }
 
 bool WordRelations::ContrastingIn(const std::string& a, const std::string& b) const {

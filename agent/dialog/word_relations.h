@@ -5,12 +5,17 @@
 // chromatic colours), satellites of one adjective head, antonyms ("heavy",
 // "light"). New-word questions use it so that they never ask whether 'red'
 // means 'yellow'. Reads the files on each query (binary search in the sorted
-// index, a seek into the data file); no state, safe from any thread.
+// index, a seek into the data file) the first time a pair is asked, and
+// remembers the answer: a dialog asks the same few pairs again and again, and
+// the file reads were a tenth of a served turn's CPU with real workers'
+// commands. Safe from any thread.
 #ifndef GDA_AGENT_DIALOG_WORD_RELATIONS_H_
 #define GDA_AGENT_DIALOG_WORD_RELATIONS_H_
 
 #include <memory>
+#include <mutex>
 #include <string>
+#include <unordered_map>
 
 #include "agent/util/status.h"
 
@@ -36,9 +41,13 @@ class WordRelations {
   static const WordRelations* Default();
 
  private:
+  static constexpr size_t kMaxRemembered = size_t{1} << 16;  // pairs; forgotten all at once past this
+
   explicit WordRelations(std::string dir) : dir_(std::move(dir)) {}
   bool ContrastingIn(const std::string& a, const std::string& b) const;
   std::string dir_;
+  mutable std::mutex mu_;
+  mutable std::unordered_map<std::string, bool> answers_;  // "a\tb" -> Contrasting(a, b)
 };
 
 }  // namespace gda::dialog
