@@ -24,8 +24,11 @@ struct PolicyConfig {
   int max_choice_options = 30;      // entries in a choice list, best first (every room fits)
   // When the belief of a role sits on a few values (at most short_list_size
   // values hold at least short_list_ratio of the top value's mass, and every
-  // other value less), offer those as a short list.
-  int short_list_size = 4;
+  // other value less), offer those as a short list. Five: every kind of room
+  // but the offices has at most five members (the pods), so "the pod" is a
+  // list of pods at once, not an open question the worker can only answer
+  // with "pod" again; five pictures still fit a phone's screen.
+  int short_list_size = 5;
   double short_list_ratio = 0.3;
   // Take a confident action as given and confirm it with the whole task (or a
   // role question phrased with it) instead of asking about it first.

@@ -88,6 +88,17 @@ TEST(TaskDialog, ShortListWhenTheBeliefSitsOnAFewValues) {
   EXPECT_TRUE(d.done());
 }
 
+// The building's largest kind of room but the offices, the five pods: "the
+// pod" is answered with the list of them, at the first question.
+TEST(TaskDialog, EveryPodIsOnTheShortListOfThePod) {
+  TaskDialog d(&SeedAgent(), NoConceptQuestions());
+  std::string t = RunScript(d, {"go to the pod", "choice:3408", "yes"});
+  EXPECT_NE(t.find("Which of these do you mean? Where should I go? [choice options="), std::string::npos) << t;
+  for (const char* pod : {"3408", "3410", "3424", "3504", "3518"}) EXPECT_NE(t.find(pod), std::string::npos) << pod << t;
+  EXPECT_TRUE(d.done()) << t;
+  EXPECT_NE(t.find("I will go to this room. [nothing goal=3408"), std::string::npos) << t;
+}
+
 // On-topic concept questions come once the command has been tried (the first
 // reply to it is a task question) and only while the object is what the agent
 // cannot find.
