@@ -152,6 +152,9 @@ TEST(CommandGrounding, WhereARoomIsFromAnother) {
   EXPECT_EQ(TopAction(a.Read("go to the lab north of the kitchen")), walk("3414"));  // not the north half's 3436
   EXPECT_EQ(TopAction(a.Read("go to the pod to the right of the lounge")), walk("3410"));
   EXPECT_EQ(TopAction(a.Read("go to the office to the west of dave 's office")), walk("3418"));
+  // v2 answers: "west of" as "to the west of", not dave's own office (in the west half)
+  EXPECT_EQ(TopAction(a.Read("go to the office west of dave 's office")), walk("3418"));
+  EXPECT_EQ(Top(a.Read("the office west of dave 's office", Role::kGoal)), "3418");
   EXPECT_EQ(TopAction(a.Read("go to the pod which is next to the lounge")), walk("3410"));
   EXPECT_EQ(TopAction(a.Read("go to the lab in the middle of the building")), walk("3414"));
   // a room by who is in it (v2 commands)
