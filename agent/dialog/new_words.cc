@@ -54,6 +54,14 @@ std::optional<NewWord> FindNewWord(const std::vector<std::string>& unknown, cons
     if (seen.count(w) || kFunctionWords.count(w) || plural_of_function_word || !LooksLikeAWord(w) ||
         !similarity->HasVector(w) || names.count(w) || (not_properties && not_properties->count(w)))
       continue;
+    // A word WordNet knows only as a verb or an adverb ("directly", "identify"),
+    // or that its tagged corpus saw only as one ("find": 13 uses as a verb,
+    // none of its two noun senses; the vectors keep a row per part of speech
+    // that was seen), is no property of things: "Can 'find' describe an
+    // object?" was a question of its own after "find dr sybil smalt".
+    if (relations && !relations->MayDescribeAThing(w)) continue;
+    const bool seen_as_verb_or_adverb = similarity->HasVector(w + "|verb") || similarity->HasVector(w + "|adv");
+    if (seen_as_verb_or_adverb && !similarity->HasVector(w + "|noun") && !similarity->HasVector(w + "|adj")) continue;
     // Ask only when the word's nearest known words are concept words: "grab" is
     // nearest to "take", so it is a verb to borrow, not a property to ask about.
     NewWord nw{w, {}};

@@ -171,6 +171,21 @@ const WordRelations* WordRelations::Default() {
   return relations.get();
 }
 
+bool WordRelations::MayDescribeAThing(const std::string& word) const {
+  const std::string key = std::string("?\t") + word;  // no pair of words starts with a tab
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    if (auto it = answers_.find(key); it != answers_.end()) return it->second;
+  }
+  auto in = [&](const char* part) { return IndexLine(dir_ + "/index." + part, word).has_value(); };
+  bool may = in("noun") || in("adj");
+  if (!may) may = !in("verb") && !in("adv");  // unknown to WordNet altogether
+  std::lock_guard<std::mutex> lock(mu_);
+  if (answers_.size() >= kMaxRemembered) answers_.clear();
+  answers_.emplace(key, may);
+  return may;
+}
+
 bool WordRelations::Contrasting(const std::string& a, const std::string& b) const {
   if (a == b) return false;
   const std::string key = a + '\t' + b;

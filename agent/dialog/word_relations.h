@@ -36,6 +36,12 @@ class WordRelations {
   // Words WordNet does not know contrast with nothing.
   bool Contrasting(const std::string& a, const std::string& b) const;
 
+  // True when WordNet has `word` as a noun or an adjective, or lacks it (a
+  // brand, a misspelling: it may name a thing). False for a word WordNet knows
+  // only as a verb or an adverb ("directly", "identify"), which names no
+  // property of things.
+  bool MayDescribeAThing(const std::string& word) const;
+
   // The relations at kDefaultDir, opened on first use and shared by every
   // dialog; null (and one warning logged) when WordNet is not installed.
   static const WordRelations* Default();

@@ -202,6 +202,20 @@ TEST(TaskDialog, NewWordSynonymQuestionsSkipSiblingsAndAntonyms) {
   }
 }
 
+// Words workers use for the robot's doing, not the things' being (v2 walks:
+// "find dr sybil smalt", "go directly to the kitchen") are not asked about as
+// properties; a new adjective still is.
+TEST(TaskDialog, AVerbOrAnAdverbIsNotAskedAboutAsAProperty) {
+  for (const std::string command : {"find dr sybil smalt", "go directly to the kitchen", "identify the kitchen"}) {
+    TaskDialog d(&SeedAgent(), NoConceptQuestions());
+    std::string t = RunScript(d, {command});
+    EXPECT_EQ(t.find("I haven't heard the word"), std::string::npos) << t;
+  }
+  TaskDialog d(&SeedAgent(), NoConceptQuestions());
+  std::string t = RunScript(d, {"bring the beige can to bob"});
+  EXPECT_NE(t.find("I haven't heard the word 'beige'"), std::string::npos) << t;
+}
+
 // A hurried worker types more than "yes": the confirmation the reply begins
 // with counts, though the rest does not parse ("it is") or reads as a place
 // ("thats right": right -> east).

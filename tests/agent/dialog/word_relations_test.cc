@@ -29,6 +29,15 @@ TEST(WordRelations, SiblingsAndAntonymsContrastSynonymsDoNot) {
   EXPECT_FALSE(r.Contrasting("xqzzy", "red"));   // a word WordNet lacks contrasts with nothing
 }
 
+TEST(WordRelations, AVerbOrAdverbAloneDescribesNoThing) {
+  const WordRelations& r = Relations();
+  EXPECT_FALSE(r.MayDescribeAThing("directly"));  // an adverb only
+  EXPECT_FALSE(r.MayDescribeAThing("identify"));  // a verb only
+  EXPECT_TRUE(r.MayDescribeAThing("jar"));        // a noun (and a verb)
+  EXPECT_TRUE(r.MayDescribeAThing("squishy"));    // an adjective
+  EXPECT_TRUE(r.MayDescribeAThing("pringles"));   // not in WordNet: it may name a thing
+}
+
 // Asked again, and from several threads at once, each pair gets the answer it
 // got from the files the first time.
 TEST(WordRelations, ARememberedAnswerIsTheFilesAnswerFromAnyThread) {
