@@ -125,6 +125,14 @@ Result<DialogOutput> TaskDialog::Respond(const DialogInput& input) {
       } else if (pending_.variant == 1) {
         // None of a short list: those values are wrong.
         for (const std::string& v : pending_.options) Deny(pending_.role, v);
+        // The kinds of task are three: none of those a short list named leaves
+        // the whole list (the others first), not "tell me in another way" and
+        // two open questions the worker answers with the same words again.
+        if (pending_.role == Role::kAction) {
+          memory_.failed_open_task = std::max(memory_.failed_open_task, 2);
+          int& failed = memory_.failed_open[Role::kAction];
+          failed = std::max(failed, model_->config().policy.open_asks_before_choice);
+        }
       } else if (pending_.role != Role::kAction && pending_.known.count(Role::kAction)) {
         // Nothing fits the role: the action it belongs to must be wrong, even
         // when the worker picked or confirmed it (a walk has no object; a

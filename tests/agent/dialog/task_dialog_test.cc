@@ -80,6 +80,22 @@ TEST(TaskDialog, ACommandOfTwoKindsOfTaskGetsTheirListAtOnce) {
   EXPECT_NE(t.find("Could you tell me what to do in another way?"), std::string::npos) << t;
 }
 
+// "None of these" to a short list of kinds of task ("walk straight" for a
+// relocation) is answered with the list of all three kinds, the others
+// first, not with "Could you tell me what to do in another way?".
+TEST(TaskDialog, NoneOfAShortListOfKindsGivesTheWholeList) {
+  TaskDialog d(&SeedAgent(), NoConceptQuestions());
+  std::string t = RunScript(d, {"walk straight", "none"});
+  ASSERT_NE(t.find("Which of these do you mean? What kind of task is it"), std::string::npos) << t;
+  const size_t after = t.rfind("AGENT:");
+  const std::string last = t.substr(after);
+  EXPECT_NE(last.find("Please pick one from this list. What kind of task is it"), std::string::npos) << t;
+  EXPECT_NE(last.find("walk"), std::string::npos) << t;
+  EXPECT_NE(last.find("bring"), std::string::npos) << t;
+  EXPECT_NE(last.find("move"), std::string::npos) << t;
+  EXPECT_EQ(t.find("in another way"), std::string::npos) << t;
+}
+
 TEST(TaskDialog, ShortListWhenTheBeliefSitsOnAFewValues) {
   TaskDialog d(&SeedAgent(), NoConceptQuestions());
   std::string t = RunScript(d, {"go to the lounge", "choice:3514", "yes"});
