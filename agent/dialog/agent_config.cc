@@ -14,6 +14,7 @@ nlohmann::json AgentConfig::ToJson() const {
                        {"max_choice_options", policy.max_choice_options},
                        {"short_list_size", policy.short_list_size},
                        {"short_list_ratio", policy.short_list_ratio},
+                       {"whole_list_after_none", policy.whole_list_after_none},
                        {"implicit_action", policy.implicit_action},
                        {"parse_k", parse_k},
                        {"max_concept_questions", max_concept_questions},
@@ -41,6 +42,7 @@ Result<AgentConfig> AgentConfig::FromJson(const nlohmann::json& j) {
     c.policy.max_choice_options = j.value("max_choice_options", c.policy.max_choice_options);
     c.policy.short_list_size = j.value("short_list_size", c.policy.short_list_size);
     c.policy.short_list_ratio = j.value("short_list_ratio", c.policy.short_list_ratio);
+    c.policy.whole_list_after_none = j.value("whole_list_after_none", c.policy.whole_list_after_none);
     c.policy.implicit_action = j.value("implicit_action", c.policy.implicit_action);
     c.parse_k = j.value("parse_k", c.parse_k);
     c.max_concept_questions = j.value("max_concept_questions", c.max_concept_questions);

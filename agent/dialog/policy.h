@@ -30,6 +30,12 @@ struct PolicyConfig {
   // with "pod" again; five pictures still fit a phone's screen.
   int short_list_size = 5;
   double short_list_ratio = 0.3;
+  // "None of these" to a short list of a role with at most this many values
+  // (three kinds of task, eight objects, nine people: as many pictures as a
+  // concept question shows) is followed by the whole list, the others first,
+  // not open questions the worker answers with the same words again; a room
+  // (26) is asked openly first.
+  int whole_list_after_none = 9;
   // Take a confident action as given and confirm it with the whole task (or a
   // role question phrased with it) instead of asking about it first.
   bool implicit_action = true;

@@ -13,8 +13,6 @@ constexpr const char* kConceptFraming =
     "objects before we continue.";
 constexpr const char* kBackToTask = "Thanks. Now, back to business.";
 constexpr const char* kThanks = "Thanks!";
-// Values of a role up to which "none of these" to its short list is followed by the whole list.
-constexpr size_t kWholeListAfterNone = 9;
 constexpr const char* kYesNoReask = "Sorry, I didn't understand that. Please answer yes or no.";
 
 Expects ExpectsOf(QuestionKind kind) { return Render(Question{kind}).expects; }
@@ -127,15 +125,12 @@ Result<DialogOutput> TaskDialog::Respond(const DialogInput& input) {
       } else if (pending_.variant == 1) {
         // None of a short list: those values are wrong.
         for (const std::string& v : pending_.options) Deny(pending_.role, v);
-        // A role with few values (three kinds of task, eight objects, nine
-        // people: as many pictures as a concept question shows) gets the whole
-        // list next, the others first, not "tell me in another way" and two
-        // open questions the worker answers with the same words again. A room
-        // (26) is asked openly first.
-        if (candidates_.For(pending_.role).size() <= kWholeListAfterNone) {
+        // A role with few values gets its whole list next (PolicyConfig::whole_list_after_none).
+        const PolicyConfig& policy = model_->config().policy;
+        if (static_cast<int>(candidates_.For(pending_.role).size()) <= policy.whole_list_after_none) {
           if (pending_.role == Role::kAction) memory_.failed_open_task = std::max(memory_.failed_open_task, 2);
           int& failed = memory_.failed_open[pending_.role];
-          failed = std::max(failed, model_->config().policy.open_asks_before_choice);
+          failed = std::max(failed, policy.open_asks_before_choice);
         }
       } else if (pending_.role != Role::kAction && pending_.known.count(Role::kAction)) {
         // Nothing fits the role: the action it belongs to must be wrong, even

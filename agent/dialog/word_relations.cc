@@ -171,38 +171,36 @@ const WordRelations* WordRelations::Default() {
   return relations.get();
 }
 
-bool WordRelations::MayDescribeAThing(const std::string& word) const {
-  const std::string key = std::string("?\t") + word;  // no pair of words starts with a tab
+template <typename Compute>
+bool WordRelations::Remembered(const std::string& key, Compute compute) const {
   {
     std::lock_guard<std::mutex> lock(mu_);
     if (auto it = answers_.find(key); it != answers_.end()) return it->second;
   }
-  auto in = [&](const char* part) { return IndexLine(dir_ + "/index." + part, word).has_value(); };
-  bool may = in("noun") || in("adj");
-  if (!may) may = !in("verb") && !in("adv");  // unknown to WordNet altogether
+  const bool answer = compute();  // outside the lock: other queries need not wait for the files
   std::lock_guard<std::mutex> lock(mu_);
   if (answers_.size() >= kMaxRemembered) answers_.clear();
-  answers_.emplace(key, may);
-  return may;
+  answers_.emplace(key, answer);
+  return answer;
+}
+
+bool WordRelations::MayDescribeAThing(const std::string& word) const {
+  return Remembered('\n' + word, [&] {
+    auto in = [&](const char* part) { return IndexLine(dir_ + "/index." + part, word).has_value(); };
+    if (in("noun") || in("adj")) return true;
+    return !in("verb") && !in("adv");  // unknown to WordNet altogether
+  });
 }
 
 bool WordRelations::Contrasting(const std::string& a, const std::string& b) const {
   if (a == b) return false;
-  const std::string key = a + '\t' + b;
-  {
-    std::lock_guard<std::mutex> lock(mu_);
-    if (auto it = answers_.find(key); it != answers_.end()) return it->second;
-  }
-  bool contrasting = false;
-  try {
-    contrasting = ContrastingIn(a, b);  // outside the lock: other pairs need not wait for the files
-  } catch (const std::exception&) {  // a damaged WordNet line (std::stoul): no relation
-    contrasting = false;
-  }
-  std::lock_guard<std::mutex> lock(mu_);
-  if (answers_.size() >= kMaxRemembered) answers_.clear();
-  answers_.emplace(key, contrasting);
-  return contrasting;
+  return Remembered(a + '\t' + b, [&] {
+    try {
+      return ContrastingIn(a, b);
+    } catch (const std::exception&) {  // a damaged WordNet line (std::stoul): no relation
+      return false;
+    }
+  });
 }
 
 bool WordRelations::ContrastingIn(const std::string& a, const std::string& b) const {

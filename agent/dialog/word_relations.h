@@ -51,9 +51,13 @@ class WordRelations {
 
   explicit WordRelations(std::string dir) : dir_(std::move(dir)) {}
   bool ContrastingIn(const std::string& a, const std::string& b) const;
+  // The answer remembered under `key`, else compute() remembered (the files are read outside the lock).
+  template <typename Compute>
+  bool Remembered(const std::string& key, Compute compute) const;
   std::string dir_;
   mutable std::mutex mu_;
-  mutable std::unordered_map<std::string, bool> answers_;  // "a\tb" -> Contrasting(a, b)
+  // "a\tb" -> Contrasting(a, b); "\nw" -> MayDescribeAThing(w) (tokens hold neither character)
+  mutable std::unordered_map<std::string, bool> answers_;
 };
 
 }  // namespace gda::dialog
