@@ -14,6 +14,10 @@ if(GDA_NODE AND EXISTS /usr/bin/chromium AND EXISTS ${PROJECT_SOURCE_DIR}/node_m
            COMMAND ${GDA_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/narrow_screen_test.mjs $<TARGET_FILE:gda>
                    ${CMAKE_CURRENT_BINARY_DIR}/screenshots)
   set_tests_properties(browser.narrow_screen PROPERTIES LABELS browser TIMEOUT 240)
+  add_test(NAME browser.room_short_list
+           COMMAND ${GDA_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/room_short_list_test.mjs $<TARGET_FILE:gda>
+                   ${CMAKE_CURRENT_BINARY_DIR}/screenshots)
+  set_tests_properties(browser.room_short_list PROPERTIES LABELS browser TIMEOUT 120)
   add_test(NAME browser.report
            COMMAND ${GDA_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/report_test.mjs $<TARGET_FILE:gda>
                    ${CMAKE_CURRENT_BINARY_DIR}/screenshots)
