@@ -10,19 +10,13 @@
 // usage: node narrow_screen_test.mjs GDA SHOTS_DIR
 import { chromium } from 'playwright-core';
 import { mkdirSync, writeFileSync } from 'node:fs';
-import { execFileSync } from 'node:child_process';
 import assert from 'node:assert/strict';
-import { startServer, chromiumArgs, catchSubmit, turkSubmitTo } from './server.mjs';
+import { startServerWithPhase, chromiumArgs, catchSubmit, turkSubmitTo } from './server.mjs';
 import { taskOf, reply } from '../server/hit/sim_worker.mjs';
 
 const [gda, shots] = process.argv.slice(2);
 mkdirSync(shots, { recursive: true });
-const server = await startServer(gda, [], {
-  before: (dataDir) => {
-    execFileSync(gda, ['phase', 'create', 'narrow', '--shape', 'paper', '--split', 'train', '--data-dir', dataDir]);
-    execFileSync(gda, ['phase', 'open', 'narrow', '--data-dir', dataDir]);
-  },
-});
+const server = await startServerWithPhase(gda, 'narrow');
 const browser = await chromium.launch({ executablePath: '/usr/bin/chromium', args: chromiumArgs });
 
 async function hit(width, n) {

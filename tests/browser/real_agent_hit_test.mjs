@@ -7,19 +7,13 @@
 // usage: node real_agent_hit_test.mjs GDA SHOTS_DIR
 import { chromium } from 'playwright-core';
 import { mkdirSync } from 'node:fs';
-import { execFileSync } from 'node:child_process';
 import assert from 'node:assert/strict';
-import { startServer, chromiumArgs, catchSubmit, turkSubmitTo } from './server.mjs';
+import { startServerWithPhase, chromiumArgs, catchSubmit, turkSubmitTo } from './server.mjs';
 import { taskOf, reply } from '../server/hit/sim_worker.mjs';
 
 const [gda, shots] = process.argv.slice(2);
 mkdirSync(shots, { recursive: true });
-const server = await startServer(gda, [], {
-  before: (dataDir) => {
-    execFileSync(gda, ['phase', 'create', 'real', '--shape', 'paper', '--split', 'train', '--data-dir', dataDir]);
-    execFileSync(gda, ['phase', 'open', 'real', '--data-dir', dataDir]);
-  },
-});
+const server = await startServerWithPhase(gda, 'real');
 const browser = await chromium.launch({ executablePath: '/usr/bin/chromium', args: chromiumArgs });
 const shot = (page, name) => page.screenshot({ path: `${shots}/real_${name}.png` });
 try {

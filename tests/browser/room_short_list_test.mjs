@@ -6,18 +6,12 @@
 // usage: node room_short_list_test.mjs GDA SHOTS_DIR
 import { chromium } from 'playwright-core';
 import { mkdirSync } from 'node:fs';
-import { execFileSync } from 'node:child_process';
 import assert from 'node:assert/strict';
-import { startServer, chromiumArgs, catchSubmit, turkSubmitTo } from './server.mjs';
+import { startServerWithPhase, chromiumArgs, catchSubmit, turkSubmitTo } from './server.mjs';
 
 const [gda, shots] = process.argv.slice(2);
 mkdirSync(shots, { recursive: true });
-const server = await startServer(gda, [], {
-  before: (dataDir) => {
-    execFileSync(gda, ['phase', 'create', 'pods', '--shape', 'paper', '--split', 'train', '--data-dir', dataDir]);
-    execFileSync(gda, ['phase', 'open', 'pods', '--data-dir', dataDir]);
-  },
-});
+const server = await startServerWithPhase(gda, 'pods');
 const browser = await chromium.launch({ executablePath: '/usr/bin/chromium', args: chromiumArgs });
 try {
   const page = await browser.newPage({ viewport: { width: 375, height: 740 } });

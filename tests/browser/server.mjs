@@ -1,6 +1,6 @@
 // Starts `gda serve` on a free loopback port with a fresh data dir and resolves
 // when it reports where it listens. The caller stops it with stop().
-import { spawn } from 'node:child_process';
+import { execFileSync, spawn } from 'node:child_process';
 import { mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
@@ -32,6 +32,17 @@ export async function startServer(gda, extraArgs = [], options = {}) {
       rmSync(dataDir, { recursive: true, force: true });
     },
   };
+}
+
+// startServer with one open phase named `phase` (the paper's HIT on the
+// training split with the Initial agent), as a fresh deployment serves it.
+export function startServerWithPhase(gda, phase, extraArgs = []) {
+  return startServer(gda, extraArgs, {
+    before: (dataDir) => {
+      execFileSync(gda, ['phase', 'create', phase, '--shape', 'paper', '--split', 'train', '--data-dir', dataDir]);
+      execFileSync(gda, ['phase', 'open', phase, '--data-dir', dataDir]);
+    },
+  });
 }
 
 export const chromiumArgs = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking'];
