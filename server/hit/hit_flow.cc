@@ -312,6 +312,7 @@ HandlerResult HitService::SayLocked(const ConnPtr& conn, const std::shared_ptr<L
   w->received_at = received_at;
   w->agent_ms = MsBetween(t0, options_.clock());
   w->dialog_status = out->done ? "done" : "open";
+  w->row_status = "open";  // checked above: a turn is only said to an open dialog
   w->chosen = ActionJson(out->action);
   // This thread holds no lock here: it may commit the turn itself (SubmitHere).
   store_.SubmitHere([w](store::Database& db) { return store::InsertTurn(db, *w); },

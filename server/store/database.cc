@@ -86,6 +86,15 @@ std::string Statement::ColumnName(int c) const {
   return n ? n : "";
 }
 
+namespace {
+// At the program's start, before SQLite's first use (afterwards the call
+// fails and changes nothing): no bulk of page cache for a new cache. SQLite
+// gives each page cache 20 pages at once (~86 KB, every page's header
+// written), and a statement that builds a temporary b-tree (an IN list, a
+// sort) makes and frees a cache on every run; pages come one at a time instead.
+[[maybe_unused]] const int kNoPageCacheBulk = sqlite3_config(SQLITE_CONFIG_PAGECACHE, nullptr, 0, 0);
+}  // namespace
+
 Result<std::unique_ptr<Database>> Database::Open(const std::string& path) {
   sqlite3* db = nullptr;
   // The WAL's writes gathered, one system call a commit (wal_write_buffer.h).

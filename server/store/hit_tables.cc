@@ -190,10 +190,11 @@ Result<std::vector<TurnRow>> LoadTurnsWithStoredRecords(Database& db, int64_t di
 Status SetDialogStatus(Database& db, int64_t dialog, const std::string& status) {
   auto st = db.PrepareCached(
       "UPDATE dialogs SET status = ?, started_at = COALESCE(started_at, strftime('%Y-%m-%dT%H:%M:%fZ','now')), "
-      "ended_at = CASE WHEN ? IN ('done', 'exited', 'answered') THEN strftime('%Y-%m-%dT%H:%M:%fZ','now') END "
-      "WHERE id = ?");
+      "ended_at = CASE WHEN ? THEN strftime('%Y-%m-%dT%H:%M:%fZ','now') END WHERE id = ?");
   if (!st.ok()) return st.status();
-  return st->Bind(1, status).Bind(2, status).Bind(3, dialog).Run();
+  // Decided here: an IN list in the statement would be a temporary b-tree on every run.
+  const bool ended = status == "done" || status == "exited" || status == "answered";
+  return st->Bind(1, status).Bind(2, static_cast<int64_t>(ended)).Bind(3, dialog).Run();
 }
 
 namespace {
@@ -220,17 +221,19 @@ Status InsertTurn(Database& db, const TurnWrite& t) {
   const int64_t turn_id = db.LastInsertId();
   // The state only with a snapshot; otherwise the dialog row keeps the last one.
   const bool snapshot = !t.state.is_null() || !t.state_text.empty();
-  auto d = db.PrepareCached(std::string("UPDATE dialogs SET turns = ?, status = ?, chosen = ?, ") +
-                      (snapshot ? "state = ?, state_turn = ?, " : "") +
+  const bool set_status = t.row_status != t.dialog_status;
+  auto d = db.PrepareCached(std::string("UPDATE dialogs SET turns = ?, chosen = ?, ") +
+                      (set_status ? "status = ?, " : "") + (snapshot ? "state = ?, state_turn = ?, " : "") +
                       "started_at = COALESCE(started_at, strftime('%Y-%m-%dT%H:%M:%fZ','now')), "
                       "ended_at = CASE WHEN ? = 'done' THEN strftime('%Y-%m-%dT%H:%M:%fZ','now') END WHERE id = ?");
   if (!d.ok()) return d.status();
-  d->Bind(1, static_cast<int64_t>(t.turn + 1)).Bind(2, t.dialog_status);
-  BindJson(*d, 3, t.chosen);
-  int next = 4;
+  d->Bind(1, static_cast<int64_t>(t.turn + 1));
+  BindJson(*d, 2, t.chosen);
+  int next = 3;
+  if (set_status) d->Bind(next++, t.dialog_status);
   if (snapshot) {
-    d->Bind(4, t.state_text.empty() ? t.state.dump() : t.state_text).Bind(5, static_cast<int64_t>(t.turn));
-    next = 6;
+    d->Bind(next, t.state_text.empty() ? t.state.dump() : t.state_text).Bind(next + 1, static_cast<int64_t>(t.turn));
+    next += 2;
   }
   GDA_RETURN_IF_ERROR(d->Bind(next, t.dialog_status).Bind(next + 1, t.dialog).Run());
   if (!t.record.is_object()) return Status::Ok();

@@ -79,6 +79,11 @@ struct TurnWrite {
   std::string received_at;
   double agent_ms = 0;
   std::string dialog_status = "open";  // open or done
+  // The dialog row's status before this turn, when the caller knows it: a
+  // status left as it was is not set again, since setting it runs the column's
+  // CHECK (status IN (...)), which SQLite evaluates with a temporary b-tree of
+  // the five values built and freed on every run. Empty: set it.
+  std::string row_status;
   nlohmann::json chosen;               // the action, when done
 };
 

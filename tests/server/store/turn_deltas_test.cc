@@ -90,6 +90,43 @@ TEST(TurnDeltas, ATurnWithoutASnapshotKeepsTheLastOne) {
   EXPECT_EQ(d.state_turn, 3);
 }
 
+// A turn that leaves the dialog's status as the row has it does not set it
+// again (no CHECK run); one that ends the dialog, or whose caller does not know
+// the row's status, sets it, and the row's ended_at with it.
+TEST(TurnDeltas, AStatusIsSetOnlyWhenTheTurnChangesIt) {
+  auto db = DbAtVersion("status", 1 << 30);
+  const int64_t assignment = OneDialog(*db);
+  const int64_t dialog = (*LoadDialogs(*db, assignment))[0].id;
+  ASSERT_TRUE(InsertTurn(*db, Turn(dialog, 0)).ok());  // row_status unknown: set to open
+  DialogRow d = (*LoadDialogs(*db, assignment))[0];
+  EXPECT_EQ(d.status, "open");
+  EXPECT_EQ(d.turns, 1);
+  TurnWrite t1 = Turn(dialog, 1);
+  t1.row_status = "open";
+  ASSERT_TRUE(InsertTurn(*db, t1).ok());
+  d = (*LoadDialogs(*db, assignment))[0];
+  EXPECT_EQ(d.status, "open");
+  EXPECT_EQ(d.turns, 2);
+  TurnWrite t2 = Turn(dialog, 2);
+  t2.row_status = "open";
+  t2.dialog_status = "done";
+  t2.chosen = {{"action", "walk"}, {"goal", "3512"}};
+  ASSERT_TRUE(InsertTurn(*db, t2).ok());
+  d = (*LoadDialogs(*db, assignment))[0];
+  EXPECT_EQ(d.status, "done");
+  EXPECT_EQ(d.turns, 3);
+  auto ended = db->Prepare("SELECT ended_at IS NOT NULL, json_extract(chosen, '$.goal') FROM dialogs WHERE id = ?");
+  ASSERT_TRUE(ended.ok());
+  ended->Bind(1, dialog);
+  ASSERT_TRUE(ended->Step());
+  EXPECT_EQ(ended->ColumnInt(0), 1);
+  EXPECT_EQ(ended->ColumnText(1), "3512");
+  // The CHECK still guards a status that is set.
+  TurnWrite bad = Turn(dialog, 3);
+  bad.dialog_status = "finished";
+  EXPECT_FALSE(InsertTurn(*db, bad).ok());
+}
+
 TEST(TurnDeltas, ADatabaseFromBeforeReadsAsSavedAfterItsLastTurn) {
   auto db = DbAtVersion("before_deltas", 3);
   const int64_t assignment = OneDialog(*db);
