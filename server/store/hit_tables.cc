@@ -131,10 +131,17 @@ Status SetStage(Database& db, int64_t assignment, const std::string& stage, int 
   return st->Bind(1, stage).Bind(2, static_cast<int64_t>(task_index)).Bind(3, assignment).Run();
 }
 
+namespace {
+// A dialog's turns as stored: its row's count is only brought up to date when
+// the row changes for another reason (InsertTurn), so the turns table decides.
+constexpr const char* kTurnsStored =
+    "MAX(dialogs.turns, (SELECT COALESCE(MAX(t.turn) + 1, 0) FROM turns t WHERE t.dialog = dialogs.id))";
+}  // namespace
+
 Result<std::vector<DialogRow>> LoadDialogs(Database& db, int64_t assignment) {
   auto st = db.PrepareCached(
-      "SELECT id, position, task_type, task, status, turns, COALESCE(state, ''), COALESCE(state_turn, turns - 1) "
-      "FROM dialogs WHERE assignment = ? ORDER BY position");
+      "SELECT id, position, task_type, task, status, " + std::string(kTurnsStored) +
+      ", COALESCE(state, ''), COALESCE(state_turn, turns - 1) FROM dialogs WHERE assignment = ? ORDER BY position");
   if (!st.ok()) return st.status();
   st->Bind(1, assignment);
   std::vector<DialogRow> out;
@@ -189,7 +196,8 @@ Result<std::vector<TurnRow>> LoadTurnsWithStoredRecords(Database& db, int64_t di
 
 Status SetDialogStatus(Database& db, int64_t dialog, const std::string& status) {
   auto st = db.PrepareCached(
-      "UPDATE dialogs SET status = ?, started_at = COALESCE(started_at, strftime('%Y-%m-%dT%H:%M:%fZ','now')), "
+      "UPDATE dialogs SET status = ?, turns = " + std::string(kTurnsStored) +
+      ", started_at = COALESCE(started_at, strftime('%Y-%m-%dT%H:%M:%fZ','now')), "
       "ended_at = CASE WHEN ? THEN strftime('%Y-%m-%dT%H:%M:%fZ','now') END WHERE id = ?");
   if (!st.ok()) return st.status();
   // Decided here: an IN list in the statement would be a temporary b-tree on every run.
@@ -200,42 +208,9 @@ Status SetDialogStatus(Database& db, int64_t dialog, const std::string& status) 
 namespace {
 // At most this many labels share one INSERT (InsertRows' cached_rows).
 constexpr size_t kLabelsPerStatement = 16;
-}  // namespace
 
-Status InsertTurn(Database& db, const TurnWrite& t) {
-  auto st = db.PrepareCached(
-      "INSERT INTO turns(dialog, turn, session, input, output, record, received_at, agent_ms) "
-      "VALUES (?, ?, ?, ?, ?, ?, ?, ?)");
-  if (!st.ok()) return st.status();
-  st->Bind(1, t.dialog).Bind(2, static_cast<int64_t>(t.turn));
-  if (t.session > 0) st->Bind(3, t.session);
-  else st->BindNull(3);
-  if (!t.input_text.empty() && t.input_text != "null") st->Bind(4, t.input_text);
-  else BindJson(*st, 4, t.input);
-  thread_local std::string record, output;  // the writer thread's buffers, reused turn after turn
-  WriteStoredRecord(t.record, t.stored_belief, t.stored_understanding, &record);
-  if (!t.output.is_null()) WriteStoredOutput(t.output, &output);
-  else output = t.output_text;
-  st->Bind(5, output).Bind(6, record).Bind(7, t.received_at).Bind(8, t.agent_ms);
-  GDA_RETURN_IF_ERROR(st->Run());
-  const int64_t turn_id = db.LastInsertId();
-  // The state only with a snapshot; otherwise the dialog row keeps the last one.
-  const bool snapshot = !t.state.is_null() || !t.state_text.empty();
-  const bool set_status = t.row_status != t.dialog_status;
-  auto d = db.PrepareCached(std::string("UPDATE dialogs SET turns = ?, chosen = ?, ") +
-                      (set_status ? "status = ?, " : "") + (snapshot ? "state = ?, state_turn = ?, " : "") +
-                      "started_at = COALESCE(started_at, strftime('%Y-%m-%dT%H:%M:%fZ','now')), "
-                      "ended_at = CASE WHEN ? = 'done' THEN strftime('%Y-%m-%dT%H:%M:%fZ','now') END WHERE id = ?");
-  if (!d.ok()) return d.status();
-  d->Bind(1, static_cast<int64_t>(t.turn + 1));
-  BindJson(*d, 2, t.chosen);
-  int next = 3;
-  if (set_status) d->Bind(next++, t.dialog_status);
-  if (snapshot) {
-    d->Bind(next, t.state_text.empty() ? t.state.dump() : t.state_text).Bind(next + 1, static_cast<int64_t>(t.turn));
-    next += 2;
-  }
-  GDA_RETURN_IF_ERROR(d->Bind(next, t.dialog_status).Bind(next + 1, t.dialog).Run());
+// The turn's labels and synonymy answers (its record's), into their tables.
+Status InsertTurnRows(Database& db, const TurnWrite& t, int64_t turn_id) {
   if (!t.record.is_object()) return Status::Ok();
   if (auto labels = t.record.find("labels"); labels != t.record.end() && labels->is_array()) {
     // One statement for the turn's labels (a shake of the head labels all 8
@@ -261,12 +236,56 @@ Status InsertTurn(Database& db, const TurnWrite& t) {
   return Status::Ok();
 }
 
+}  // namespace
+
+Status InsertTurn(Database& db, const TurnWrite& t) {
+  auto st = db.PrepareCached(
+      "INSERT INTO turns(dialog, turn, session, input, output, record, received_at, agent_ms) "
+      "VALUES (?, ?, ?, ?, ?, ?, ?, ?)");
+  if (!st.ok()) return st.status();
+  st->Bind(1, t.dialog).Bind(2, static_cast<int64_t>(t.turn));
+  if (t.session > 0) st->Bind(3, t.session);
+  else st->BindNull(3);
+  if (!t.input_text.empty() && t.input_text != "null") st->Bind(4, t.input_text);
+  else BindJson(*st, 4, t.input);
+  thread_local std::string record, output;  // the writer thread's buffers, reused turn after turn
+  WriteStoredRecord(t.record, t.stored_belief, t.stored_understanding, &record);
+  if (!t.output.is_null()) WriteStoredOutput(t.output, &output);
+  else output = t.output_text;
+  st->Bind(5, output).Bind(6, record).Bind(7, t.received_at).Bind(8, t.agent_ms);
+  GDA_RETURN_IF_ERROR(st->Run());
+  const int64_t turn_id = db.LastInsertId();
+  // The state only with a snapshot; otherwise the dialog row keeps the last one.
+  const bool snapshot = !t.state.is_null() || !t.state_text.empty();
+  const bool set_status = t.row_status != t.dialog_status;
+  // A turn in the middle of a dialog would change nothing of the dialog's row
+  // but its count of turns, which readers take from the turns table
+  // (kTurnsStored): the row is left as it is, one page less to write a turn.
+  if (t.turn > 0 && !set_status && !snapshot && t.chosen.is_null()) return InsertTurnRows(db, t, turn_id);
+  auto d = db.PrepareCached(std::string("UPDATE dialogs SET turns = ?, chosen = ?, ") +
+                      (set_status ? "status = ?, " : "") + (snapshot ? "state = ?, state_turn = ?, " : "") +
+                      "started_at = COALESCE(started_at, strftime('%Y-%m-%dT%H:%M:%fZ','now')), "
+                      "ended_at = CASE WHEN ? = 'done' THEN strftime('%Y-%m-%dT%H:%M:%fZ','now') END WHERE id = ?");
+  if (!d.ok()) return d.status();
+  d->Bind(1, static_cast<int64_t>(t.turn + 1));
+  BindJson(*d, 2, t.chosen);
+  int next = 3;
+  if (set_status) d->Bind(next++, t.dialog_status);
+  if (snapshot) {
+    d->Bind(next, t.state_text.empty() ? t.state.dump() : t.state_text).Bind(next + 1, static_cast<int64_t>(t.turn));
+    next += 2;
+  }
+  GDA_RETURN_IF_ERROR(d->Bind(next, t.dialog_status).Bind(next + 1, t.dialog).Run());
+  return InsertTurnRows(db, t, turn_id);
+}
+
 Status SaveDialogState(Database& db, int64_t dialog, const nlohmann::json& state, int state_turn) {
   return SaveDialogStateText(db, dialog, state.dump(), state_turn);
 }
 
 Status SaveDialogStateText(Database& db, int64_t dialog, const std::string& state, int state_turn) {
-  auto st = db.PrepareCached("UPDATE dialogs SET state = ?, state_turn = ? WHERE id = ? AND turns = ?");
+  auto st = db.PrepareCached("UPDATE dialogs SET state = ?, state_turn = ? WHERE id = ? AND " +
+                             std::string(kTurnsStored) + " = ?");
   if (!st.ok()) return st.status();
   return st->Bind(1, state).Bind(2, static_cast<int64_t>(state_turn)).Bind(3, dialog)
       .Bind(4, static_cast<int64_t>(state_turn + 1)).Run();

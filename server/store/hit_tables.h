@@ -35,7 +35,7 @@ struct DialogRow {
   std::string task_type;  // walking, delivery, relocation
   nlohmann::json task;    // {"action": ..., role: constant}
   std::string status = "pending";
-  int turns = 0;
+  int turns = 0;          // turns stored (the opening is turn 0), counted in the turns table
   nlohmann::json state;   // a snapshot of SaveState(), null until the first turn is stored
   // The same snapshot as JSON text, where a holder keeps it so (the service
   // does: a tenth of the tree's memory); then `state` is null.
@@ -58,7 +58,10 @@ struct TurnRow {
 // stored form, turn_record.h), and, when `state` is not null, a snapshot of the
 // dialog's state after it. Labels and synonymy answers are read from `record`
 // ("labels": [{predicate, oidx, label}], "synonymy": [{new_word, neighbor,
-// answer}]) and stored in their own tables.
+// answer}]) and stored in their own tables. The dialog's row is updated only
+// when the turn changes it (its status, a snapshot, the action performed, the
+// opening): its `turns` column can lag inside a dialog; LoadDialogs counts the
+// stored turns, and a dialog's end sets the column right.
 struct TurnWrite {
   int64_t dialog = 0;
   int turn = 0;

@@ -127,6 +127,35 @@ TEST(TurnDeltas, AStatusIsSetOnlyWhenTheTurnChangesIt) {
   EXPECT_FALSE(InsertTurn(*db, bad).ok());
 }
 
+// Turns in the middle of a dialog leave its row alone; its turns are counted
+// in the turns table, and the row's own count is right again when the dialog
+// ends, however it ends (here the worker leaves after 30 turns: exited).
+TEST(TurnDeltas, ADialogsTurnsAreTheStoredTurnsEvenWhenItsRowWasLeftAlone) {
+  auto db = DbAtVersion("row_left", 1 << 30);
+  const int64_t assignment = OneDialog(*db);
+  const int64_t dialog = (*LoadDialogs(*db, assignment))[0].id;
+  ASSERT_TRUE(InsertTurn(*db, Turn(dialog, 0)).ok());
+  for (int turn = 1; turn <= 4; ++turn) {
+    TurnWrite t = Turn(dialog, turn);
+    t.row_status = "open";
+    ASSERT_TRUE(InsertTurn(*db, t).ok());
+  }
+  EXPECT_EQ((*LoadDialogs(*db, assignment))[0].turns, 5);
+  // A state saved late is still taken for the dialog's last turn only.
+  ASSERT_TRUE(SaveDialogState(*db, dialog, {{"step", 3}}, 3).ok());
+  EXPECT_EQ((*LoadDialogs(*db, assignment))[0].state_turn, -1);
+  ASSERT_TRUE(SaveDialogState(*db, dialog, {{"step", 4}}, 4).ok());
+  EXPECT_EQ((*LoadDialogs(*db, assignment))[0].state_turn, 4);
+  ASSERT_TRUE(SetDialogStatus(*db, dialog, "exited").ok());
+  auto row = db->Prepare("SELECT turns, status, ended_at IS NOT NULL FROM dialogs WHERE id = ?");
+  ASSERT_TRUE(row.ok());
+  row->Bind(1, dialog);
+  ASSERT_TRUE(row->Step());
+  EXPECT_EQ(row->ColumnInt(0), 5);
+  EXPECT_EQ(row->ColumnText(1), "exited");
+  EXPECT_EQ(row->ColumnInt(2), 1);
+}
+
 TEST(TurnDeltas, ADatabaseFromBeforeReadsAsSavedAfterItsLastTurn) {
   auto db = DbAtVersion("before_deltas", 3);
   const int64_t assignment = OneDialog(*db);
