@@ -84,13 +84,16 @@ nlohmann::json ActionJson(const std::optional<world::Task>& action) {
 
 }  // namespace
 
-nlohmann::json TranscriptJson(const std::vector<TranscriptTurn>& turns) {
-  nlohmann::json out = nlohmann::json::array();
-  for (const TranscriptTurn& t : turns)
-    out.push_back({{"turn", t.turn},
-                   {"input", nlohmann::json::parse(t.input, nullptr, /*allow_exceptions=*/false)},
-                   {"output", nlohmann::json::parse(t.output, nullptr, /*allow_exceptions=*/false)}});
-  return out;
+// The transcript as JSON text: each turn's input and output are the JSON texts the store keeps.
+void WriteTranscript(const std::vector<TranscriptTurn>& turns, std::string* out) {
+  out->push_back('[');
+  for (const TranscriptTurn& t : turns) {
+    if (out->back() != '[') out->push_back(',');
+    out->append(R"({"turn":)").append(std::to_string(t.turn)).append(R"(,"input":)");
+    out->append(t.input.empty() ? "null" : t.input).append(R"(,"output":)");
+    out->append(t.output.empty() ? "null" : t.output).push_back('}');
+  }
+  out->push_back(']');
 }
 
 Status HitService::EnsureDialog(Live& live, const store::Store::Job& first, std::optional<Status>* first_status) {
@@ -183,34 +186,70 @@ nlohmann::json HitService::ClosingState(Live& live) {
   return live.dialog->ClosedState();
 }
 
-nlohmann::json HitService::StateMessage(const Live& live) const {
+// Written as text, not built as a tree: it goes out at every page load, task and survey.
+std::string HitService::StateMessage(const Live& live) const {
   auto& l = const_cast<Live&>(live);
-  Json tasks = Json::array();
-  for (const store::DialogRow& d : live.dialogs) tasks.push_back(TaskView(world_, d));
   const store::DialogRow* d = l.current();
   const bool init = live.phase.shape == "init";
-  Json j = {{"type", "state"},
-            {"mode", live.row.mode},
-            {"assignment_id", live.row.mode == "pilot" ? live.row.assignment_id.substr(6) : live.row.assignment_id},
-            {"stage", live.row.stage},
-            {"shape", live.phase.shape},
-            {"task_index", live.row.task_index},
-            {"tasks", tasks},
-            {"transcript", d ? TranscriptJson(live.transcript) : Json::array()},
-            {"agent_ready", init || live.agent != nullptr},
-            {"max_turns", live.phase.max_turns},
-            {"user_turns", l.user_turns()},
-            {"task_status", d ? d->status : ""},
-            {"busy", live.busy},
-            {"nearby", live.phase.nearby},
-            {"survey_items", store::kSurveyItems}};
-  if (live.row.stage == "submitted") {
-    j["completion_code"] = live.row.completion_code;
-    if (!live.work.is_null()) j["work"] = live.work;
-    if (live.row.mode == "mturk" && !live.row.completion_code.empty())
-      j["submit_url"] = live.row.turk_submit_to + "/mturk/externalSubmit";
+  auto field = [](const char* name, std::string* out) { out->append(",\"").append(name).append("\":"); };
+  std::string out = R"({"type":"state","mode":)";
+  store::WriteJsonString(live.row.mode, &out);
+  field("assignment_id", &out);
+  store::WriteJsonString(live.row.mode == "pilot" ? live.row.assignment_id.substr(6) : live.row.assignment_id, &out);
+  field("stage", &out);
+  store::WriteJsonString(live.row.stage, &out);
+  field("shape", &out);
+  store::WriteJsonString(live.phase.shape, &out);
+  field("task_index", &out);
+  out.append(std::to_string(live.row.task_index));
+  field("tasks", &out);
+  out.push_back('[');
+  for (const store::DialogRow& t : live.dialogs) {
+    if (out.back() != '[') out.push_back(',');
+    WriteTaskView(world_, t, &out);
   }
-  return j;
+  out.push_back(']');
+  field("transcript", &out);
+  if (d) WriteTranscript(live.transcript, &out);
+  else out.append("[]");
+  field("agent_ready", &out);
+  out.append(init || live.agent != nullptr ? "true" : "false");
+  field("max_turns", &out);
+  out.append(std::to_string(live.phase.max_turns));
+  field("user_turns", &out);
+  out.append(std::to_string(l.user_turns()));
+  field("task_status", &out);
+  store::WriteJsonString(d ? d->status : "", &out);
+  field("busy", &out);
+  out.append(live.busy ? "true" : "false");
+  field("nearby", &out);
+  out.push_back('[');
+  for (size_t i = 0; i < live.phase.nearby.size(); ++i) {
+    if (i) out.push_back(',');
+    out.append(std::to_string(live.phase.nearby[i]));
+  }
+  out.push_back(']');
+  field("survey_items", &out);
+  out.push_back('[');
+  for (size_t i = 0; i < store::kSurveyItems.size(); ++i) {
+    if (i) out.push_back(',');
+    store::WriteJsonString(store::kSurveyItems[i], &out);
+  }
+  out.push_back(']');
+  if (live.row.stage == "submitted") {
+    field("completion_code", &out);
+    store::WriteJsonString(live.row.completion_code, &out);
+    if (!live.work.is_null()) {
+      field("work", &out);
+      out.append(live.work.dump(-1, ' ', false, Json::error_handler_t::replace));
+    }
+    if (live.row.mode == "mturk" && !live.row.completion_code.empty()) {
+      field("submit_url", &out);
+      store::WriteJsonString(live.row.turk_submit_to + "/mturk/externalSubmit", &out);
+    }
+  }
+  out.push_back('}');
+  return out;
 }
 
 HandlerResult HitService::HandleBegin(const ConnPtr& conn, const std::shared_ptr<Live>& live, const Json&) {
@@ -235,7 +274,7 @@ HandlerResult HitService::HandleBegin(const ConnPtr& conn, const std::shared_ptr
     return FromStatus(s, StatusSource::kStore);
   }
   if (!e.ok() && e.code() != StatusCode::kUnsupported) Send(conn, FromStatus(e, StatusSource::kAgent));
-  conn->Send(StateMessage(*live).dump(-1, ' ', false, Json::error_handler_t::replace));
+  conn->Send(StateMessage(*live));
   return std::nullopt;
 }
 
@@ -389,7 +428,7 @@ HandlerResult HitService::HandleInitAnswer(const ConnPtr& conn, const std::share
   if (!s.ok()) return FromStatus(s, StatusSource::kStore);
   d->status = "answered";
   if (Status a = Advance(*live, "answered"); !a.ok()) return FromStatus(a, StatusSource::kStore);
-  conn->Send(StateMessage(*live).dump(-1, ' ', false, Json::error_handler_t::replace));
+  conn->Send(StateMessage(*live));
   return std::nullopt;
 }
 
@@ -463,7 +502,7 @@ HandlerResult HitService::HandleNext(const ConnPtr& conn, const std::shared_ptr<
     return ClientError{C::kOutOfOrder, "this task is not finished; next comes after the dialog ends or after " +
                                            std::to_string(live->phase.max_turns) + " turns"};
   if (Status a = Advance(*live, status); !a.ok()) return FromStatus(a, StatusSource::kStore);
-  conn->Send(StateMessage(*live).dump(-1, ' ', false, Json::error_handler_t::replace));
+  conn->Send(StateMessage(*live));
   return std::nullopt;
 }
 
@@ -553,7 +592,7 @@ HandlerResult HitService::HandleSurvey(const ConnPtr& conn, const std::shared_pt
   live->row.completion_code = code;
   live->work = work.ToJson(options_.work_rule);
   metrics_.Increment(code.empty() ? "gda_assignments_without_code_total" : "gda_assignments_submitted_total");
-  conn->Send(StateMessage(*live).dump(-1, ' ', false, Json::error_handler_t::replace));
+  conn->Send(StateMessage(*live));
   return std::nullopt;
 }
 

@@ -2,6 +2,8 @@
 
 #include <random>
 
+#include "server/store/turn_record.h"
+
 namespace gda::hit {
 namespace {
 
@@ -47,26 +49,36 @@ Result<std::vector<store::DialogRow>> DrawDialogs(const store::PhaseRow& phase, 
   return out;
 }
 
-nlohmann::json TaskView(const world::World& world, const store::DialogRow& d) {
-  nlohmann::json pictures = nlohmann::json::array();
+void WriteTaskView(const world::World& world, const store::DialogRow& d, std::string* out) {
+  out->append(R"({"position":)").append(std::to_string(d.position)).append(R"(,"type":)");
+  store::WriteJsonString(d.task_type, out);
+  out->append(R"(,"status":)");
+  store::WriteJsonString(d.status, out);
+  out->append(R"(,"pictures":[)");
+  bool first = true;
   // The order a worker reads the task in: what, to whom, from where, to where.
   for (const char* role : {"patient", "recipient", "source", "goal"}) {
     auto it = d.task.find(role);
     if (it == d.task.end() || !it->is_string()) continue;
-    const std::string c = it->get<std::string>();
-    std::string kind = c.rfind("oidx_", 0) == 0 ? "object" : world.office().FindPerson(c) ? "person" : "map";
+    const std::string& c = it->get_ref<const std::string&>();
+    const char* kind = c.rfind("oidx_", 0) == 0 ? "object" : world.office().FindPerson(c) ? "person" : "map";
     std::string caption = Caption(world, c);
     // Relocation shows two maps: say which is where from and where to.
-    if (std::string(role) == "source") caption = "From: " + caption;
-    else if (std::string(role) == "goal" && d.task.contains("source")) caption = "To: " + caption;
-    pictures.push_back({{"role", role}, {"kind", kind}, {"url", PictureUrl(world, c)}, {"caption", caption}});
+    if (std::string_view(role) == "source") caption = "From: " + caption;
+    else if (std::string_view(role) == "goal" && d.task.contains("source")) caption = "To: " + caption;
+    if (!first) out->push_back(',');
+    first = false;
+    out->append(R"({"role":")").append(role).append(R"(","kind":")").append(kind).append(R"(","url":)");
+    store::WriteJsonString(PictureUrl(world, c), out);
+    out->append(R"(,"caption":)");
+    store::WriteJsonString(caption, out);
+    out->push_back('}');
   }
-  std::string text;
-  if (d.task_type == "walking") text = "Get the robot to go to the room marked with the red X on the map.";
-  else if (d.task_type == "delivery") text = "Get the robot to bring the object shown to the person shown.";
-  else text = "Get the robot to move the object shown from the first room to the second room.";
-  return {{"position", d.position}, {"type", d.task_type}, {"status", d.status},
-          {"pictures", pictures},   {"text", text}};
+  const char* text = d.task_type == "walking"    ? "Get the robot to go to the room marked with the red X on the map."
+                     : d.task_type == "delivery" ? "Get the robot to bring the object shown to the person shown."
+                                                 : "Get the robot to move the object shown from the first room to the "
+                                                   "second room.";
+  out->append(R"(],"text":")").append(text).append("\"}");
 }
 
 nlohmann::json Directory(const world::World& world) {

@@ -20,8 +20,9 @@ namespace gda::hit {
 // init: all three (command + rephrasing only). One task of each type drawn with `seed`.
 Result<std::vector<store::DialogRow>> DrawDialogs(const store::PhaseRow& phase, const world::World& world, uint64_t seed);
 
-// {"position", "type", "task", "status", "pictures": [{"role", "kind", "url", "caption"}], "text"}
-nlohmann::json TaskView(const world::World& world, const store::DialogRow& dialog);
+// {"position", "type", "status", "pictures": [{"role", "kind", "url", "caption"}], "text"}, appended to
+// `out` as JSON text (the state message is written without a tree: it goes out at every page load and task).
+void WriteTaskView(const world::World& world, const store::DialogRow& dialog, std::string* out);
 
 // {"people": [{"id", "name", "picture", "office"}], "rooms": [{"id", "types", "owner", "map"}]}
 nlohmann::json Directory(const world::World& world);

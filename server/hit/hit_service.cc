@@ -300,7 +300,7 @@ HandlerResult HitService::HandleHello(const ConnPtr& conn, const std::shared_ptr
     }
     if (Status e = EnsureDialog(*live); !e.ok() && e.code() != StatusCode::kUnsupported)
       Send(conn, FromStatus(e, StatusSource::kAgent));
-    conn->Send(StateMessage(*live).dump(-1, ' ', false, Json::error_handler_t::replace));
+    conn->Send(StateMessage(*live));
     return std::nullopt;
   }
 }

@@ -132,8 +132,8 @@ class HitService : public http::WebSocketHandler {
   nlohmann::json ClosingState(Live& live);
   // With live->mu held: moves to the next task (or the survey) and stores it.
   Status Advance(Live& live, const std::string& finished_status);
-  // With live->mu held: the whole state the page renders (the "state" message).
-  Json StateMessage(const Live& live) const;
+  // With live->mu held: the whole state the page renders (the "state" message), as JSON text.
+  std::string StateMessage(const Live& live) const;
   void SendToLive(Live& live, const std::string& text);
 
   const world::World& world_;

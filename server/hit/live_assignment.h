@@ -38,8 +38,8 @@ struct TranscriptTurn {
   std::string output;  // JSON text
 };
 
-// The transcript as the state message carries it: [{turn, input, output}].
-nlohmann::json TranscriptJson(const std::vector<TranscriptTurn>& turns);
+// The transcript as the state message carries it, [{turn, input, output}], appended to `out` as JSON text.
+void WriteTranscript(const std::vector<TranscriptTurn>& turns, std::string* out);
 
 // What a turn hands to FinishTurn besides what it stores.
 struct TurnNotes {

@@ -11,17 +11,6 @@ namespace {
 
 using Json = nlohmann::json;
 
-void WriteString(std::string_view s, std::string* out) {
-  // Printable ASCII without quotes or backslashes (keys, ids, most words) is
-  // its own JSON text; anything else goes through the library, which escapes
-  // control characters and quotes and replaces invalid UTF-8, as the service's replies do.
-  for (char c : s)
-    if (c < 0x20 || c > 0x7e || c == '"' || c == '\\')
-      return out->append(Json(std::string(s)).dump(-1, ' ', false, Json::error_handler_t::replace)), void();
-  out->push_back('"');
-  out->append(s);
-  out->push_back('"');
-}
 
 // Four significant digits: a mass or a confidence means no more.
 std::string Rounded(double v) {
@@ -150,41 +139,42 @@ struct MassEntry {
 // (the largest always stays), and a mass that kMinFolded or more values share written once as "*".
 void WriteDistribution(const std::vector<MassEntry>& entries, std::string* out) {
   double largest = -1;
-  std::string flat;  // the rounded mass shared by most values, folded into "*"
-  thread_local std::vector<std::string> rounded;  // each number's rounded mass, in member order
+  // Each number's rounded mass, in member order, as an index into the few
+  // distinct texts a distribution has (most of its values hold one flat mass).
+  thread_local std::vector<std::string> texts;
+  thread_local std::vector<int> rounded, shared;  // per number: its text; per text: eligible values holding it
+  texts.clear();
   rounded.clear();
-  // Most of a distribution's values hold the same flat mass: each run of one
-  // mass is formatted once.
   double last = 0;
   bool have_last = false;
-  for (const MassEntry& e : entries)
-    if (e.number()) {
-      largest = std::max(largest, e.mass);
-      if (have_last && e.mass == last && std::signbit(e.mass) == std::signbit(last)) {  // (-0 prints otherwise)
-        rounded.push_back(rounded.back());
-      } else {
-        rounded.push_back(Rounded(e.mass));
-        last = e.mass, have_last = true;
-      }
+  for (const MassEntry& e : entries) {
+    if (!e.number()) continue;
+    largest = std::max(largest, e.mass);
+    if (have_last && e.mass == last && std::signbit(e.mass) == std::signbit(last)) {  // (-0 prints otherwise)
+      rounded.push_back(rounded.back());
+      continue;
     }
-  // The mass most values share (the least as text among ties); a mass that
-  // would be left out anyway is not folded either.
-  thread_local std::vector<const std::string*> eligible;
-  eligible.clear();
+    std::string text = Rounded(e.mass);
+    last = e.mass, have_last = true;
+    auto it = std::find(texts.begin(), texts.end(), text);
+    rounded.push_back(static_cast<int>(it - texts.begin()));
+    if (it == texts.end()) texts.push_back(std::move(text));
+  }
+  // The mass most values share (the least as text among ties), folded into
+  // "*" when at least kMinFolded share it; a mass that would be left out
+  // anyway is not folded either.
+  shared.assign(texts.size(), 0);
   size_t i = 0;
   for (const MassEntry& e : entries) {
     if (!e.number()) continue;
-    const std::string& mass = rounded[i++];
-    if (!e.key->empty() && e.mass >= kMinMass) eligible.push_back(&mass);
+    const int text = rounded[i++];
+    if (!e.key->empty() && e.mass >= kMinMass) ++shared[text];
   }
-  std::sort(eligible.begin(), eligible.end(), [](const std::string* a, const std::string* b) { return *a < *b; });
-  int most = kMinFolded - 1;
-  for (size_t run = 0; run < eligible.size();) {
-    size_t end = run;
-    while (end < eligible.size() && *eligible[end] == *eligible[run]) ++end;
-    if (static_cast<int>(end - run) > most) most = static_cast<int>(end - run), flat = *eligible[run];
-    run = end;
-  }
+  int flat = -1;  // the folded text's index
+  for (size_t t = 0; t < texts.size(); ++t)
+    if (shared[t] >= kMinFolded &&
+        (flat < 0 || shared[t] > shared[flat] || (shared[t] == shared[flat] && texts[t] < texts[flat])))
+      flat = static_cast<int>(t);
   out->push_back('{');
   bool first = true;
   size_t number = 0;  // index into `rounded`
@@ -192,26 +182,26 @@ void WriteDistribution(const std::vector<MassEntry>& entries, std::string* out) 
     if (!e.number()) {  // not a mass: written as it is
       if (!first) out->push_back(',');
       first = false;
-      WriteString(*e.key, out);
+      WriteJsonString(*e.key, out);
       out->push_back(':');
       Write(*e.value, Shape::kPlain, out);
       continue;
     }
-    const std::string& mass_text = rounded[number++];
+    const int text = rounded[number++];
     if (!e.key->empty()) {
       if (e.mass < kMinMass && e.mass != largest) continue;
-      if (!flat.empty() && mass_text == flat) continue;
+      if (text == flat) continue;
     }
     if (!first) out->push_back(',');
     first = false;
-    WriteString(*e.key, out);
+    WriteJsonString(*e.key, out);
     out->push_back(':');
-    if (e.value == nullptr || e.value->is_number_float()) out->append(mass_text);
+    if (e.value == nullptr || e.value->is_number_float()) out->append(texts[text]);
     else Write(*e.value, Shape::kPlain, out);  // an integer keeps its digits
   }
-  if (!flat.empty()) {
+  if (flat >= 0) {
     if (!first) out->push_back(',');
-    out->append("\"*\":").append(flat);
+    out->append("\"*\":").append(texts[flat]);
   }
   out->push_back('}');
 }
@@ -223,7 +213,7 @@ void Write(const Json& j, Shape shape, std::string* out) {
     case Json::value_t::number_integer: out->append(std::to_string(j.get<int64_t>())); return;
     case Json::value_t::number_unsigned: out->append(std::to_string(j.get<uint64_t>())); return;
     case Json::value_t::number_float: WriteNumber(j.get<double>(), out); return;
-    case Json::value_t::string: WriteString(j.get_ref<const std::string&>(), out); return;
+    case Json::value_t::string: WriteJsonString(j.get_ref<const std::string&>(), out); return;
     case Json::value_t::array: {
       if (shape == Shape::kLabels) return WriteRows(j, {"predicate", "oidx", "label"}, out);
       if (shape == Shape::kGroundings) return WriteRows(j, {"denotation", "confidence"}, out);
@@ -257,7 +247,7 @@ void WriteMembers(const Json& j, Shape shape, std::string* out, const std::vecto
   auto member = [&](std::string_view key) {
     if (!first) out->push_back(',');
     first = false;
-    WriteString(key, out);
+    WriteJsonString(key, out);
     out->push_back(':');
   };
   size_t next = 0;  // the next spliced member not written yet
@@ -324,7 +314,7 @@ void WriteStoredUnderstanding(const StoredUnderstanding& u, std::string* out) {
     if (list != nullptr)
       for (size_t i = 0; i < list->size(); ++i) {
         if (i > 0) out->push_back(',');
-        WriteString((*list)[i], out);
+        WriteJsonString((*list)[i], out);
       }
     out->push_back(']');
   };
@@ -336,7 +326,7 @@ void WriteStoredUnderstanding(const StoredUnderstanding& u, std::string* out) {
   thread_local std::vector<MassEntry> entries;
   for (size_t i = 0; i < roles.size(); ++i) {
     if (i > 0) out->push_back(',');
-    WriteString(roles[i].first, out);
+    WriteJsonString(roles[i].first, out);
     out->push_back(':');
     entries.clear();
     for (const auto& [value, mass] : *roles[i].second) entries.push_back({&value, nullptr, mass});
@@ -352,15 +342,15 @@ void WriteStoredUnderstanding(const StoredUnderstanding& u, std::string* out) {
     if (!first) out->push_back(',');
     first = false;
     out->append("{\"category\":");
-    WriteString(r.category, out);
+    WriteJsonString(r.category, out);
     out->append(",\"form\":");
-    WriteString(r.form, out);
+    WriteJsonString(r.form, out);
     out->append(",\"groundings\":[");
     if (r.groundings != nullptr)
       for (size_t i = 0; i < r.groundings->size(); ++i) {
         if (i > 0) out->push_back(',');
         out->push_back('[');
-        WriteString((*r.groundings)[i].first, out);
+        WriteJsonString((*r.groundings)[i].first, out);
         out->push_back(',');
         WriteNumber((*r.groundings)[i].second, out);
         out->push_back(']');
@@ -399,14 +389,14 @@ void WriteStoredBelief(const std::vector<StoredBeliefRole>& roles, std::string* 
     out->push_back('[');
     for (const std::string& v : values) {
       if (&v != &*values.begin()) out->push_back(',');
-      WriteString(v, out);
+      WriteJsonString(v, out);
     }
     out->push_back(']');
   };
   out->push_back('{');
   for (const StoredBeliefRole* r : sorted) {
     if (r != sorted.front()) out->push_back(',');
-    WriteString(r->role, out);
+    WriteJsonString(r->role, out);
     out->append(":{");
     first = true;
     // kBeliefRole's members in key order, those at their default (false, []) left out.
@@ -442,6 +432,18 @@ Json ReadStoredRecord(const std::string& stored, const std::string& input, const
   if (!record.contains("input") && !input.empty()) record["input"] = Json::parse(input, nullptr, false);
   if (!record.contains("output") && !output.empty()) record["output"] = ReadStoredOutput(output);
   return record;
+}
+
+void WriteJsonString(std::string_view s, std::string* out) {
+  // Printable ASCII without quotes or backslashes (keys, ids, most words) is
+  // its own JSON text; anything else goes through the library, which escapes
+  // control characters and quotes and replaces invalid UTF-8, as the service's replies do.
+  for (char c : s)
+    if (c < 0x20 || c > 0x7e || c == '"' || c == '\\')
+      return out->append(Json(std::string(s)).dump(-1, ' ', false, Json::error_handler_t::replace)), void();
+  out->push_back('"');
+  out->append(s);
+  out->push_back('"');
 }
 
 }  // namespace gda::store

@@ -76,6 +76,10 @@ void WriteStoredOutput(const nlohmann::json& output, std::string* out);
 // The output as it was sent (null for empty or unreadable text).
 nlohmann::json ReadStoredOutput(const std::string& stored);
 
+// `s` as a JSON string, appended: escaped, invalid UTF-8 replaced, as the
+// service's replies are (for text written without a JSON tree).
+void WriteJsonString(std::string_view s, std::string* out);
+
 // The record as a reader wants it: `stored` with "input" and "output" from
 // the turn's columns where it lacks them (null input: the opening).
 nlohmann::json ReadStoredRecord(const std::string& stored, const std::string& input, const std::string& output);
