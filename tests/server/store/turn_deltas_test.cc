@@ -46,6 +46,15 @@ int64_t OneDialog(Database& db) {
   return a.id;
 }
 
+// The dialog's row as the SQL expressions `columns` read it, on its one row.
+Statement DialogColumns(Database& db, int64_t dialog, const std::string& columns) {
+  auto st = db.Prepare("SELECT " + columns + " FROM dialogs WHERE id = ?");
+  EXPECT_TRUE(st.ok()) << st.status().message();
+  st->Bind(1, dialog);
+  EXPECT_TRUE(st->Step());
+  return std::move(*st);
+}
+
 TurnWrite Turn(int64_t dialog, int turn) {
   TurnWrite t;
   t.dialog = dialog;
@@ -115,12 +124,9 @@ TEST(TurnDeltas, AStatusIsSetOnlyWhenTheTurnChangesIt) {
   d = (*LoadDialogs(*db, assignment))[0];
   EXPECT_EQ(d.status, "done");
   EXPECT_EQ(d.turns, 3);
-  auto ended = db->Prepare("SELECT ended_at IS NOT NULL, json_extract(chosen, '$.goal') FROM dialogs WHERE id = ?");
-  ASSERT_TRUE(ended.ok());
-  ended->Bind(1, dialog);
-  ASSERT_TRUE(ended->Step());
-  EXPECT_EQ(ended->ColumnInt(0), 1);
-  EXPECT_EQ(ended->ColumnText(1), "3512");
+  Statement ended = DialogColumns(*db, dialog, "ended_at IS NOT NULL, json_extract(chosen, '$.goal')");
+  EXPECT_EQ(ended.ColumnInt(0), 1);
+  EXPECT_EQ(ended.ColumnText(1), "3512");
   // The CHECK still guards a status that is set.
   TurnWrite bad = Turn(dialog, 3);
   bad.dialog_status = "finished";
@@ -147,13 +153,10 @@ TEST(TurnDeltas, ADialogsTurnsAreTheStoredTurnsEvenWhenItsRowWasLeftAlone) {
   ASSERT_TRUE(SaveDialogState(*db, dialog, {{"step", 4}}, 4).ok());
   EXPECT_EQ((*LoadDialogs(*db, assignment))[0].state_turn, 4);
   ASSERT_TRUE(SetDialogStatus(*db, dialog, "exited").ok());
-  auto row = db->Prepare("SELECT turns, status, ended_at IS NOT NULL FROM dialogs WHERE id = ?");
-  ASSERT_TRUE(row.ok());
-  row->Bind(1, dialog);
-  ASSERT_TRUE(row->Step());
-  EXPECT_EQ(row->ColumnInt(0), 5);
-  EXPECT_EQ(row->ColumnText(1), "exited");
-  EXPECT_EQ(row->ColumnInt(2), 1);
+  Statement row = DialogColumns(*db, dialog, "turns, status, ended_at IS NOT NULL");
+  EXPECT_EQ(row.ColumnInt(0), 5);
+  EXPECT_EQ(row.ColumnText(1), "exited");
+  EXPECT_EQ(row.ColumnInt(2), 1);
 }
 
 TEST(TurnDeltas, ADatabaseFromBeforeReadsAsSavedAfterItsLastTurn) {
