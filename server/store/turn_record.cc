@@ -11,7 +11,6 @@ namespace {
 
 using Json = nlohmann::json;
 
-
 // Four significant digits: a mass or a confidence means no more.
 std::string Rounded(double v) {
   if (!std::isfinite(v)) return "null";

@@ -389,6 +389,31 @@ TEST_F(HitServiceTest, ASessionACrashLeftOpenIsClosedAtRestartAndTheHitResumes) 
   EXPECT_EQ(Query("SELECT end_reason FROM sessions WHERE id = 2"), "going away");
 }
 
+// The state message is written as text: a worker's odd input (quotes, a
+// backslash, a control character, bytes that are not UTF-8) still gives the
+// page valid JSON on a reload, with the text as the reply carried it.
+TEST_F(HitServiceTest, AnOddInputComesBackInTheStateMessageAsValidJson) {
+  Start();
+  auto c = Open();
+  Hello(c);
+  service_->OnMessage(c, R"({"type":"begin"})");
+  c->Next("state");
+  const std::string odd = "go to \"3512\" \\ now\x01 \xff\xfe";
+  // The message itself as a client would send it: the odd bytes inside a JSON string.
+  service_->OnMessage(c, json({{"type", "say"}, {"turn", 1}, {"input", {{"kind", "text"}, {"text", odd}}}})
+                             .dump(-1, ' ', false, json::error_handler_t::replace));
+  json reply = c->Next("agent");
+  ASSERT_EQ(reply["turn"], 1);
+  auto tab = Open();
+  json state = Hello(tab);  // Next() parses the message: invalid JSON would fail here
+  ASSERT_EQ(state["transcript"].size(), 2u);
+  const std::string back = state["transcript"][1]["input"]["text"];
+  EXPECT_EQ(back.substr(0, 20), "go to \"3512\" \\ now\x01 ");
+  EXPECT_EQ(state["tasks"].size(), 3u);
+  EXPECT_EQ(state["tasks"][0]["pictures"][0]["kind"], "map");
+  EXPECT_EQ(state["survey_items"].size(), store::kSurveyItems.size());
+}
+
 // The survey's work check reads the tallies kept as turns committed, or reads
 // the turns back where a dialog was left in an earlier run: either way the
 // report is the one the stored turns give.
